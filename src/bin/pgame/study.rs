@@ -46,9 +46,15 @@ pub struct StudyArgs {
     /// Episode length, s (paper: 12).
     #[arg(long, default_value_t = 12.0)]
     pub duration: f64,
-    /// PCCA: safe centre-to-centre distance D of the barrier, m (default: the library's).
+    /// PCCA: safe distance D of the barrier, m, between the centres of the discs covering
+    /// the bodies, or between the vehicles' centres with --pcca-centres (default: the
+    /// library's).
     #[arg(long)]
     pub pcca_safe_distance: Option<f64>,
+    /// PCCA: constrain the vehicles' centre distance, as the source does, instead of their
+    /// footprints (then pass --pcca-safe-distance too: our tuning was 9 m).
+    #[arg(long)]
+    pub pcca_centres: bool,
     /// PCCA: pole lambda of the exponential barrier, 1/s (default: the library's).
     #[arg(long)]
     pub pcca_lambda: Option<f64>,
@@ -106,6 +112,9 @@ pub fn run(args: StudyArgs) -> Result<()> {
     pcca.safe_distance = args.pcca_safe_distance.unwrap_or(pcca.safe_distance);
     pcca.lambda = args.pcca_lambda.unwrap_or(pcca.lambda);
     pcca.speed_gain = args.pcca_speed_gain.unwrap_or(pcca.speed_gain);
+    if args.pcca_centres {
+        pcca.footprint = None;
+    }
     let study = Study::new(StudyConfig {
         base,
         situations: SituationConfig::default(),
