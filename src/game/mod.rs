@@ -381,18 +381,17 @@ impl Game {
                 let (mut s, mut v) = (*s, *v);
                 for _ in 0..h.steps {
                     (s, v) = advance_1d(s, v, action.accel, h.dt);
-                    let p = route.path.pose(s);
-                    out.push(
-                        TrajPoint {
-                            x: p.x,
-                            y: p.y,
-                            v,
-                            s,
-                            d: 0.0,
-                            ..Default::default()
-                        }
-                        .with_heading(p.heading),
-                    );
+                    let (p, (cos_phi, sin_phi)) = route.path.pose_with_direction(s);
+                    out.push(TrajPoint {
+                        x: p.x,
+                        y: p.y,
+                        v,
+                        phi: p.heading,
+                        cos_phi,
+                        sin_phi,
+                        s,
+                        d: 0.0,
+                    });
                 }
             }
             // validate_agent() refuses highway agents in intersection games and vice versa.

@@ -45,6 +45,10 @@ struct Placed {
     x0: f64,
     y0: f64,
     h0: f64,
+    /// `h0.cos()`, `h0.sin()`: poses are evaluated for every predicted point of every
+    /// candidate action, so the start direction is computed once.
+    cos_h0: f64,
+    sin_h0: f64,
 }
 
 /// A tangent-continuous chain of pieces.
@@ -64,29 +68,39 @@ fn wrap(a: f64) -> f64 {
 
 impl Placed {
     fn pose_at(&self, t: f64) -> PathPose {
+        self.pose_dir_at(t).0
+    }
+
+    /// Pose at `t` along this piece and the heading's `(cos, sin)`.
+    fn pose_dir_at(&self, t: f64) -> (PathPose, (f64, f64)) {
         let (x0, y0, h0) = (self.x0, self.y0, self.h0);
+        let (cs0, sn0) = (self.cos_h0, self.sin_h0);
         match self.piece {
-            Piece::Line { .. } => {
-                let (sn, cs) = h0.sin_cos();
+            Piece::Line { .. } => (
                 PathPose {
                     s: self.s0 + t,
-                    x: x0 + t * cs,
-                    y: y0 + t * sn,
+                    x: x0 + t * cs0,
+                    y: y0 + t * sn0,
                     heading: h0,
                     curvature: 0.0,
                     offset: 0.0,
-                }
-            }
+                },
+                (cs0, sn0),
+            ),
             Piece::Arc { curvature: k, .. } => {
                 let h = h0 + k * t;
-                PathPose {
-                    s: self.s0 + t,
-                    x: x0 + (h.sin() - h0.sin()) / k,
-                    y: y0 - (h.cos() - h0.cos()) / k,
-                    heading: h,
-                    curvature: k,
-                    offset: 0.0,
-                }
+                let (sn, cs) = h.sin_cos();
+                (
+                    PathPose {
+                        s: self.s0 + t,
+                        x: x0 + (sn - sn0) / k,
+                        y: y0 - (cs - cs0) / k,
+                        heading: h,
+                        curvature: k,
+                        offset: 0.0,
+                    },
+                    (cs, sn),
+                )
             }
         }
     }
@@ -131,6 +145,8 @@ impl Path {
                 x0: x,
                 y0: y,
                 h0: h,
+                cos_h0: h.sin_cos().1,
+                sin_h0: h.sin_cos().0,
             };
             let end = p.pose_at(piece.length());
             x = end.x;
@@ -163,31 +179,34 @@ impl Path {
 
     /// Pose at station `s` (extended straight beyond both ends).
     pub fn pose(&self, s: f64) -> PathPose {
+        self.pose_with_direction(s).0
+    }
+
+    /// [`Path::pose`] and the heading's `(cos, sin)`, which it computes anyway.
+    pub fn pose_with_direction(&self, s: f64) -> (PathPose, (f64, f64)) {
         let first = &self.placed[0];
         if s <= 0.0 {
-            let mut p = first.pose_at(0.0);
-            let (sn, cs) = p.heading.sin_cos();
+            let (mut p, (cs, sn)) = first.pose_dir_at(0.0);
             p.x += s * cs;
             p.y += s * sn;
             p.s = s;
             p.curvature = 0.0;
-            return p;
+            return (p, (cs, sn));
         }
         for pl in &self.placed {
             let t = s - pl.s0;
             if t <= pl.piece.length() {
-                return pl.pose_at(t);
+                return pl.pose_dir_at(t);
             }
         }
         let last = &self.placed[self.placed.len() - 1];
-        let mut p = last.pose_at(last.piece.length());
+        let (mut p, (cs, sn)) = last.pose_dir_at(last.piece.length());
         let extra = s - self.length;
-        let (sn, cs) = p.heading.sin_cos();
         p.x += extra * cs;
         p.y += extra * sn;
         p.s = s;
         p.curvature = 0.0;
-        p
+        (p, (cs, sn))
     }
 
     /// Nearest-piece projection of a point: station, left offset, heading and curvature there.

@@ -69,7 +69,15 @@ impl Default for ContinuousPfo {
             max_sweeps: 60,
             tol: 1e-12,
             multi_start: false,
-            certificate: LineSearch::default(),
+            // 31 samples (0.2 m/s^2 apart on [-3, 3], finer than the 25-point grid the solution
+            // comes from) and the two best basins refined: about half the evaluations of the
+            // default search, which was a fifth of the solve time; the tests check solutions
+            // with a finer search of their own.
+            certificate: LineSearch {
+                grid: 31,
+                refine: 2,
+                ..LineSearch::default()
+            },
             time_budget: None,
         }
     }
