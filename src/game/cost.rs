@@ -189,19 +189,37 @@ impl InverseDistance {
 
 /// Clearance between two footprints of size `f`, each covered by three discs at `-L/3, 0, L/3`
 /// along its heading; 0 when the discs overlap.
+///
+/// This is evaluated for every pair of candidate trajectories at every step, so the minimum
+/// over the nine disc pairs is taken in closed form rather than by nine distances. With
+/// `c` the centre offset, `a`, `b` the two disc steps (`|a| = |b| = L/3 = l`), the squared
+/// distance of discs `(ka, kb)` is `|w + ka a|^2` with `w = c - kb b`, and its minimum over
+/// `ka` in {-1, 0, 1} is `|w|^2 + min(0, l^2 - 2 |w.a|)`; `|w|^2` and `w.a` follow from the
+/// four products `c.c`, `c.b`, `c.a`, `a.b`.
+///
+/// The grouping by `kb` is not symmetric in rounding, so the two points are put in a canonical
+/// order first: the cost must be exactly symmetric for the game to be an exact potential game.
+#[inline]
 fn body_clearance(a: &TrajPoint, b: &TrajPoint, f: &BoxDims) -> f64 {
+    let (a, b) = if (a.x, a.y) <= (b.x, b.y) {
+        (a, b)
+    } else {
+        (b, a)
+    };
     let step = f.length / 3.0;
+    let l2 = step * step;
     let (ax, ay) = (step * a.cos_phi, step * a.sin_phi);
     let (bx, by) = (step * b.cos_phi, step * b.sin_phi);
     let (cx, cy) = (a.x - b.x, a.y - b.y);
-    let mut min2 = f64::INFINITY;
-    for ka in [-1.0, 0.0, 1.0] {
-        let (xa, ya) = (cx + ka * ax, cy + ka * ay);
-        for kb in [-1.0, 0.0, 1.0] {
-            let (dx, dy) = (xa - kb * bx, ya - kb * by);
-            min2 = min2.min(dx * dx + dy * dy);
-        }
-    }
+    let cc = cx * cx + cy * cy;
+    let ca = cx * ax + cy * ay;
+    let cb = cx * bx + cy * by;
+    let ab = ax * bx + ay * by;
+    let best = |w2: f64, wa: f64| w2 + (l2 - 2.0 * wa.abs()).min(0.0);
+    let mid = best(cc, ca);
+    let plus = best(cc - 2.0 * cb + l2, ca - ab);
+    let minus = best(cc + 2.0 * cb + l2, ca + ab);
+    let min2 = mid.min(plus).min(minus).max(0.0);
     (min2.sqrt() - 2.0 * f.disc_radius()).max(0.0)
 }
 
@@ -297,6 +315,41 @@ mod tests {
         let t = InverseDistance::default();
         let v = t.eval(&pt(0.0, 0.0), &pt(3.0, 4.0));
         assert!((v - 1.0 / 25.01).abs() < 1e-15);
+    }
+
+    /// The closed-form disc minimum equals the nine explicit disc distances.
+    #[test]
+    fn body_clearance_equals_the_nine_disc_distances() {
+        use rand::{Rng, SeedableRng};
+        let f = BoxDims::default();
+        let brute = |a: &TrajPoint, b: &TrajPoint| {
+            let step = f.length / 3.0;
+            let mut min2 = f64::INFINITY;
+            for ka in [-1.0, 0.0, 1.0] {
+                for kb in [-1.0, 0.0, 1.0] {
+                    let dx = a.x + ka * step * a.cos_phi - b.x - kb * step * b.cos_phi;
+                    let dy = a.y + ka * step * a.sin_phi - b.y - kb * step * b.sin_phi;
+                    min2 = min2.min(dx * dx + dy * dy);
+                }
+            }
+            (min2.sqrt() - 2.0 * f.disc_radius()).max(0.0)
+        };
+        let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+        for k in 0..20_000 {
+            // Mostly near contact, where the value matters, some far apart.
+            let r = if k % 4 == 0 { 60.0 } else { 6.0 };
+            let p = |rng: &mut rand::rngs::StdRng| {
+                TrajPoint {
+                    x: rng.gen_range(-r..r),
+                    y: rng.gen_range(-r..r),
+                    ..Default::default()
+                }
+                .with_heading(rng.gen_range(-4.0..4.0))
+            };
+            let (a, b) = (p(&mut rng), p(&mut rng));
+            let (fast, slow) = (body_clearance(&a, &b, &f), brute(&a, &b));
+            assert!((fast - slow).abs() < 1e-9, "{a:?} {b:?}: {fast} vs {slow}");
+        }
     }
 
     #[test]

@@ -18,7 +18,7 @@
 //! and L. Shapley, "Potential games", Games and Economic Behavior 14 (1996), finite
 //! improvement property.
 
-use super::certificate::{check_profile, finite_gaps, gaps, Frozen};
+use super::certificate::{check_profile, finite_gaps, Frozen};
 use super::line::LineSearch;
 use super::tables::FiniteTables;
 use super::{Solution, Solver, Status, SweepRecord};
@@ -182,6 +182,10 @@ impl BestResponse {
         // then its last best-response search stands (it either moved onto its best response
         // or could not improve by epsilon), so it is not searched again.
         let mut stale = vec![true; game.n()];
+        // For the same reason an agent's gap from its last search is its gap at the final
+        // profile unless it went stale since: the certificate reuses it instead of repeating
+        // the search (the same search on the same function gives the same answer).
+        let mut gap: Vec<Option<f64>> = vec![None; game.n()];
         while sweeps < self.max_sweeps {
             sweeps += 1;
             let mut moved = false;
@@ -196,8 +200,15 @@ impl BestResponse {
                     frozen.set(i, a);
                     moved = true;
                     for (j, s) in stale.iter_mut().enumerate() {
-                        *s |= game.interacts(i, j);
+                        if game.interacts(i, j) {
+                            *s = true;
+                            gap[j] = None;
+                        }
                     }
+                    // It now plays the best point its search found.
+                    gap[i] = Some((frozen.cost_now(i) - c).max(0.0));
+                } else {
+                    gap[i] = Some((now - c).max(0.0));
                 }
             }
             trace.push(SweepRecord {
@@ -214,8 +225,16 @@ impl BestResponse {
         if !potential.is_finite() {
             return Err(SolveError::Numerical(format!("potential is {potential}")));
         }
+        let ne_gaps = (0..game.n())
+            .map(|i| {
+                gap[i].unwrap_or_else(|| {
+                    let (_, best) = frozen.best_response(i, &self.search);
+                    (frozen.cost_now(i) - best).max(0.0)
+                })
+            })
+            .collect();
         Ok(Solution {
-            ne_gaps: gaps(game, &profile, &self.search)?,
+            ne_gaps,
             profile,
             indices: None,
             potential,

@@ -172,7 +172,7 @@ pub fn coordinate_descent_until(
                 |u| frozen.cost_with(i, &Action { accel: u, lane }),
                 a,
                 b,
-                1e-10,
+                1e-8,
                 80,
             );
             if c < now {

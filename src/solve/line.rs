@@ -107,7 +107,7 @@ impl Default for LineSearch {
         Self {
             grid: 61,
             refine: 3,
-            tol: 1e-9,
+            tol: 1e-8,
         }
     }
 }
