@@ -296,6 +296,47 @@ fn epsilon_brd_converges_to_an_epsilon_equilibrium() {
         };
         let gaps = certificate::gaps(&game, &sol.profile, &fine).unwrap();
         assert!(gaps.iter().all(|&g| g < eps + 1e-6), "{gaps:?}");
+        // The gaps it reports (kept from each agent's last search) are the certificate's.
+        let same = certificate::gaps(&game, &sol.profile, &BestResponse::default().search).unwrap();
+        for (a, b) in sol.ne_gaps.iter().zip(&same) {
+            assert!(
+                (a - b).abs() <= 1e-12 * (1.0 + b.abs()),
+                "{:?} vs {same:?}",
+                sol.ne_gaps
+            );
+        }
+    }
+}
+
+#[test]
+fn best_response_out_of_time_returns_the_profile_it_reached() {
+    let fin = HighwayTraffic::new(20)
+        .game(3, 2, GameConfig::default())
+        .unwrap();
+    let cont = IntersectionTraffic::new(5)
+        .game(5, 1, GameConfig::default())
+        .unwrap();
+    for game in [&fin, &cont] {
+        let cut = BestResponse {
+            time_budget: Some(Duration::ZERO),
+            ..BestResponse::default()
+        }
+        .solve(game)
+        .unwrap();
+        assert_eq!(cut.status, Status::BudgetExhausted);
+        // Nothing was updated: the starting profile, with its potential and valid gaps.
+        assert_eq!(cut.trace.len(), 2);
+        assert_eq!(cut.profile, cut.trace[0].actions);
+        assert!(close(cut.potential, game.potential(&cut.profile)));
+        assert!(cut.ne_gaps.iter().all(|g| g.is_finite() && *g >= 0.0));
+        let full = BestResponse {
+            time_budget: Some(Duration::from_secs(20)),
+            ..BestResponse::default()
+        }
+        .solve(game)
+        .unwrap();
+        assert_eq!(full.status, Status::Converged);
+        assert!(full.potential <= cut.potential);
     }
 }
 

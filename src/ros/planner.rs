@@ -666,7 +666,7 @@ impl Planner {
         matches!(self.env, Environment::Intersection(_))
     }
 
-    /// The configured solver with an optional wall-clock budget (anytime for `pfo`).
+    /// The configured solver with an optional wall-clock budget (every solver is anytime).
     fn solver(&self, budget: Option<Duration>) -> Box<dyn Solver> {
         let exact = ExactPfo {
             time_budget: budget,
@@ -679,7 +679,10 @@ impl Planner {
                 time_budget: budget,
                 ..ContinuousPfo::default()
             }),
-            (SolverKind::Brd, _) => Box::new(BestResponse::default()),
+            (SolverKind::Brd, _) => Box::new(BestResponse {
+                time_budget: budget,
+                ..BestResponse::default()
+            }),
         }
     }
 
@@ -1307,10 +1310,22 @@ mod tests {
 
     #[test]
     fn a_tiny_budget_stops_the_continuous_game_with_its_best_point() {
+        tiny_budget_on_the_intersection("pfo");
+    }
+
+    #[test]
+    fn a_tiny_budget_stops_best_response_dynamics_where_they_are() {
+        tiny_budget_on_the_intersection("brd");
+    }
+
+    fn tiny_budget_on_the_intersection(solver: &str) {
         let scenario = format!("scenario:={INTERSECTION}");
+        let solver = format!("solver:={solver}");
         let p = Planner::new(cfg_with(&[
             "-p",
             &scenario,
+            "-p",
+            &solver,
             "-p",
             "max_agents:=24",
             "-p",

@@ -24,7 +24,7 @@ use super::tables::FiniteTables;
 use super::{Solution, Solver, Status, SweepRecord};
 use crate::error::SolveError;
 use crate::game::{Action, ActionSpace, Game, GameKind};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// Best-response dynamics for finite games and epsilon-best-response dynamics for continuous
 /// games (chosen by the game's kind).
@@ -39,6 +39,11 @@ pub struct BestResponse {
     pub epsilon: f64,
     /// Continuous games: the 1-D search used for each best response and for the certificate.
     pub search: LineSearch,
+    /// Wall-clock budget of the dynamics (anytime: every accepted move lowers `F`, so the
+    /// profile reached when it runs out is returned, as [`Status::BudgetExhausted`]). Checked
+    /// before each agent's update; the tables of a finite game and the final certificate are
+    /// not interrupted. `None` = no limit.
+    pub time_budget: Option<Duration>,
 }
 
 /// The continuous variant is the same type; this name reads better at call sites.
@@ -51,6 +56,7 @@ impl Default for BestResponse {
             initial: None,
             epsilon: 1e-6,
             search: LineSearch::default(),
+            time_budget: None,
         }
     }
 }
@@ -88,7 +94,20 @@ impl BestResponse {
         t: &FiniteTables,
         start: Vec<usize>,
     ) -> (Vec<usize>, Vec<SweepRecord>, usize, bool) {
+        let (idx, trace, sweeps, converged, _) = self.run_tables_until(t, start, None);
+        (idx, trace, sweeps, converged)
+    }
+
+    /// [`BestResponse::run_tables`] that stops before an agent's update once `deadline` has
+    /// passed; the last value tells whether it did.
+    fn run_tables_until(
+        &self,
+        t: &FiniteTables,
+        start: Vec<usize>,
+        deadline: Option<Instant>,
+    ) -> (Vec<usize>, Vec<SweepRecord>, usize, bool, bool) {
         let mut idx = start;
+        let mut cut = false;
         let mut trace = vec![SweepRecord {
             actions: t.profile(&idx),
             potential: t.potential(&idx),
@@ -99,6 +118,10 @@ impl BestResponse {
             sweeps += 1;
             let mut moved = false;
             for i in 0..t.n() {
+                if deadline.is_some_and(|d| Instant::now() >= d) {
+                    cut = true;
+                    break;
+                }
                 let now = t.agent_cost_with(i, idx[i], &idx);
                 let (s, c) = t.best_response(i, &idx);
                 if c < now {
@@ -110,12 +133,29 @@ impl BestResponse {
                 actions: t.profile(&idx),
                 potential: t.potential(&idx),
             });
+            if cut {
+                break;
+            }
             if !moved {
                 converged = true;
                 break;
             }
         }
-        (idx, trace, sweeps, converged)
+        (idx, trace, sweeps, converged, cut)
+    }
+
+    fn deadline(&self, start: Instant) -> Option<Instant> {
+        self.time_budget.map(|b| start + b)
+    }
+
+    fn status(converged: bool, cut: bool) -> Status {
+        if cut {
+            Status::BudgetExhausted
+        } else if converged {
+            Status::Converged
+        } else {
+            Status::MaxIterations
+        }
     }
 
     fn solve_finite(&self, game: &Game, start: Instant) -> Result<Solution, SolveError> {
@@ -140,7 +180,8 @@ impl BestResponse {
                     .collect::<Result<_, _>>()?
             }
         };
-        let (idx, trace, sweeps, converged) = self.run_tables(&t, idx0);
+        let (idx, trace, sweeps, converged, cut) =
+            self.run_tables_until(&t, idx0, self.deadline(start));
         let potential = t.potential(&idx);
         Ok(Solution {
             profile: t.profile(&idx),
@@ -148,11 +189,7 @@ impl BestResponse {
             indices: Some(idx),
             potential,
             lower_bound: f64::NEG_INFINITY,
-            status: if converged {
-                Status::Converged
-            } else {
-                Status::MaxIterations
-            },
+            status: Self::status(converged, cut),
             iterations: sweeps,
             elapsed: start.elapsed(),
             trace,
@@ -186,12 +223,18 @@ impl BestResponse {
         // profile unless it went stale since: the certificate reuses it instead of repeating
         // the search (the same search on the same function gives the same answer).
         let mut gap: Vec<Option<f64>> = vec![None; game.n()];
+        let deadline = self.deadline(start);
+        let mut cut = false;
         while sweeps < self.max_sweeps {
             sweeps += 1;
             let mut moved = false;
             for i in 0..game.n() {
                 if !stale[i] {
                     continue;
+                }
+                if deadline.is_some_and(|d| Instant::now() >= d) {
+                    cut = true;
+                    break;
                 }
                 stale[i] = false;
                 let now = frozen.cost_now(i);
@@ -215,6 +258,9 @@ impl BestResponse {
                 actions: frozen.profile().to_vec(),
                 potential: game.potential(frozen.profile()),
             });
+            if cut {
+                break;
+            }
             if !moved {
                 converged = true;
                 break;
@@ -239,11 +285,7 @@ impl BestResponse {
             indices: None,
             potential,
             lower_bound: f64::NEG_INFINITY,
-            status: if converged {
-                Status::Converged
-            } else {
-                Status::MaxIterations
-            },
+            status: Self::status(converged, cut),
             iterations: sweeps,
             elapsed: start.elapsed(),
             trace,

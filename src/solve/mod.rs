@@ -43,7 +43,8 @@ use std::time::Duration;
 pub enum Status {
     /// Global minimiser of the potential, proven (finite games) or to the stated tolerance.
     Optimal,
-    /// Time budget ran out: the best profile found is returned with a proven lower bound.
+    /// Time budget ran out: the best profile found is returned (with a proven lower bound
+    /// where the solver has one).
     BudgetExhausted,
     /// Best-response dynamics stopped at an (epsilon-)equilibrium.
     Converged,
