@@ -117,6 +117,18 @@ impl ParamStore {
                 "parameter `{name}`: a declared parameter cannot be unset or set to a byte array"
             )
         })?;
+        // Parameter files and `-p` accept `8` for a double (as a convenience); a running
+        // node refuses a type change, as rclcpp does for its statically typed parameters.
+        if let Some(current) = candidate.get(name) {
+            if std::mem::discriminant(current) != std::mem::discriminant(&value) {
+                return Err(format!(
+                    "Wrong parameter type, parameter `{name}` is of type {}, setting it to {} \
+                     is not allowed",
+                    current.type_name(),
+                    value.type_name()
+                ));
+            }
+        }
         candidate
             .set_checked(self.decls, name, value, "set_parameters")
             .map_err(|e| e.to_string())?;
@@ -567,6 +579,7 @@ mod tests {
             (USE_SIM_TIME.into(), Some(ParamValue::Bool(true))),
             ("nope".into(), d(1.0)),
             ("budget".into(), None),
+            ("budget".into(), Some(ParamValue::Integer(0))),
         ]);
         assert!(r[0].is_ok() && r[4].is_ok(), "{r:?}");
         let err = |k: usize| r[k].clone().err().unwrap_or_default();
@@ -581,11 +594,16 @@ mod tests {
             err(2)
         );
         assert!(
-            err(3).contains("`agents`") && err(3).contains("expected integer"),
+            err(3).contains("`agents` is of type integer") && err(3).contains("string"),
             "{}",
             err(3)
         );
         assert!(err(5).contains("`period` is read-only"), "{}", err(5));
+        assert!(
+            err(9).contains("`budget` is of type double, setting it to integer"),
+            "{}",
+            err(9)
+        );
         assert!(err(6).contains("read-only"), "{}", err(6));
         assert!(err(7).contains("unknown parameter `nope`"), "{}", err(7));
         assert!(err(8).contains("cannot be unset"), "{}", err(8));

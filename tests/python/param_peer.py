@@ -92,7 +92,7 @@ def main():
     out["before"] = client.get(names)
 
     t_set = time.monotonic()
-    out["set"] = client.set([("solver", "brd"), ("ego_desired_speed", 10.0), ("weights.pair", 8)])
+    out["set"] = client.set([("solver", "brd"), ("ego_desired_speed", 10.0), ("weights.pair", 8.0)])
     out["set_events"] = events(ev_r, 0.5)
     out["after_statuses"] = scene.wait(lambda s: s["solver"] == "brd" and not s["fallback"], t_set, n=3)
     out["after"] = client.get(names)
@@ -106,6 +106,7 @@ def main():
         ("decision_period", 0.3),        # read-only
         ("use_sim_time", True),          # read-only
         ("no_such_param", 1.0),          # not declared
+        ("weights.pair", 9),             # integer for a double: rclcpp refuses it too
     ])
     out["atomic_bad"] = client.set_atomically([("max_agents", 3), ("time_budget", 0.9)])
     out["atomic_ok"] = client.set_atomically([("max_agents", 3), ("time_budget", 0.1)])
