@@ -15,7 +15,7 @@
 //! projection of `x, y` onto the route. Unknown routes and vehicles farther than
 //! `route_tolerance` from their route are rejected and counted.
 
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -253,7 +253,7 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
     ParamDecl {
         name: "scenario",
         default: ParamValue::String(String::new()),
-        description: "scenario file whose road (highway or intersection), game, strategy sets, weights, range and solver to plan with (as `pgame simulate` does); empty = the road.* / weights.* parameters",
+        description: "scenario file whose road (highway or intersection), game, strategy sets, weights (per vehicle id too, and the ego's assumed_others_speed_weight), range and solver to plan with (as `pgame simulate` does); empty = the road.* / weights.* parameters",
         check: checks::any,
         read_only: true,
     },
@@ -558,9 +558,21 @@ pub struct Planner {
     pub cfg: PlannerConfig,
     env: Environment,
     sim_cfg: SimPlannerConfig,
+    /// What the scenario says about individual vehicles, by id (empty without a scenario).
+    scenario_vehicles: Arc<HashMap<u32, ScenarioVehicle>>,
     /// The solver a scenario names (pfo without one); `solver: ""` means this one.
     default_kind: SolverKind,
     kind: SolverKind,
+}
+
+/// A scenario's per-vehicle settings that shape the game the way `pgame simulate` plays it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ScenarioVehicle {
+    /// Own speed-tracking and off-road weights (the pair weight is common: `weights.pair`).
+    speed_weight: Option<f64>,
+    off_road_weight: Option<f64>,
+    /// As the ego: the speed weight it assumes for every other vehicle.
+    assumed_others_speed_weight: Option<f64>,
 }
 
 /// Errors of one decision (answered with the fallback).
@@ -581,7 +593,7 @@ impl Planner {
             name: name.into(),
             reason,
         };
-        let (env, sim_cfg, default_kind) = if cfg.scenario.is_empty() {
+        let (env, sim_cfg, default_kind, vehicles) = if cfg.scenario.is_empty() {
             let road = cfg.highway().map_err(|e| bad("road", e.to_string()))?;
             let mut sim_cfg = SimPlannerConfig::default();
             sim_cfg.game.horizon.dt = cfg.decision_period;
@@ -589,6 +601,7 @@ impl Planner {
                 Environment::Highway(Arc::new(road)),
                 sim_cfg,
                 SolverKind::Pfo,
+                HashMap::new(),
             )
         } else {
             let sc = Scenario::load(Path::new(&cfg.scenario))
@@ -596,9 +609,23 @@ impl Planner {
             let env = sc
                 .environment()
                 .map_err(|e| bad("scenario", e.to_string()))?;
-            (env, sc.planner_config(), sc.solver)
+            let vehicles = sc
+                .vehicles
+                .iter()
+                .map(|v| {
+                    (
+                        v.id,
+                        ScenarioVehicle {
+                            speed_weight: v.weights.map(|w| w.speed),
+                            off_road_weight: v.weights.map(|w| w.off_road),
+                            assumed_others_speed_weight: v.assumed_others_speed_weight,
+                        },
+                    )
+                })
+                .collect();
+            (env, sc.planner_config(), sc.solver, vehicles)
         };
-        Self::with(cfg, env, sim_cfg, default_kind)
+        Self::with(cfg, env, sim_cfg, default_kind, Arc::new(vehicles))
     }
 
     fn with(
@@ -606,6 +633,7 @@ impl Planner {
         env: Environment,
         mut sim_cfg: SimPlannerConfig,
         default_kind: SolverKind,
+        scenario_vehicles: Arc<HashMap<u32, ScenarioVehicle>>,
     ) -> Result<Planner, ArgsError> {
         let kind =
             solver_kind(&cfg.solver, default_kind).ok_or_else(|| ArgsError::BadParameter {
@@ -621,6 +649,7 @@ impl Planner {
             cfg,
             env,
             sim_cfg,
+            scenario_vehicles,
             default_kind,
             kind,
         })
@@ -653,6 +682,7 @@ impl Planner {
             self.env.clone(),
             self.sim_cfg.clone(),
             self.default_kind,
+            self.scenario_vehicles.clone(),
         )
     }
 
@@ -820,12 +850,19 @@ impl Planner {
         out
     }
 
+    /// The game's view of a vehicle: the `weights.*` parameters, except the speed and
+    /// off-road weights a scenario gives this vehicle id (the pair weight is common).
     fn observed(&self, v: &msgs::VehicleState, kinematics: Kinematics, desired: f64) -> Observed {
+        let mut weights = self.cfg.weights;
+        if let Some(sv) = self.scenario_vehicles.get(&v.id) {
+            weights.speed = sv.speed_weight.unwrap_or(weights.speed);
+            weights.off_road = sv.off_road_weight.unwrap_or(weights.off_road);
+        }
         Observed {
             id: AgentId(v.id),
             kinematics,
             desired_speed: v.known_desired_speed().unwrap_or(desired),
-            weights: self.cfg.weights,
+            weights,
         }
     }
 
@@ -857,6 +894,17 @@ impl Planner {
             // Screened on arrival; a vehicle the current parameters refuse is left out.
             if let Ok(k) = self.locate(v) {
                 observed.push(self.observed(v, k, self.cfg.default_desired_speed));
+            }
+        }
+        // An ego with a belief about the others (a scenario's `assumed_others_speed_weight`)
+        // plays the game it believes in, as its `ne` behaviour in the simulator does.
+        if let Some(w) = self
+            .scenario_vehicles
+            .get(&ego.id)
+            .and_then(|sv| sv.assumed_others_speed_weight)
+        {
+            for o in observed.iter_mut().skip(1) {
+                o.weights.speed = w;
             }
         }
         let me = AgentId(ego.id);
@@ -1104,6 +1152,54 @@ mod tests {
             station: s,
             ..Default::default()
         }
+    }
+
+    /// With a scenario, the node plays the game `pgame simulate` plays for the ego, including
+    /// the ego's belief about the others (the cautious scenario): same first acceleration.
+    #[test]
+    fn the_ego_plays_the_scenarios_game_with_its_beliefs() {
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/params/scenarios/intersection_cautious.yaml"
+        );
+        let sc = crate::sim::Scenario::load(file).expect("scenario loads");
+        assert!(sc
+            .vehicles
+            .iter()
+            .any(|v| v.assumed_others_speed_weight.is_some()));
+        let mut world = sc.build_world(Default::default()).expect("world");
+        let start: Vec<msgs::VehicleState> = world
+            .vehicles()
+            .iter()
+            .map(|v| {
+                let crate::sim::Motion::Route { route, s, v: speed } = &v.motion else {
+                    panic!("route vehicle")
+                };
+                let q = route.path.pose(*s);
+                msgs::VehicleState {
+                    id: v.id.0,
+                    x: q.x,
+                    y: q.y,
+                    speed: *speed,
+                    phi: q.heading,
+                    length: v.dims.length,
+                    width: v.dims.width,
+                    lane: msgs::VehicleState::LANE_UNKNOWN,
+                    route: route.name().into(),
+                    desired_speed: v.desired_speed,
+                    station: *s,
+                    ..Default::default()
+                }
+            })
+            .collect();
+        world.step().expect("first step");
+        let ego = world.index_of(AgentId(sc.ego)).expect("ego");
+        let simulated = world.vehicles()[ego].action.accel;
+        let scenario = format!("scenario:={file}");
+        let p = Planner::new(cfg_with(&["-p", &scenario])).expect("planner");
+        let me = start.iter().find(|v| v.id == sc.ego).expect("ego state");
+        let d = p.decide(me, &start, None).expect("decision");
+        assert_eq!(d.command.acceleration, simulated);
     }
 
     #[test]
