@@ -1185,7 +1185,7 @@ mod tests {
                     length: v.dims.length,
                     width: v.dims.width,
                     lane: msgs::VehicleState::LANE_UNKNOWN,
-                    route: route.name().into(),
+                    route: route.name(),
                     desired_speed: v.desired_speed,
                     station: *s,
                     ..Default::default()
