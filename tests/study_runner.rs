@@ -69,6 +69,40 @@ fn situation_k_depends_only_on_seed_and_k() {
     }
 }
 
+/// A later range of situations (`--first`) gives each situation the outcome it has in a run
+/// from 0: held-out checks run the very situations a longer study would.
+#[test]
+fn a_range_of_situations_gives_each_its_own_outcome() {
+    let s = study(false);
+    let cols = [Column {
+        method: Method::Pcca,
+        surrounding: Surrounding::Ne,
+    }];
+    let all = s
+        .run_columns(TableId::Three, &cols, 0, 8, 2, &|| {})
+        .unwrap();
+    let tail = s
+        .run_columns(TableId::Three, &cols, 5, 3, 2, &|| {})
+        .unwrap();
+    let strip = |o: &pgame::study::metrics::EpisodeOutcome| {
+        (
+            o.situation,
+            o.ego_mean_speed,
+            o.collision.clone(),
+            o.decisions,
+        )
+    };
+    let want: Vec<_> = all.columns[0].outcomes[5..].iter().map(strip).collect();
+    let got: Vec<_> = tail.columns[0].outcomes.iter().map(strip).collect();
+    assert_eq!(got, want);
+    assert_eq!(got[0].0, 5);
+    assert!(tables::markdown(&tail).contains("(situations 5..8)"));
+    let err = s
+        .run_columns(TableId::Three, &cols, u64::MAX - 1, 3, 2, &|| {})
+        .unwrap_err();
+    assert!(err.to_string().contains("first"), "{err}");
+}
+
 #[test]
 fn tables_are_identical_whatever_the_number_of_threads() {
     let s = study(true);

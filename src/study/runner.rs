@@ -215,6 +215,8 @@ pub struct ColumnResult {
 pub struct TableResult {
     pub table: TableId,
     pub seed: u64,
+    /// First situation id; the columns ran situations `first..first + episodes`.
+    pub first: u64,
     pub episodes: usize,
     pub columns: Vec<ColumnResult>,
 }
@@ -425,14 +427,17 @@ impl Study {
         seed: u64,
         progress: &(dyn Fn() + Sync),
     ) -> Result<TableResult, StudyError> {
-        self.run_columns(table, &table.columns(), episodes, seed, progress)
+        self.run_columns(table, &table.columns(), 0, episodes, seed, progress)
     }
 
-    /// Like [`Study::run_table`] for a subset of the table's columns.
+    /// Like [`Study::run_table`] for a subset of the table's columns, on situations
+    /// `first..first + episodes` (situation k is the same whatever else runs, so a later range
+    /// is a held-out set for anything tuned on an earlier one).
     pub fn run_columns(
         &self,
         table: TableId,
         columns: &[Column],
+        first: u64,
         episodes: usize,
         seed: u64,
         progress: &(dyn Fn() + Sync),
@@ -449,6 +454,12 @@ impl Study {
                 reason: "must be at least 1".into(),
             });
         }
+        let Some(end) = first.checked_add(episodes as u64) else {
+            return Err(StudyError::BadConfig {
+                field: "first",
+                reason: format!("situations {first}.. + {episodes} run past the last id"),
+            });
+        };
         if columns.iter().any(|c| c.method == Method::Dqn) && self.cfg.dqn.is_none() {
             return Err(StudyError::BadConfig {
                 field: "dqn",
@@ -459,7 +470,7 @@ impl Study {
             });
         }
         let jobs: Vec<(usize, u64)> = (0..columns.len())
-            .flat_map(|c| (0..episodes as u64).map(move |k| (c, k)))
+            .flat_map(|c| (first..end).map(move |k| (c, k)))
             .collect();
         let outcomes: Vec<EpisodeOutcome> = jobs
             .par_iter()
@@ -480,6 +491,7 @@ impl Study {
         Ok(TableResult {
             table,
             seed,
+            first,
             episodes,
             columns: results,
         })

@@ -111,10 +111,15 @@ type CellFn = dyn Fn(&super::runner::ColumnResult, Option<PaperColumn>) -> Strin
 pub fn markdown(r: &TableResult) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# {}\n", title(r.table));
+    let range = if r.first == 0 {
+        String::new()
+    } else {
+        format!(" (situations {}..{})", r.first, r.first + r.episodes as u64)
+    };
     let _ = writeln!(
         s,
-        "{} situations per column, seed {}. Every cell: **ours** (paper). Decision times: ours \
-         in ms on this machine (Rust), the paper's in s (MATLAB, i7-10750H).\n",
+        "{} situations per column{range}, seed {}. Every cell: **ours** (paper). Decision \
+         times: ours in ms on this machine (Rust), the paper's in s (MATLAB, i7-10750H).\n",
         r.episodes, r.seed
     );
     // Header: one group per method.

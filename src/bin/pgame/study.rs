@@ -24,6 +24,10 @@ pub struct StudyArgs {
     /// Seed of the situations (situation k of seed S is the same whatever --jobs).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// First situation: run situations FIRST..FIRST+EPISODES (e.g. a held-out range for a
+    /// tuning done on 0..5000).
+    #[arg(long, default_value_t = 0)]
+    pub first: u64,
     /// Output directory (created if missing).
     #[arg(long)]
     pub out: PathBuf,
@@ -137,8 +141,16 @@ pub fn run(args: StudyArgs) -> Result<()> {
     );
     bar.set_message(format!("{}", table.number()));
     let start = Instant::now();
-    let result = pool
-        .install(|| study.run_columns(table, &columns, args.episodes, args.seed, &|| bar.inc(1)))?;
+    let result = pool.install(|| {
+        study.run_columns(
+            table,
+            &columns,
+            args.first,
+            args.episodes,
+            args.seed,
+            &|| bar.inc(1),
+        )
+    })?;
     bar.finish();
     let elapsed = start.elapsed().as_secs_f64();
     let out = &args.out;
