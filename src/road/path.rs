@@ -139,14 +139,15 @@ impl Path {
         let mut placed = Vec::with_capacity(pieces.len());
         let (mut x, mut y, mut h, mut s) = (start.0, start.1, heading, 0.0);
         for piece in pieces {
+            let (sin_h0, cos_h0) = h.sin_cos();
             let p = Placed {
                 piece,
                 s0: s,
                 x0: x,
                 y0: y,
                 h0: h,
-                cos_h0: h.sin_cos().1,
-                sin_h0: h.sin_cos().0,
+                cos_h0,
+                sin_h0,
             };
             let end = p.pose_at(piece.length());
             x = end.x;

@@ -432,6 +432,20 @@ struct Outbox {
 }
 
 impl Outbox {
+    /// An outbox that has published nothing yet.
+    fn new(sink: Box<dyn Sink>, use_sim_time: bool) -> Self {
+        Self {
+            sink,
+            last_stamp: None,
+            decision: 0,
+            overruns: 0,
+            last_pub: None,
+            was_fallback: None,
+            stats: Stats::default(),
+            use_sim_time,
+        }
+    }
+
     /// Publishes `d` for instant `m.t_ns` unless that instant is already published;
     /// returns whether it did.
     fn publish(&mut self, mut d: Decision, m: Meta) -> bool {
@@ -608,16 +622,7 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
     let period = Duration::from_secs_f64(cfg.decision_period);
     let period_ns = (cfg.decision_period * 1e9).round() as i64;
     let spin_ns = (cfg.spin_before * 1e9).round() as i64;
-    let outbox = Arc::new(Mutex::new(Outbox {
-        sink: Box::new(pubs),
-        last_stamp: None,
-        decision: 0,
-        overruns: 0,
-        last_pub: None,
-        was_fallback: None,
-        stats: Stats::default(),
-        use_sim_time,
-    }));
+    let outbox = Arc::new(Mutex::new(Outbox::new(Box::new(pubs), use_sim_time)));
     let watch = Arc::new(Watch {
         armed: Mutex::new(None),
         cv: Condvar::new(),
@@ -970,16 +975,7 @@ mod tests {
     }
 
     fn outbox(rec: &Recorder) -> Arc<Mutex<Outbox>> {
-        Arc::new(Mutex::new(Outbox {
-            sink: Box::new(rec.clone()),
-            last_stamp: None,
-            decision: 0,
-            overruns: 0,
-            last_pub: None,
-            was_fallback: None,
-            stats: Stats::default(),
-            use_sim_time: true,
-        }))
+        Arc::new(Mutex::new(Outbox::new(Box::new(rec.clone()), true)))
     }
 
     #[test]
