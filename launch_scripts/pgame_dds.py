@@ -182,6 +182,7 @@ ALL_TYPES = [
     "pgame_msgs/msg/VehicleState",
     "pgame_msgs/msg/VehicleStateArray",
     "pgame_msgs/msg/PredictedTrajectory",
+    "pgame_msgs/msg/VehicleBelief",
     "pgame_msgs/msg/PlannerStatus",
     "ackermann_msgs/msg/AckermannDrive",
     "ackermann_msgs/msg/AckermannDriveStamped",

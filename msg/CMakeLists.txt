@@ -9,6 +9,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/VehicleState.msg"
   "msg/VehicleStateArray.msg"
   "msg/PredictedTrajectory.msg"
+  "msg/VehicleBelief.msg"
   "msg/PlannerStatus.msg"
   DEPENDENCIES std_msgs
 )

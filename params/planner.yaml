@@ -38,6 +38,12 @@
       max_steer_rate: 0.5        # [rad/s] consecutive commands differ by at most this times their interval
       length: 4.5                # [m] footprint in the game
       width: 2.0                 # [m]
+    # (live) intentions: track every other vehicle and believe what kind of driver it is
+    # (player, follower, constant speed; on /planner/status as `beliefs`); the ones believed
+    # not to play are held to their predictions in the game. Built-in default: on. With
+    # `scenario`, as the scenario's ego plays it (its `intentions:`, else off) unless set
+    # here or with -p; uncomment to force it:
+    # intentions: true
     # (live) envelope.*: the safety envelope (RSS) restricting the ego's strategy set before
     # solving. Built-in defaults: on, with the highway values (EnvelopeParams::highway). With
     # `scenario`, the scenario's ego plays it as `pgame simulate` does (on with its `envelope:`

@@ -73,6 +73,7 @@ fn every_wire_struct_matches_its_msg_file() {
     check::<VehicleState>();
     check::<VehicleStateArray>();
     check::<PredictedTrajectory>();
+    check::<VehicleBelief>();
     check::<PlannerStatus>();
     check::<Point>();
     check::<Quaternion>();

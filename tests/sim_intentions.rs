@@ -99,3 +99,43 @@ fn a_game_with_predicted_vehicles_is_still_an_exact_potential_game() {
     assert!(r.is_potential, "worst violation {}", r.worst_violation);
     assert!(r.cycles_checked > 0);
 }
+
+/// The simulator logs the beliefs (`beliefs.csv`, what `pgame simulate` writes): every
+/// decision of the ego has a row per other vehicle, and the constant-speed crossers end up
+/// believed constant speed and held to their predictions by the game.
+#[test]
+fn the_episode_logs_each_decisions_beliefs() {
+    let sc = intersection(&[3, 4]);
+    let mut world = sc.build_world(RunOptions::default()).expect("world builds");
+    let episode = pgame::sim::log::run_episode(&mut world, 4.0).expect("runs");
+    assert!(episode.has_beliefs());
+    let csv = episode.beliefs_csv();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.iter().all(|r| r.len() == 10 && r[1] == "1"), "{csv}");
+    let last_time = rows.last().expect("rows")[0];
+    for id in ["3", "4"] {
+        let last = rows
+            .iter()
+            .filter(|r| r[0] == last_time && r[2] == id)
+            .next_back()
+            .unwrap_or_else(|| panic!("no row for vehicle {id} at {last_time}: {csv}"));
+        assert_eq!(last[6], "constant_speed", "{last:?}");
+        assert_eq!(last[9], "1", "{last:?}");
+        let p: f64 = last[5].parse().expect("probability");
+        assert!(p > 0.5, "{last:?}");
+    }
+    for id in ["2", "5"] {
+        let last = rows
+            .iter()
+            .filter(|r| r[0] == last_time && r[2] == id)
+            .next_back()
+            .unwrap_or_else(|| panic!("no row for vehicle {id}: {csv}"));
+        assert_eq!(last[6], "player", "{last:?}");
+        assert_eq!(last[9], "0", "{last:?}");
+    }
+}

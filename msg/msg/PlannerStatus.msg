@@ -42,4 +42,8 @@ uint32[] envelope_binding_ids   # the vehicles whose presence removed them, near
 string[] envelope_rules      # the rule of each binding vehicle, same order: "longitudinal", "lane_change",
                              # "lateral", "crossing"
 
+# Beliefs about the other vehicles in the scene (tracks and intentions; empty when the
+# planner runs without them, parameter `intentions`)
+VehicleBelief[] beliefs
+
 PredictedTrajectory[] predictions   # per agent, the ego first

@@ -13,14 +13,18 @@
 //!   and its desired speed, updated each decision from what it did.
 //! - [`intentions`]: tracks and beliefs around one vehicle's decisions (observe, prepare the
 //!   scene, record the predictions), used by the simulator and the node alike.
+//! - [`decider`]: the decision core (tracks, beliefs, envelope, game, solve) of one deciding
+//!   vehicle, shared by the simulator's `ne` behaviour with intentions and the ROS node.
 //! - [`control`]: the plan as a path and the tracking law (pure pursuit) that turns it into a
 //!   command at control rate from the latest state, with the actuator model of a real plant.
 //!
-//! The simulator's `ne` behaviour and the ROS planner node both reach it through
+//! The simulator's `ne` behaviour with intentions and the ROS planner node both decide
+//! through [`decider::Decider`]; the game itself comes from
 //! [`crate::sim::planner::build_restricted_game`].
 
 pub mod beliefs;
 pub mod control;
+pub mod decider;
 pub mod envelope;
 pub mod intentions;
 pub mod tracks;

@@ -276,6 +276,23 @@ impl PredictedTrajectory {
     pub const LANE_CHANGE_LEFT: i8 = 1;
 }
 
+/// `pgame_msgs/msg/VehicleBelief`: the planner's belief about one other vehicle.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct VehicleBelief {
+    pub id: u32,
+    pub p_player: f64,
+    pub p_follower: f64,
+    pub p_constant_speed: f64,
+    /// `player`, `follower` or `constant_speed`.
+    pub most_likely: String,
+    /// [m/s]
+    pub desired_speed: f64,
+    pub updates: u32,
+    /// Held to its prediction in this decision's game.
+    pub predicted: bool,
+}
+ros_message!(VehicleBelief, "pgame_msgs", "VehicleBelief");
+
 /// `pgame_msgs/msg/PlannerStatus`, published on `/planner/status`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PlannerStatus {
@@ -318,6 +335,8 @@ pub struct PlannerStatus {
     pub envelope_binding_ids: Vec<u32>,
     /// The rule of each binding vehicle (same order).
     pub envelope_rules: Vec<String>,
+    /// Beliefs about the other vehicles in the scene (empty without intentions).
+    pub beliefs: Vec<VehicleBelief>,
     pub predictions: Vec<PredictedTrajectory>,
 }
 ros_message!(PlannerStatus, "pgame_msgs", "PlannerStatus");

@@ -21,23 +21,23 @@
 
 use std::collections::{HashMap, HashSet};
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::game::BoxDims;
 use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, Weights};
 use crate::planner::control::{self, PathPoint, PurePursuitParams};
+use crate::planner::decider::{Decided, Decider};
 use crate::planner::envelope::{EnvelopeParams, Restriction};
+use crate::planner::intentions::Intentions;
 use crate::road::{Highway, Route};
-use crate::sim::planner::{
-    build_restricted_game, solve_for, ActionKind, Observed, Plan, PlannerConfig as SimPlannerConfig,
-};
+use crate::sim::planner::{ActionKind, Observed, Plan, PlannerConfig as SimPlannerConfig};
 use crate::sim::scenario::{Scenario, SolverKind};
 use crate::solve::{BestResponse, ContinuousPfo, ExactPfo, Solver, Status};
 use crate::vehicle::{BicycleParams, LaneChoice, VehicleState as ModelState};
 
 use super::args::{checks, ArgsError, ParamDecl, ParamValue, Params};
-use super::msgs::{self, PlannerStatus, PredictedTrajectory};
+use super::msgs::{self, PlannerStatus, PredictedTrajectory, VehicleBelief};
 
 /// Planner parameters (`params/planner.yaml`), validated.
 #[derive(Debug, Clone, PartialEq)]
@@ -97,6 +97,8 @@ pub struct PlannerConfig {
     pub ego_dims: BoxDims,
     /// The safety envelope restricting the ego's strategy set (`envelope.*`; `None` = off).
     pub envelope: Option<EnvelopeParams>,
+    /// Tracks and beliefs about the other vehicles ([`crate::planner::decider`]).
+    pub intentions: bool,
 }
 
 fn check_range(v: &ParamValue) -> Result<(), String> {
@@ -354,6 +356,13 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
         read_only: true,
     },
     ParamDecl {
+        name: "intentions",
+        default: ParamValue::Bool(true),
+        description: "track every vehicle and believe what kind of driver it is (player, follower, constant speed); vehicles believed not to play are held to their predictions in the game",
+        check: checks::any,
+        read_only: false,
+    },
+    ParamDecl {
         name: "envelope.enabled",
         default: ParamValue::Bool(true),
         description: "restrict the ego's strategy set by the safety envelope (RSS) before solving",
@@ -555,6 +564,7 @@ impl PlannerConfig {
             } else {
                 None
             },
+            intentions: p.bool("intentions")?,
         };
         let bad = |name: &str, reason: String| ArgsError::BadParameter {
             name: name.into(),
@@ -595,8 +605,9 @@ impl PlannerConfig {
 }
 
 /// With `scenario` set, the scenario's `weights` and `planning_range` become the values of
-/// `weights.*` and `interaction_range` (no range = 0 = no limit) unless a parameter file or
-/// `-p` set them: the node then plans as `pgame simulate` does. Returns what it set.
+/// `weights.*` and `interaction_range` (no range = 0 = no limit), and its ego's envelope and
+/// intentions those of `envelope.*` and `intentions`, unless a parameter file or `-p` set
+/// them: the node then plans as `pgame simulate` does. Returns what it set.
 pub fn apply_scenario_defaults(p: &mut Params) -> Result<Vec<(String, ParamValue)>, ArgsError> {
     let file = p.string("scenario")?;
     if file.is_empty() {
@@ -633,11 +644,17 @@ pub fn apply_scenario_defaults(p: &mut Params) -> Result<Vec<(String, ParamValue
         ]
         .map(|(n, v)| (n, ParamValue::Double(v)))
     });
+    let scenario_intentions = sc
+        .vehicles
+        .iter()
+        .find(|v| v.id == sc.ego)
+        .is_some_and(|v| v.intentions);
     let values = [
         (
             "envelope.enabled",
             ParamValue::Bool(scenario_envelope.is_some()),
         ),
+        ("intentions", ParamValue::Bool(scenario_intentions)),
         ("weights.speed", ParamValue::Double(sc.weights.speed)),
         ("weights.off_road", ParamValue::Double(sc.weights.off_road)),
         ("weights.pair", ParamValue::Double(sc.weights.pair)),
@@ -831,8 +848,10 @@ fn model_state(v: &msgs::VehicleState) -> ModelState {
 /// A published `station` is used when its pose is this close to the published `x, y` [m].
 pub const STATION_AGREEMENT: f64 = 0.1;
 
-/// What the decision core needs besides the states. Immutable: a parameter change builds
-/// a new one with [`Planner::reconfigure`] (road and scenario stay).
+/// The node's planner: the library's decision core ([`Decider`]: tracks, beliefs, envelope,
+/// game, solve) behind the validation and conversion of ROS messages. Its settings are
+/// immutable: a parameter change builds a new one with [`Planner::reconfigure`] (road,
+/// scenario, and the tracks and beliefs stay).
 pub struct Planner {
     pub cfg: PlannerConfig,
     env: Environment,
@@ -842,6 +861,20 @@ pub struct Planner {
     /// The solver a scenario names (pfo without one); `solver: ""` means this one.
     default_kind: SolverKind,
     kind: SolverKind,
+    /// Tracks and beliefs, fed by [`Planner::observe`] as states arrive and updated at each
+    /// decision; shared with the planner a reconfiguration builds.
+    decider: Arc<Mutex<Decider>>,
+}
+
+/// The decider's state survives a panic elsewhere: a poisoned lock is still usable.
+fn lock_decider(m: &Mutex<Decider>) -> std::sync::MutexGuard<'_, Decider> {
+    m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+fn new_decider(intentions: bool) -> Arc<Mutex<Decider>> {
+    Arc::new(Mutex::new(Decider::new(
+        intentions.then(Intentions::default),
+    )))
 }
 
 /// A scenario's per-vehicle settings that shape the game the way `pgame simulate` plays it.
@@ -904,7 +937,8 @@ impl Planner {
                 .collect();
             (env, sc.planner_config(), sc.solver, vehicles)
         };
-        Self::with(cfg, env, sim_cfg, default_kind, Arc::new(vehicles))
+        let decider = new_decider(cfg.intentions);
+        Self::with(cfg, env, sim_cfg, default_kind, Arc::new(vehicles), decider)
     }
 
     fn with(
@@ -913,6 +947,7 @@ impl Planner {
         mut sim_cfg: SimPlannerConfig,
         default_kind: SolverKind,
         scenario_vehicles: Arc<HashMap<u32, ScenarioVehicle>>,
+        decider: Arc<Mutex<Decider>>,
     ) -> Result<Planner, ArgsError> {
         let kind =
             solver_kind(&cfg.solver, default_kind).ok_or_else(|| ArgsError::BadParameter {
@@ -934,6 +969,7 @@ impl Planner {
             scenario_vehicles,
             default_kind,
             kind,
+            decider,
         })
     }
 
@@ -959,13 +995,40 @@ impl Planner {
                 });
             }
         }
+        // Switching intentions on starts from no tracks; switching off drops them.
+        let decider = if cfg.intentions == self.cfg.intentions {
+            Arc::clone(&self.decider)
+        } else {
+            new_decider(cfg.intentions)
+        };
         Self::with(
             cfg,
             self.env.clone(),
             self.sim_cfg.clone(),
             self.default_kind,
             self.scenario_vehicles.clone(),
+            decider,
         )
+    }
+
+    /// Records accepted states that arrived at `t` seconds (node clock) in the tracks (no-op
+    /// without intentions). A state that does not advance its vehicle's track is refused.
+    pub fn observe(&self, vehicles: &[msgs::VehicleState], t: f64) {
+        let mut decider = lock_decider(&self.decider);
+        if !decider.has_intentions() || !t.is_finite() {
+            return;
+        }
+        for v in vehicles {
+            if let Ok(k) = self.locate(v) {
+                let o = self.observed(v, k, self.cfg.default_desired_speed);
+                let _ = decider.observe(t, &self.env, &o);
+            }
+        }
+    }
+
+    /// Forgets every track and belief (a new episode: the clock went backwards).
+    pub fn reset_tracks(&self) {
+        lock_decider(&self.decider).reset();
     }
 
     /// Name of the solver in use (`pfo`, `brd`).
@@ -1149,14 +1212,16 @@ impl Planner {
         }
     }
 
-    /// Builds and solves the game for `ego` and the (validated) `others` with the
-    /// simulator's planner step ([`crate::sim::planner`]). With a `deadline`, the solver
-    /// stops there and returns the best solution found so far (flagged
-    /// `budget_exceeded`).
+    /// One decision at `now` (s, node clock) for `ego` among the (validated) `others`,
+    /// through the library's decision core ([`Decider::decide`]): beliefs updated, vehicles
+    /// believed not to play held to their predictions, the envelope applied, the lane-change
+    /// hold, the configured solver. With a `deadline`, the solver stops there and returns
+    /// the best solution found so far (flagged `budget_exceeded`).
     pub fn decide(
         &self,
         ego: &msgs::VehicleState,
         others: &[msgs::VehicleState],
+        now: f64,
         deadline: Option<Instant>,
     ) -> Result<Decision, DecideError> {
         validate_vehicle(ego, &self.cfg).map_err(|(_, why)| DecideError::BadEgo(why))?;
@@ -1176,10 +1241,14 @@ impl Planner {
         me_observed.dims = self.cfg.ego_dims;
         let reference_speed = me_observed.desired_speed;
         let mut observed = vec![me_observed];
+        let mut announced: HashSet<AgentId> = HashSet::new();
         for (_, v) in &near {
             // Screened on arrival; a vehicle the current parameters refuse is left out.
             if let Ok(k) = self.locate(v) {
                 observed.push(self.observed(v, k, self.cfg.default_desired_speed));
+                if v.known_desired_speed().is_some() {
+                    announced.insert(AgentId(v.id));
+                }
             }
         }
         // An ego with a belief about the others (a scenario's `assumed_others_speed_weight`)
@@ -1194,14 +1263,22 @@ impl Planner {
             }
         }
         let me = AgentId(ego.id);
-        let (game, restriction) = build_restricted_game(&self.env, me, &observed, &self.sim_cfg)?;
-        let game = self.hold_manoeuvre(game, me, ego)?;
         let budget = deadline.map(|d| d.saturating_duration_since(Instant::now()));
         let solver = self.solver(budget);
-        let mut plan = solve_for(&game, me, solver.as_ref())?;
-        plan.envelope = restriction;
-        let mut d = self.decision_from(&game, &plan, ego, &ego_kin);
+        let decided = lock_decider(&self.decider).decide(
+            &self.env,
+            &self.sim_cfg,
+            now,
+            me,
+            &observed,
+            // An announced desired speed is kept; the others' are estimated from the tracks.
+            &|id| announced.contains(&id),
+            &|game| self.hold_manoeuvre(game, me, ego),
+            solver.as_ref(),
+        )?;
+        let mut d = self.decision_from(&decided.game, &decided.plan, ego, &ego_kin);
         d.status.reference_speed = reference_speed;
+        d.status.beliefs = belief_messages(&decided);
         Ok(d)
     }
 
@@ -1277,7 +1354,7 @@ impl Planner {
         game: Game,
         me: AgentId,
         ego: &msgs::VehicleState,
-    ) -> Result<Game, DecideError> {
+    ) -> Result<Game, crate::sim::SimError> {
         let (Some(road), Some(i)) = (self.road(), game.index_of(me)) else {
             return Ok(game);
         };
@@ -1288,7 +1365,7 @@ impl Planner {
         let mut agents = game.agents().to_vec();
         agents[i].actions = held;
         Game::new(game.env().clone(), agents, *game.config())
-            .map_err(|source| DecideError::Sim(crate::sim::SimError::Game { id: me.0, source }))
+            .map_err(|source| crate::sim::SimError::Game { id: me.0, source })
     }
 
     /// The lane the action drives to (highway) or the ego's route (intersection).
@@ -1537,6 +1614,27 @@ impl Planner {
     }
 }
 
+/// The beliefs about the vehicles in this decision's game, by id.
+fn belief_messages(d: &Decided) -> Vec<VehicleBelief> {
+    d.beliefs
+        .iter()
+        .filter(|b| d.vehicles.iter().any(|v| v.id == b.id))
+        .map(|b| {
+            let [p, f, c] = b.belief.probabilities;
+            VehicleBelief {
+                id: b.id.0,
+                p_player: p,
+                p_follower: f,
+                p_constant_speed: c,
+                most_likely: b.most_likely.name().to_string(),
+                desired_speed: b.belief.desired_speed,
+                updates: b.belief.updates,
+                predicted: d.is_predicted(b.id),
+            }
+        })
+        .collect()
+}
+
 /// The envelope's rule names (their snake_case serde names), one per binding vehicle.
 fn rule_names(r: &Restriction) -> Vec<String> {
     r.binding
@@ -1675,7 +1773,7 @@ mod tests {
         let scenario = format!("scenario:={file}");
         let p = Planner::new(cfg_with(&["-p", &scenario])).expect("planner");
         let me = start.iter().find(|v| v.id == sc.ego).expect("ego state");
-        let d = p.decide(me, &start, None).expect("decision");
+        let d = p.decide(me, &start, 0.0, None).expect("decision");
         assert_eq!(d.command.acceleration, simulated);
     }
 
@@ -1700,6 +1798,15 @@ mod tests {
         let p = Params::resolve(PLANNER_PARAMS, &args, "/", "n").expect("params");
         let e = PlannerConfig::from_params(&p).expect_err("too long");
         assert!(e.to_string().contains("`time_budget`"), "{e}");
+    }
+
+    #[test]
+    fn a_scenario_sets_intentions_as_its_ego_plays_it() {
+        assert!(cfg().intentions, "on without a scenario");
+        let scenario = format!("scenario:={INTERSECTION}");
+        // The paper's intersection ego plays without intentions: off, as `pgame simulate`.
+        assert!(!cfg_with(&["-p", &scenario]).intentions);
+        assert!(cfg_with(&["-p", &scenario, "-p", "intentions:=true"]).intentions);
     }
 
     #[test]
@@ -1776,7 +1883,7 @@ mod tests {
         let p = Planner::new(cfg()).expect("planner");
         let ego = car(0, 0.0, 1, 25.0);
         let others = [car(1, 25.0, 1, 20.0), car(2, -20.0, 0, 22.0)];
-        let d = p.decide(&ego, &others, None).expect("decision");
+        let d = p.decide(&ego, &others, 0.0, None).expect("decision");
         assert_eq!(d.status.num_agents, 3);
         assert!(
             d.status.ne_gap.abs() < 1e-9,
@@ -1795,7 +1902,7 @@ mod tests {
     fn the_plan_is_the_egos_prediction_and_is_tracked_between_decisions() {
         let p = Planner::new(cfg()).expect("planner");
         let ego = car(0, 0.0, 1, 25.0);
-        let d = p.decide(&ego, &[], None).expect("decision");
+        let d = p.decide(&ego, &[], 0.0, None).expect("decision");
         assert_eq!(d.status.lane_change, 0, "alone: keeps its lane");
         assert_eq!((d.status.target_lane, d.status.route.as_str()), (1, ""));
         assert_eq!(d.status.reference_speed, 30.0);
@@ -1840,7 +1947,7 @@ mod tests {
         ego.y = 6.8;
         ego.phi = 0.1;
         let slow = [car(1, 20.0, 1, 15.0)];
-        let d = p.decide(&ego, &slow, None).expect("decision");
+        let d = p.decide(&ego, &slow, 0.0, None).expect("decision");
         assert_ne!(d.status.lane_change, 1, "{}", d.status.manoeuvre);
     }
 
@@ -1922,7 +2029,7 @@ mod tests {
             on_route(&p, 2, "north_left", 0.0, 5.0),
             on_route(&p, 3, "west_straight", 24.0, 5.0),
         ];
-        let d = p.decide(&ego, &others, None).expect("decision");
+        let d = p.decide(&ego, &others, 0.0, None).expect("decision");
         assert_eq!(d.status.num_agents, 3);
         assert!(!d.status.fallback);
         assert!(d.status.manoeuvre.starts_with("follow_route"));
@@ -1939,7 +2046,7 @@ mod tests {
         assert!(!d.status.budget_exceeded);
         // On the left turn's arc the command steers left by the route's curvature.
         let turning = on_route(&p, 2, "north_left", 45.0, 5.0);
-        let d = p.decide(&turning, &[], None).expect("decision");
+        let d = p.decide(&turning, &[], 0.0, None).expect("decision");
         assert!(
             d.command.steering_angle > 0.01,
             "{}",
@@ -1986,7 +2093,7 @@ mod tests {
             .collect();
         let started = Instant::now();
         let d = p
-            .decide(&ego, &others, Some(started + Duration::from_millis(1)))
+            .decide(&ego, &others, 0.0, Some(started + Duration::from_millis(1)))
             .expect("decision");
         assert!(
             started.elapsed() < Duration::from_millis(400),
@@ -2025,7 +2132,7 @@ mod tests {
             .collect();
         let started = Instant::now();
         let d = p
-            .decide(&ego, &others, Some(started + Duration::from_millis(2)))
+            .decide(&ego, &others, 0.0, Some(started + Duration::from_millis(2)))
             .expect("decision");
         let took = started.elapsed();
         assert!(took < Duration::from_millis(150), "{took:?}");
@@ -2039,5 +2146,40 @@ mod tests {
         assert_eq!((lo, hi), (-6.0, 3.0));
         assert!(d.command.acceleration.is_finite() && (lo..=hi).contains(&d.command.acceleration));
         assert!(d.command.steering_angle.abs() <= 20f64.to_radians() + 1e-12);
+    }
+
+    /// The node's decision core keeps tracks and beliefs: a slower car ahead that keeps its
+    /// speed while the game predicts it would speed up toward the assumed desired speed
+    /// stops being believed a player, is held to its prediction, and its desired speed is
+    /// estimated from what it does; all of it on `/planner/status`.
+    #[test]
+    fn a_car_that_ignores_the_game_is_believed_not_to_play_and_reported() {
+        let run = |intentions: &str| {
+            let p = Planner::new(cfg_with(&["-p", intentions])).expect("planner");
+            let mut last = None;
+            for k in 0..12 {
+                let t = 0.5 * k as f64;
+                let ego = car(1, 25.0 * t, 1, 25.0);
+                let slow = car(2, 60.0 + 20.0 * t, 1, 20.0);
+                p.observe(std::slice::from_ref(&slow), t);
+                last = Some(p.decide(&ego, &[slow], t, None).expect("decision"));
+            }
+            last.expect("decided").status
+        };
+        let status = run("intentions:=true");
+        let b = status
+            .beliefs
+            .iter()
+            .find(|b| b.id == 2)
+            .unwrap_or_else(|| panic!("no belief about car 2: {:?}", status.beliefs));
+        assert_ne!(b.most_likely, "player", "{b:?}");
+        assert!(b.p_player < 0.5, "{b:?}");
+        assert!(b.predicted, "{b:?}");
+        assert!(b.updates >= 5, "{b:?}");
+        assert!((b.desired_speed - 20.0).abs() < 1.0, "{b:?}");
+        let sum = b.p_player + b.p_follower + b.p_constant_speed;
+        assert!((sum - 1.0).abs() < 1e-9, "{b:?}");
+        // Without intentions the paper's planner: no beliefs, every vehicle a player.
+        assert!(run("intentions:=false").beliefs.is_empty());
     }
 }

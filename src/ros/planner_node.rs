@@ -346,6 +346,8 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
                 let planner = shared.planner();
                 let ego_id = lock(&shared.inputs).ego.as_ref().map(|(e, _)| e.id);
                 let screened = planner.screen(&msg.vehicles, ego_id);
+                // Tracks see every accepted state at its arrival time (node clock).
+                planner.observe(&screened.accepted, now as f64 * 1e-9);
                 let mut inp = lock(&shared.inputs);
                 for (r, why) in screened.rejected {
                     inp.count(r, why);
@@ -1027,7 +1029,7 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                 });
                 watch.cv.notify_all();
                 let started = Instant::now();
-                let r = planner.decide(e, &traffic, Some(deadline));
+                let r = planner.decide(e, &traffic, t_ns as f64 * 1e-9, Some(deadline));
                 solve_time = started.elapsed().as_secs_f64();
                 *lock(&watch.armed) = None;
                 match r {

@@ -10,6 +10,7 @@ use super::planner::{build_restricted_game, solve_for};
 use super::world::{Motion, PlanInfo, World};
 use super::SimError;
 use crate::game::{Action, AgentId, Environment};
+use crate::planner::decider::Decider;
 use crate::planner::intentions::Intentions;
 use crate::solve::{Solution, Solver};
 use crate::vehicle::LaneChoice;
@@ -103,12 +104,12 @@ pub enum Behaviour {
     /// Solves the game every vehicle sees (same information) and applies its own component.
     Ne { solver: Arc<dyn Solver> },
     /// As [`Behaviour::Ne`], but with tracks and beliefs about the others
-    /// ([`Intentions`]): each decision it updates what kind of driver each other vehicle is
+    /// ([`Intentions`], through the shared decision core [`Decider`]): each decision it updates what kind of driver each other vehicle is
     /// from what it did, plays the game with the estimated desired speeds, and holds the
     /// vehicles it believes not to play to their most likely model's prediction.
     NeWithIntentions {
         solver: Arc<dyn Solver>,
-        intentions: Box<Intentions>,
+        decider: Box<Decider>,
     },
     /// Keeps speed and lane (follows the road's curvature) or route.
     ConstantSpeed,
@@ -163,7 +164,7 @@ impl Behaviour {
     /// The tracks and beliefs of a planner that keeps them.
     pub fn intentions(&self) -> Option<&Intentions> {
         match self {
-            Behaviour::NeWithIntentions { intentions, .. } => Some(intentions),
+            Behaviour::NeWithIntentions { decider, .. } => decider.intentions(),
             _ => None,
         }
     }
@@ -233,41 +234,44 @@ impl Behaviour {
                     plan: Some(PlanInfo::of(solution, players)),
                 })
             }
-            Behaviour::NeWithIntentions { solver, intentions } => {
+            Behaviour::NeWithIntentions { solver, decider } => {
                 let (env, now) = (world.env(), world.time());
                 let mut observed = world.observed();
                 for o in &observed {
                     // The simulator observes at decision instants only; a refused sample
                     // (time did not advance) leaves the track as it was.
-                    let _ = intentions.observe(now, env, o);
+                    let _ = decider.observe(now, env, o);
                 }
                 if let Some(w) = v.assumed_others_speed_weight {
                     for o in observed.iter_mut().filter(|o| o.id != v.id) {
                         o.weights.speed = w;
                     }
                 }
-                let prepared = intentions.prepare(now, env, v.id, &observed, &|_| true);
                 let cfg = crate::sim::PlannerConfig {
                     envelope: v.envelope,
-                    predicted: prepared.predicted.clone(),
                     ..world.config().planner.clone()
                 };
-                let (game, _restriction) =
-                    build_restricted_game(env, v.id, &prepared.vehicles, &cfg)?;
-                let plan = solve_for(&game, v.id, solver.as_ref())?;
-                intentions.record(
-                    now,
+                // Every desired speed is common knowledge in the simulator, as in the paper.
+                let decided = decider.decide(
                     env,
+                    &cfg,
+                    now,
                     v.id,
-                    &prepared.vehicles,
-                    &game,
-                    &plan.solution.profile,
-                    &prepared.predicted,
-                    &cfg.actions.space(env),
-                );
+                    &observed,
+                    &|_| true,
+                    &|g| Ok(g),
+                    solver.as_ref(),
+                )?;
+                let mut plan = PlanInfo::of(decided.plan.solution, decided.plan.players);
+                plan.beliefs = decided
+                    .beliefs
+                    .iter()
+                    .filter(|b| observed.iter().any(|o| o.id == b.id))
+                    .map(|b| (*b, decided.predicted.iter().any(|(id, _)| *id == b.id)))
+                    .collect();
                 Ok(Decision {
-                    action: plan.action,
-                    plan: Some(PlanInfo::of(plan.solution, plan.players)),
+                    action: decided.plan.action,
+                    plan: Some(plan),
                 })
             }
             Behaviour::ConstantSpeed => Ok(Decision::action(Action::keep(0.0))),

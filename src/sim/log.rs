@@ -1,4 +1,5 @@
-//! Episodes: running a world for a duration, the per-step log (`log.csv`), the summary
+//! Episodes: running a world for a duration, the per-step log (`log.csv`), the beliefs of
+//! planners with intentions (`beliefs.csv`), the summary
 //! (`summary.json`) and the decision timings (`timing.json`).
 //!
 //! `summary.json` and `log.csv` are deterministic: the same scenario and seed give
@@ -274,6 +275,45 @@ impl Episode {
                     choice,
                     u8::from(r.off_road),
                     u8::from(decided)
+                );
+            }
+        }
+        out
+    }
+}
+
+impl Episode {
+    /// Whether any decision carries beliefs (a planner with intentions decided).
+    pub fn has_beliefs(&self) -> bool {
+        self.steps
+            .iter()
+            .flat_map(|s| s.decisions.iter())
+            .any(|d| d.plan.as_ref().is_some_and(|p| !p.beliefs.is_empty()))
+    }
+
+    /// Every decider's belief about every other vehicle, per decision, as CSV
+    /// (`beliefs.csv`): probabilities of player / follower / constant speed, the most
+    /// likely kind, the estimated desired speed, and whether the game held the vehicle to
+    /// its prediction. Fixed formatting: reproducible.
+    pub fn beliefs_csv(&self) -> String {
+        let mut out = String::from(
+            "time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted\n",
+        );
+        for d in self.steps.iter().flat_map(|s| s.decisions.iter()) {
+            let Some(plan) = &d.plan else { continue };
+            for (b, predicted) in &plan.beliefs {
+                let [p, f, c] = b.belief.probabilities;
+                // Writing to a String cannot fail.
+                let _ = writeln!(
+                    out,
+                    "{:.3},{},{},{p:.6},{f:.6},{c:.6},{},{:.6},{},{}",
+                    d.time,
+                    d.id.0,
+                    b.id.0,
+                    b.most_likely.name(),
+                    b.belief.desired_speed,
+                    b.belief.updates,
+                    u8::from(*predicted)
                 );
             }
         }

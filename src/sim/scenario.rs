@@ -690,7 +690,9 @@ impl Scenario {
                     if v.intentions {
                         Behaviour::NeWithIntentions {
                             solver: s,
-                            intentions: Box::default(),
+                            decider: Box::new(crate::planner::decider::Decider::new(Some(
+                                crate::planner::intentions::Intentions::default(),
+                            ))),
                         }
                     } else {
                         Behaviour::Ne { solver: s }

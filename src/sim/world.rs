@@ -225,6 +225,9 @@ pub struct PlanInfo {
     pub profile: Vec<Action>,
     /// Best-response sweeps (empty for other solvers).
     pub trace: Vec<crate::solve::SweepRecord>,
+    /// A planner with intentions: its belief about each other vehicle in the scene after
+    /// this decision, and whether the game held it to a prediction (empty otherwise).
+    pub beliefs: Vec<(crate::planner::intentions::BeliefReport, bool)>,
 }
 
 impl PlanInfo {
@@ -239,6 +242,7 @@ impl PlanInfo {
             players,
             profile: solution.profile,
             trace: solution.trace,
+            beliefs: Vec::new(),
         }
     }
 }

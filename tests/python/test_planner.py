@@ -67,6 +67,17 @@ def test_peer_gets_commands_at_20_hz_and_status_and_path_at_the_decision_rate(ns
         assert s["envelope_bound"] in (False, True)
         assert len(s["envelope_binding_ids"]) == len(s["envelope_rules"])
     assert len(normal) >= 6
+    # Tracks and beliefs (parameter `intentions`, on without a scenario): one belief per
+    # other vehicle of the game, a distribution over the three driver kinds.
+    for s in normal:
+        assert len(s["beliefs"]) == s["num_agents"] - 1, s["beliefs"]
+        for b in s["beliefs"]:
+            p = (b["p_player"], b["p_follower"], b["p_constant_speed"])
+            assert all(0.0 <= x <= 1.0 for x in p) and abs(sum(p) - 1.0) < 1e-9, b
+            assert b["most_likely"] in ("player", "follower", "constant_speed"), b
+            assert math.isfinite(b["desired_speed"]) and b["desired_speed"] > 0.0, b
+            assert b["id"] != 0 and b["predicted"] in (False, True), b
+    assert all(b["updates"] >= 3 for b in normal[-1]["beliefs"]), normal[-1]["beliefs"]
     s = normal[-1]
     assert s["num_agents"] == 4  # ego + the 3 cars of the scene
     assert s["ne_gap"] == 0.0 and math.isfinite(s["potential"])

@@ -143,6 +143,9 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     )?;
     write("timing.json", serde_json::to_string_pretty(&timing)? + "\n")?;
     write("log.csv", episode.to_csv())?;
+    if episode.has_beliefs() {
+        write("beliefs.csv", episode.beliefs_csv())?;
+    }
     if !args.no_figures {
         let figs = pgame::plot::figures(&env, &episode, &args.out).context("drawing figures")?;
         for f in figs {
