@@ -47,6 +47,19 @@ fn accels(space: &ActionSpace) -> Vec<f64> {
 /// accelerating at `others_max_accel` from now, sampled every 0.2 m), with the true
 /// footprints. Safe iff one plan never touches any reachable position of any vehicle.
 fn independently_safe(me: &Observed, others: &[Observed], a: f64, p: &EnvelopeParams) -> bool {
+    independently_safe_capped(me, others, a, p, None)
+}
+
+/// [`independently_safe`] for an ego whose positive accelerations stop at `cap` (m/s): its
+/// strategies saturate at the desired speed (`GameConfig::saturate_at_desired`), the held
+/// action and every "go" alike.
+fn independently_safe_capped(
+    me: &Observed,
+    others: &[Observed],
+    a: f64,
+    p: &EnvelopeParams,
+    cap: Option<f64>,
+) -> bool {
     let Kinematics::Route { route, s, v } = &me.kinematics else {
         unreachable!()
     };
@@ -89,7 +102,7 @@ fn independently_safe(me: &Observed, others: &[Observed], a: f64, p: &EnvelopePa
             } else {
                 -p.ego_brake
             };
-            (se, ve) = pgame::game::advance_1d(se, ve, acc, dt);
+            (se, ve) = pgame::game::advance_1d_capped(se, ve, acc, cap, dt);
             t += dt;
             if se > route.box_exit + 15.0 {
                 break;
@@ -137,6 +150,43 @@ fn envelope_refuses_entering_ahead_of_a_constant_speed_crosser() {
             "{a}"
         );
     }
+}
+
+/// An ego whose strategies stop accelerating at its desired speed (5 m/s) cannot clear a zone
+/// by going faster: the envelope must not count on it. Somewhere between "far enough to clear
+/// at 5 m/s" and "near enough to stop for", full acceleration is safe for the uncapped ego
+/// only; every action kept for the capped one is safe by the independent check with the cap.
+#[test]
+fn a_saturating_ego_does_not_count_on_speed_beyond_its_desired() {
+    let ix = ix();
+    let p = EnvelopeParams::default();
+    let capped = GameConfig {
+        saturate_at_desired: true,
+        ..GameConfig::default()
+    };
+    let mut cap_mattered = false;
+    for k in 0..=60 * 12 {
+        let me = car(&ix, 1, "south_straight", 15.0 + 2.0 * (k / 61) as f64, 5.0);
+        let other = car(&ix, 3, "west_straight", 0.5 * (k % 61) as f64, 5.0);
+        let free = restrict(&ix, &me, &[&other], &finite(), &GameConfig::default(), &p);
+        let sat = restrict(&ix, &me, &[&other], &finite(), &capped, &p);
+        cap_mattered |=
+            accels(&free.actions).contains(&3.0) && !accels(&sat.actions).contains(&3.0);
+        if sat.minimal_risk {
+            continue;
+        }
+        for a in accels(&sat.actions) {
+            assert!(
+                independently_safe_capped(&me, std::slice::from_ref(&other), a, &p, Some(5.0)),
+                "{me:?}, crosser at {}: {a} kept but unsafe with the cap",
+                0.5 * (k % 61) as f64
+            );
+        }
+    }
+    assert!(
+        cap_mattered,
+        "no crosser position where the cap changes the decision"
+    );
 }
 
 #[test]
@@ -292,6 +342,7 @@ proptest! {
         v in 0.0f64..9.0,
         others in proptest::collection::vec((0usize..5, 0.0f64..45.0, 0.0f64..9.0), 1..4),
         continuous in any::<bool>(),
+        saturating in any::<bool>(),
     ) {
         let ix = ix();
         let me = car(&ix, 1, "south_straight", s, v);
@@ -316,12 +367,17 @@ proptest! {
         let p = EnvelopeParams::default();
         let space = if continuous { ActionSpace::paper_interval() } else { finite() };
         let refs: Vec<&Observed> = cars.iter().collect();
-        let r = restrict(&ix, &me, &refs, &space, &GameConfig::default(), &p);
+        let game = GameConfig { saturate_at_desired: saturating, ..GameConfig::default() };
+        let cap = saturating.then_some(me.desired_speed);
+        let r = restrict(&ix, &me, &refs, &space, &game, &p);
         let left = accels(&r.actions);
         prop_assert!(!left.is_empty());
         if !r.minimal_risk {
             for a in left {
-                prop_assert!(independently_safe(&me, &cars, a, &p), "{} in {:?}", a, r);
+                prop_assert!(
+                    independently_safe_capped(&me, &cars, a, &p, cap),
+                    "{} in {:?}", a, r
+                );
             }
         }
     }

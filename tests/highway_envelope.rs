@@ -8,7 +8,7 @@ use pgame::road::Highway;
 use pgame::sim::planner::{plan, Observed};
 use pgame::sim::PlannerConfig;
 use pgame::solve::ExactPfo;
-use pgame::vehicle::{LaneChoice, VehicleState};
+use pgame::vehicle::{LaneChoice, LaneDriver, VehicleState};
 use proptest::prelude::*;
 use std::sync::Arc;
 
@@ -76,8 +76,11 @@ fn envelope_refuses_a_cut_in_into_an_unsafe_gap() {
         .binding
         .iter()
         .any(|b| b.by == AgentId(2) && b.rule == Rule::LaneChange));
-    // The same follower 90 m behind leaves a safe gap: the lane change is offered.
-    let r = restrict(&road, &ego, &[car(2, 10.0, 1, 28.0)]);
+    // The same follower 110 m behind leaves a safe gap: the lane change is offered. (At 90 m
+    // it does not: the ego enters lane 1 about 1 s later, when a follower that accelerated
+    // at 2 m/s^2 until then is at 30 m/s and RSS asks for 83 m plus the margin; about 81 m
+    // would be left.)
+    let r = restrict(&road, &ego, &[car(2, -10.0, 1, 28.0)]);
     assert!(finite(&r)
         .iter()
         .any(|a| a.lane == LaneChoice::Left && a.accel == 0.0));
@@ -92,6 +95,63 @@ fn envelope_refuses_a_cut_in_into_an_unsafe_gap() {
     let p = plan(&env, AgentId(1), &vehicles, &cfg, &ExactPfo::default()).unwrap();
     assert_ne!(p.action.lane, LaneChoice::Left, "{:?}", p.action);
     assert!(p.envelope.is_some_and(|e| e.bound));
+}
+
+/// RSS judges a cut-in at the moment the ego's footprint enters the new lane: the gap then
+/// must be the safe distance `d_min` for the new follower, whose response time starts there
+/// (the study's blame, `pgame::study::highway`). So a lane change the envelope keeps, driven
+/// as held (the lane driver, constant acceleration >= 0) past a follower that never reacts,
+/// must enter with at least `d_min` (textbook formula, written out here) at that moment.
+#[test]
+fn a_kept_cut_in_leaves_the_new_follower_its_rss_distance_when_the_ego_enters() {
+    let road = road(3);
+    let p = EnvelopeParams::highway();
+    let cfg = GameConfig::default();
+    let d_min = |v_rear: f64, v_front: f64| {
+        let (rho, a) = (p.response_time, p.others_max_accel);
+        (v_rear * rho
+            + 0.5 * a * rho * rho
+            + (v_rear + a * rho).powi(2) / (2.0 * p.others_min_brake)
+            - v_front * v_front / (2.0 * p.others_max_brake))
+            .max(0.0)
+    };
+    let mut kept = 0;
+    for v_f in [22.0, 26.0, 30.0, 34.0] {
+        for behind in (10..=140).step_by(5) {
+            let ego = car(1, 200.0, 0, 25.0);
+            let follower = car(2, 200.0 - behind as f64, 1, v_f);
+            let r = restrict(&road, &ego, std::slice::from_ref(&follower));
+            for a in finite(&r)
+                .iter()
+                .filter(|a| a.lane == LaneChoice::Left && a.accel >= 0.0)
+            {
+                kept += 1;
+                let Kinematics::Highway(mut st) = ego.kinematics else {
+                    unreachable!()
+                };
+                let mut driver = LaneDriver::start(&road, st.y, a.lane);
+                let (mut s_f, dt) = (200.0 - behind as f64, 0.05);
+                let entered = (0..200).find_map(|_| {
+                    st = highway_step(&road, &cfg, &mut driver, st, a.accel, None, dt, 1);
+                    s_f += v_f * dt;
+                    let edge = st.y + 0.5 * ego.dims.width;
+                    (road.lane_of(edge - 1e-6) >= 1).then_some((st.x, st.v, s_f))
+                });
+                let (s_e, v_e, s_f) = entered.expect("the lane change enters lane 1");
+                let gap = s_e - s_f - 0.5 * (ego.dims.length + follower.dims.length);
+                assert!(
+                    gap >= d_min(v_f, v_e) - 0.5,
+                    "follower {behind} m behind at {v_f} m/s, {a:?}: entered with {gap:.1} m, \
+                     RSS needs {:.1} m",
+                    d_min(v_f, v_e)
+                );
+            }
+        }
+    }
+    assert!(
+        kept > 20,
+        "the grid must contain safe lane changes ({kept})"
+    );
 }
 
 /// Closed loop on a one-lane road: the leader, 40 m ahead at the ego's 27 m/s, brakes at

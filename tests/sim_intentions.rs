@@ -121,8 +121,7 @@ fn the_episode_logs_each_decisions_beliefs() {
     for id in ["3", "4"] {
         let last = rows
             .iter()
-            .filter(|r| r[0] == last_time && r[2] == id)
-            .next_back()
+            .rfind(|r| r[0] == last_time && r[2] == id)
             .unwrap_or_else(|| panic!("no row for vehicle {id} at {last_time}: {csv}"));
         assert_eq!(last[6], "constant_speed", "{last:?}");
         assert_eq!(last[9], "1", "{last:?}");
@@ -132,8 +131,7 @@ fn the_episode_logs_each_decisions_beliefs() {
     for id in ["2", "5"] {
         let last = rows
             .iter()
-            .filter(|r| r[0] == last_time && r[2] == id)
-            .next_back()
+            .rfind(|r| r[0] == last_time && r[2] == id)
             .unwrap_or_else(|| panic!("no row for vehicle {id}: {csv}"));
         assert_eq!(last[6], "player", "{last:?}");
         assert_eq!(last[9], "0", "{last:?}");

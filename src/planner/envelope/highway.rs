@@ -17,7 +17,15 @@
 //! - `j` behind accelerates at `others_max_accel` for `rho`, then brakes at
 //!   `others_min_brake` (the responding follower of RSS). Followers already in the ego's lane
 //!   now are their own responsibility and are not checked; a follower in a lane the ego
-//!   enters is: the gap must be safe for the new follower ([`Rule::LaneChange`]);
+//!   enters is: the gap must be safe for the new follower ([`Rule::LaneChange`]). RSS judges
+//!   a cut-in at the moment the ego enters the new lane, the follower's response time
+//!   counting from there: so, in addition, along the action *held* (no fallback braking
+//!   before the cut-in: an ego that has to brake before it enters aborts the lane change
+//!   instead), the gap at the first instant the ego's footprint overlaps the follower's
+//!   lateral interval must be at least `d_min` ([`rss_longitudinal_distance`]) plus
+//!   `margin`, the follower having accelerated at `others_max_accel` until then (it owes
+//!   the ego nothing before the cut-in). This is the distance the study's blame judges a
+//!   cut-in by;
 //! - a vehicle alongside (footprints overlapping in station now) bounds the ego laterally:
 //!   any lateral overlap while the footprints still overlap in station is a contact
 //!   ([`Rule::Lateral`]).
@@ -209,10 +217,12 @@ fn other(road: &Highway, ego: &Ego, o: &Observed, p: &EnvelopeParams) -> Option<
     let far = if ahead {
         f.s - ego.s0 - lens > ego_reach
     } else {
+        // The ego enters the follower's lane at the latest when its fallback stops.
+        let latest_entry = ego_stop_time(ego, p);
         let follower_reach = travel(
             v_long.max(0.0),
             p.others_max_accel,
-            p.response_time,
+            latest_entry + p.response_time,
             p.others_min_brake,
         );
         ego.s0 - f.s - lens > follower_reach
@@ -248,6 +258,19 @@ fn other(road: &Highway, ego: &Ego, o: &Observed, p: &EnvelopeParams) -> Option<
 
 fn overlap(a: (f64, f64), b: (f64, f64)) -> bool {
     a.0 < b.1 && b.0 < a.1
+}
+
+/// When the ego's fallback has stopped at the latest, s from the decision.
+fn ego_stop_time(ego: &Ego, p: &EnvelopeParams) -> f64 {
+    p.response_time + (ego.state.v + p.ego_max_accel.max(0.0) * p.response_time) / p.ego_brake
+}
+
+/// One sample of the ego's fallback trajectory.
+#[derive(Debug, Clone, Copy)]
+struct EgoSample {
+    station: f64,
+    v: f64,
+    lat: (f64, f64),
 }
 
 /// The strongest braking the envelope counts on: `ego_brake`, offered as an action if the
@@ -373,46 +396,33 @@ fn first_violation<'a>(
 ) -> Option<&'a Other> {
     let h = ego.game.horizon;
     let dt = h.dt / h.substeps.max(1) as f64;
-    let hold_steps = (p.response_time / dt - 1e-9).ceil().max(0.0) as usize;
-    let ego_stop =
-        p.response_time + (ego.state.v + p.ego_max_accel.max(0.0) * p.response_time) / p.ego_brake;
-    let end = scene
+    let ego_stop = ego_stop_time(ego, p);
+    if let Some(o) = unsafe_cut_in(ego, scene, action, p, dt, ego_stop) {
+        return Some(o);
+    }
+    let path = fallback(ego, action, p, dt, ego_stop, true);
+    let profiles: Vec<Profile> = scene.iter().map(|o| o.profile).collect();
+    let end = profiles
         .iter()
-        .map(|o| o.profile.stop_time())
+        .map(Profile::stop_time)
         .fold(ego_stop, f64::max)
         .min(60.0);
     let steps = (end / dt).ceil() as usize + 1;
-    let mut driver = LaneDriver::start(ego.road, ego.d0, action.lane);
-    let mut state = ego.state;
-    let half_w = 0.5 * ego.dims.width;
+    // Past the end of the path the ego stands still where it stopped.
+    let at = |k: usize| &path[k.min(path.len() - 1)];
     let half_l = 0.5 * ego.dims.length;
-    let mut prev_lat = (ego.d0 - half_w, ego.d0 + half_w);
-    let mut station = ego.s0;
     // Per other vehicle: (gap, gap rate) at the previous sample.
     let mut prev: Vec<(f64, f64)> = scene
         .iter()
-        .map(|o| gap_and_rate(o, 0.0, ego.s0, state.v, half_l, p))
+        .zip(&profiles)
+        .map(|(o, pr)| gap_and_rate(o, pr, 0.0, at(0).station, at(0).v, half_l, p))
         .collect();
     for k in 1..=steps {
-        let accel = if k <= hold_steps {
-            action.accel
-        } else {
-            -p.ego_brake
-        };
-        let cap = if k <= hold_steps { ego.cap } else { None };
-        // Station: exact constant-acceleration travel over the step along the current course
-        // (forward Euler would overstate the travel while braking by up to v dt / 2, which
-        // is not conservative towards a follower); offset: the game's bicycle and lane driver.
-        let course = state.phi + state.beta - ego.road.to_frenet(state.x, state.y).road_heading;
-        let (ds, _) = advance_1d_capped(0.0, state.v, accel, cap, dt);
-        station += ds * course.cos();
-        state = highway_step(ego.road, ego.game, &mut driver, state, accel, cap, dt, 1);
-        let pt = highway_point(ego.road, &state, ego.dims);
-        let lat = (pt.d - half_w, pt.d + half_w);
+        let (now, before) = (at(k), at(k - 1));
         let t = k as f64 * dt;
-        for (o, last) in scene.iter().zip(prev.iter_mut()) {
-            let (g, r) = gap_and_rate(o, t, station, state.v, half_l, p);
-            if overlap(lat, o.lat) || overlap(prev_lat, o.lat) {
+        for ((o, pr), last) in scene.iter().zip(&profiles).zip(prev.iter_mut()) {
+            let (g, r) = gap_and_rate(o, pr, t, now.station, now.v, half_l, p);
+            if overlap(now.lat, o.lat) || overlap(before.lat, o.lat) {
                 let (g0, r0) = *last;
                 let mut lowest = g.min(g0);
                 if r0 < 0.0 && r > 0.0 {
@@ -427,22 +437,104 @@ fn first_violation<'a>(
             }
             *last = (g, r);
         }
-        prev_lat = lat;
     }
     None
+}
+
+/// The ego's fallback trajectory for `action`, every `dt` from now (sample 0) until it has
+/// stopped (`ego_stop` bounds that time; at most 60 s): hold `action` for the response time,
+/// then brake at `ego_brake` (or, without `brake_after_hold`, keep holding it), steering the
+/// same lane choice throughout.
+fn fallback(
+    ego: &Ego,
+    action: &Action,
+    p: &EnvelopeParams,
+    dt: f64,
+    ego_stop: f64,
+    brake_after_hold: bool,
+) -> Vec<EgoSample> {
+    let hold_steps = (p.response_time / dt - 1e-9).ceil().max(0.0) as usize;
+    let steps = (ego_stop.min(60.0) / dt).ceil() as usize + 1;
+    let mut driver = LaneDriver::start(ego.road, ego.d0, action.lane);
+    let mut state = ego.state;
+    let half_w = 0.5 * ego.dims.width;
+    let mut station = ego.s0;
+    let mut out = Vec::with_capacity(steps + 1);
+    out.push(EgoSample {
+        station,
+        v: state.v,
+        lat: (ego.d0 - half_w, ego.d0 + half_w),
+    });
+    for k in 1..=steps {
+        let holding = k <= hold_steps || !brake_after_hold;
+        let accel = if holding { action.accel } else { -p.ego_brake };
+        let cap = if holding { ego.cap } else { None };
+        // Station: exact constant-acceleration travel over the step along the current course
+        // (forward Euler would overstate the travel while braking by up to v dt / 2, which
+        // is not conservative towards a follower); offset: the game's bicycle and lane driver.
+        let course = state.phi + state.beta - ego.road.to_frenet(state.x, state.y).road_heading;
+        let (ds, _) = advance_1d_capped(0.0, state.v, accel, cap, dt);
+        station += ds * course.cos();
+        state = highway_step(ego.road, ego.game, &mut driver, state, accel, cap, dt, 1);
+        let pt = highway_point(ego.road, &state, ego.dims);
+        out.push(EgoSample {
+            station,
+            v: state.v,
+            lat: (pt.d - half_w, pt.d + half_w),
+        });
+    }
+    out
+}
+
+/// The follower in a lane the ego enters, if any, for which the cut-in along the held
+/// `action` is unsafe by RSS at the moment of entry (module documentation).
+fn unsafe_cut_in<'a>(
+    ego: &Ego,
+    scene: &'a [Other],
+    action: &Action,
+    p: &EnvelopeParams,
+    dt: f64,
+    ego_stop: f64,
+) -> Option<&'a Other> {
+    let mut followers = scene
+        .iter()
+        .filter(|o| !o.ahead && o.rule == Rule::LaneChange)
+        .peekable();
+    followers.peek()?;
+    let held = fallback(ego, action, p, dt, ego_stop, false);
+    let half_l = 0.5 * ego.dims.length;
+    followers.find(|o| {
+        let Some(k) = held.iter().position(|e| overlap(e.lat, o.lat)) else {
+            return false;
+        };
+        let e = &held[k];
+        let t = k as f64 * dt;
+        let (ds, v_f) = crate::game::advance_1d(0.0, o.profile.v0, p.others_max_accel, t);
+        let gap = e.station - half_l - (o.s0 + ds + o.half_len);
+        let needed = rss_longitudinal_distance(
+            v_f,
+            e.v,
+            p.response_time,
+            p.others_max_accel,
+            p.others_min_brake,
+            p.others_max_brake,
+        );
+        gap < needed + p.margin
+    })
 }
 
 /// Footprint gap (minus `margin`) between the ego at station `s_ego`, speed `v_ego` and the
 /// other vehicle's worst case at time `t`, and its rate of change.
 fn gap_and_rate(
     o: &Other,
+    profile: &Profile,
     t: f64,
     s_ego: f64,
     v_ego: f64,
     half_l: f64,
     p: &EnvelopeParams,
 ) -> (f64, f64) {
-    let (ds, v) = o.profile.at(t);
+    let (ds, v) = profile.at(t);
     let s = o.s0 + ds;
     if o.ahead {
         (s - o.half_len - (s_ego + half_l) - p.margin, v - v_ego)

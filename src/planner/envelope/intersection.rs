@@ -104,6 +104,12 @@ pub struct EgoLimits {
     pub brake: f64,
     /// Acceleration of the clearing continuation, m/s^2 (>= 0).
     pub go: f64,
+    /// The speed at which the ego's positive accelerations stop (its desired speed when the
+    /// game's strategies saturate there, [`GameConfig::saturate_at_desired`]): the held
+    /// action and the clearing continuation are then capped as the game rolls them out and
+    /// the simulator executes them, so the envelope never counts on a speed the ego's
+    /// strategies cannot reach.
+    pub cap: Option<f64>,
 }
 
 impl EgoLimits {
@@ -119,6 +125,44 @@ impl EgoLimits {
             hold: p.response_time.max(dt),
             brake: p.ego_brake.min(-lo).max(1e-3),
             go: p.ego_max_accel.min(hi).max(0.0),
+            cap: None,
+        }
+    }
+
+    /// The same limits for an ego whose positive accelerations stop at `cap` (m/s).
+    pub fn capped(self, cap: Option<f64>) -> Self {
+        Self { cap, ..self }
+    }
+
+    /// The held action over the hold time: station and speed after it.
+    fn hold(&self, s: f64, v: f64, a: f64) -> (f64, f64) {
+        crate::game::advance_1d_capped(s, v, a, self.cap, self.hold)
+    }
+
+    /// Time to cover `d` m from speed `v` accelerating at `go` (capped; infinite if never).
+    fn time_to_cover_going(&self, d: f64, v: f64) -> f64 {
+        match self.cap {
+            Some(c) if self.go > 0.0 && v < c => {
+                let t_reach = (c - v) / self.go;
+                let d_reach = v * t_reach + 0.5 * self.go * t_reach * t_reach;
+                if d <= d_reach {
+                    time_to_cover(d, v, self.go)
+                } else {
+                    t_reach + (d - d_reach) / c
+                }
+            }
+            Some(_) => time_to_cover(d, v, 0.0),
+            None => time_to_cover(d, v, self.go),
+        }
+    }
+
+    /// Squared speed after covering `d` m from speed `v` accelerating at `go` (capped).
+    fn speed_sq_after_going(&self, d: f64, v: f64) -> f64 {
+        let free = v * v + 2.0 * self.go * d.max(0.0);
+        match self.cap {
+            Some(c) if v >= c => v * v,
+            Some(c) => free.min(c * c),
+            None => free,
         }
     }
 }
@@ -160,7 +204,7 @@ fn time_to_cover(d: f64, v: f64, a: f64) -> f64 {
 
 /// Where the ego stops: `a` held over the hold time, then braking.
 pub fn stop_station(s: f64, v: f64, a: f64, lim: &EgoLimits) -> f64 {
-    let (s1, v1) = advance(s, v, a, lim.hold);
+    let (s1, v1) = lim.hold(s, v, a);
     s1 + v1 * v1 / (2.0 * lim.brake)
 }
 
@@ -170,12 +214,24 @@ pub fn arrival_time(s: f64, v: f64, a: f64, target: f64, lim: &EgoLimits) -> f64
     if target <= s {
         return 0.0;
     }
-    let (s1, v1) = advance(s, v, a, lim.hold);
+    let (s1, v1) = lim.hold(s, v, a);
     if s1 >= target {
-        // Reached while holding `a` (v stays >= 0 up to that point).
-        return time_to_cover(target - s, v, a).min(lim.hold);
+        // Reached while holding `a` (v stays >= 0 up to that point); at most the hold time,
+        // and no later than at the capped speed profile (which is slower than `a` alone).
+        let mut probe = lim.hold;
+        let (mut lo, mut hi) = (0.0, probe);
+        for _ in 0..50 {
+            probe = 0.5 * (lo + hi);
+            let (sp, _) = crate::game::advance_1d_capped(s, v, a, lim.cap, probe);
+            if sp >= target {
+                hi = probe;
+            } else {
+                lo = probe;
+            }
+        }
+        return hi;
     }
-    lim.hold + time_to_cover(target - s1, v1, lim.go)
+    lim.hold + lim.time_to_cover_going(target - s1, v1)
 }
 
 /// The other's reachable arrival interval at station `entry` of its route, s: the earliest
@@ -373,10 +429,10 @@ fn constraint(
 /// until the centre reaches `go_until` (if beyond), then brake at `lim.brake` to a stop.
 /// Returns the stopping station.
 fn plan_stop(s: f64, v: f64, a: f64, go_until: Option<f64>, lim: &EgoLimits) -> f64 {
-    let (s1, v1) = advance(s, v, a, lim.hold);
+    let (s1, v1) = lim.hold(s, v, a);
     match go_until {
         Some(x) if x > s1 => {
-            let vx2 = v1 * v1 + 2.0 * lim.go * (x - s1);
+            let vx2 = lim.speed_sq_after_going(x - s1, v1);
             x + vx2 / (2.0 * lim.brake)
         }
         _ => s1 + v1 * v1 / (2.0 * lim.brake),
@@ -577,7 +633,8 @@ pub fn restrict(
         return Restriction::unrestricted(space.clone());
     }
     let p0 = ra.path.pose(sa);
-    let lim = EgoLimits::new(space, game, params);
+    let lim = EgoLimits::new(space, game, params)
+        .capped(game.saturate_at_desired.then_some(me.desired_speed));
     let cs = constraints(road, me, others, &lim, params);
     let all: Vec<Constraint> = cs.iter().map(|x| x.1).collect();
     let ok = |a: f64| safe_under(sa, va, a, &all, &lim);
