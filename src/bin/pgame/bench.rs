@@ -2,9 +2,14 @@
 //! the paper's kind (see `pgame::solve::bench_gen`). Timing covers the whole `Solver::solve`
 //! call (tables, search, certificate); generating the situation is not timed.
 //!
-//! `--decision` times a whole highway decision of one vehicle instead: the safety envelope,
-//! building the restricted game and solving it (`build_restricted_game` + `solve_for`), with
-//! our planner (`PlannerConfig::highway_safe`) or, with `--paper-planner`, the paper's.
+//! `--decision` times a whole highway decision of one vehicle instead, through the decision
+//! core the node and the simulator use (`pgame::planner::decider::Decider::decide`): with our
+//! planner (`PlannerConfig::highway_safe`) the belief update from tracks, the safety envelope,
+//! building the restricted game with the vehicles believed not to play held to their
+//! predictions, solving it, and recording each hypothesis's prediction (best responses for
+//! the held vehicles); with `--paper-planner`, the paper's (no tracks, no envelope). Each
+//! sample is a second decision: the scene 0.5 s earlier (every vehicle at its speed) was
+//! observed and decided first, untimed, so the beliefs have something to update.
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
@@ -279,8 +284,10 @@ fn scaling(args: &BenchArgs) -> Result<()> {
 
 /// `--decision`: the deciding vehicle's whole decision, timed end to end.
 fn decision(args: &BenchArgs) -> Result<()> {
-    use pgame::game::AgentId;
-    use pgame::sim::planner::{build_restricted_game, solve_for, Observed};
+    use pgame::game::{AgentId, Kinematics};
+    use pgame::planner::decider::Decider;
+    use pgame::planner::intentions::Intentions;
+    use pgame::sim::planner::Observed;
     use pgame::sim::PlannerConfig;
     if args.vehicles == 0 {
         bail!("--vehicles must be >= 1");
@@ -299,6 +306,7 @@ fn decision(args: &BenchArgs) -> Result<()> {
     traffic.tanh_box = cfg.tanh_box;
     let (mut total, mut cpu, mut solve) = (Vec::new(), Vec::new(), Vec::new());
     let (mut bound, mut minimal_risk, mut not_optimal) = (0usize, 0usize, 0usize);
+    let mut held = 0usize;
     let mut max_gap: f64 = 0.0;
     // The exact solver returns the first profile within the tie tolerance of the optimum, so
     // NE gaps up to that tolerance are ties, not approximation: report their ratio.
@@ -319,11 +327,44 @@ fn decision(args: &BenchArgs) -> Result<()> {
             })
             .collect();
         let me = AgentId(1);
+        let period = cfg.game.horizon.dt;
+        let earlier: Vec<Observed> = vehicles
+            .iter()
+            .map(|v| {
+                let mut o = v.clone();
+                if let Kinematics::Highway(st) = &mut o.kinematics {
+                    st.x -= st.v * st.phi.cos() * period;
+                    st.y -= st.v * st.phi.sin() * period;
+                }
+                o
+            })
+            .collect();
+        let env = scene.env();
+        let mut decider = Decider::new((!args.paper_planner).then(Intentions::default));
+        let announced = |_| false;
+        let as_is = |g| Ok(g);
+        let observe = |decider: &mut Decider, t: f64, scene_at: &[Observed]| -> Result<()> {
+            for v in scene_at {
+                decider
+                    .observe(t, env, v)
+                    .with_context(|| format!("observing sample {k}"))?;
+            }
+            Ok(())
+        };
+        observe(&mut decider, 0.0, &earlier)?;
+        decider
+            .decide(env, &cfg, 0.0, me, &earlier, &announced, &as_is, &solver)
+            .with_context(|| format!("first decision of sample {k}"))?;
+        observe(&mut decider, period, &vehicles)?;
         let cpu0 = thread_cpu_seconds();
         let start = std::time::Instant::now();
-        let (game, restriction) = build_restricted_game(scene.env(), me, &vehicles, &cfg)
-            .with_context(|| format!("building sample {k}"))?;
-        let plan = solve_for(&game, me, &solver).with_context(|| format!("solving sample {k}"))?;
+        let decided = decider
+            .decide(
+                env, &cfg, period, me, &vehicles, &announced, &as_is, &solver,
+            )
+            .with_context(|| format!("deciding sample {k}"))?;
+        let (plan, restriction) = (&decided.plan, decided.plan.envelope.clone());
+        held += decided.predicted.len();
         total.push(start.elapsed().as_secs_f64() * 1e3);
         cpu.push((thread_cpu_seconds() - cpu0) * 1e3);
         solve.push(plan.solution.elapsed.as_secs_f64() * 1e3);
@@ -344,6 +385,8 @@ fn decision(args: &BenchArgs) -> Result<()> {
     let out = json!({
         "game": "lane-change",
         "decision": if args.paper_planner { "paper" } else { "highway_safe" },
+        "intentions": !args.paper_planner,
+        "mean_held_to_prediction": held as f64 / args.samples.max(1) as f64,
         "vehicles": args.vehicles,
         "truck_share": traffic.truck_share,
         "samples": args.samples,
