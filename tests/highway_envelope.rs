@@ -337,8 +337,8 @@ fn scene() -> impl Strategy<Value = (Observed, Vec<Observed>)> {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
-    /// Over random highway scenes (cars and trucks, 20-30 m/s), the restriction is never empty
-    /// and every action it keeps passes the independent RSS check.
+    /// Over random highway scenes (cars and trucks, 20-30 m/s), the restriction is never empty,
+    /// every action it keeps stays on the road and passes the independent RSS check.
     #[test]
     fn every_kept_action_passes_an_independent_rss_check((ego, others) in scene()) {
         let road = road(3);
@@ -350,6 +350,12 @@ proptest! {
             prop_assert_eq!(acts[0].lane, LaneChoice::Keep);
             prop_assert!(r.bound);
         } else {
+            // The drivable area ends at the outer lanes: no kept action leaves it.
+            let Kinematics::Highway(e) = ego.kinematics else { unreachable!() };
+            let lane = (e.y / 5.0).floor() as i64;
+            for a in acts {
+                prop_assert!((0..3).contains(&(lane + a.lane.delta())), "{:?} from lane {}", a, lane);
+            }
             for a in acts {
                 if let Some(why) = independent_rss_violation(&ego, &others, a) {
                     return Err(TestCaseError::fail(why));

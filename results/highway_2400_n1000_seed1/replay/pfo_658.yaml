@@ -22,10 +22,15 @@ game:
   off_road_penalty: 1000.0
   tie_break: 1.0e-6
   tie_break_seed: 0
+  saturate_at_desired: true
 tanh_box:
   dxc: 7.0
   dyc: 4.5
   beta: 1000.0
+  footprints: true
+  margin_x: 2.5
+  margin_y: 2.0
+  swept: true
 inverse_distance:
   delta: 0.01
   clearance: 2.5
@@ -132,12 +137,15 @@ vehicles:
   assumed_others_speed_weight: null
   envelope:
     response_time: 0.5
-    ego_brake: 3.0
+    ego_brake: 6.0
     ego_max_accel: 3.0
-    others_max_accel: 3.0
-    others_max_brake: 3.0
-    others_min_brake: 3.0
+    others_max_accel: 2.0
+    others_max_brake: 6.0
+    others_min_brake: 4.0
     margin: 1.0
+    lateral_margin: 0.5
+    lateral_motion: 0.5
+  intentions: false
 - id: 2
   lane: 1
   route: null
@@ -149,6 +157,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 3
   lane: 1
   route: null
@@ -162,6 +171,7 @@ vehicles:
     width: 2.5
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
   idm_mobil:
     idm:
       max_accel: 0.3
@@ -185,6 +195,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 5
   lane: 1
   route: null
@@ -196,6 +207,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 6
   lane: 1
   route: null
@@ -207,6 +219,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 7
   lane: 1
   route: null
@@ -218,6 +231,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 8
   lane: 1
   route: null
@@ -229,6 +243,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 9
   lane: 1
   route: null
@@ -240,6 +255,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 10
   lane: 1
   route: null
@@ -251,6 +267,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 11
   lane: 1
   route: null
@@ -262,6 +279,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 12
   lane: 1
   route: null
@@ -273,6 +291,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 13
   lane: 1
   route: null
@@ -284,6 +303,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 14
   lane: 1
   route: null
@@ -297,6 +317,7 @@ vehicles:
     width: 2.5
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
   idm_mobil:
     idm:
       max_accel: 0.3
@@ -320,6 +341,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 16
   lane: 2
   route: null
@@ -331,6 +353,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 17
   lane: 2
   route: null
@@ -342,6 +365,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 18
   lane: 2
   route: null
@@ -353,6 +377,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 19
   lane: 2
   route: null
@@ -364,6 +389,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 20
   lane: 2
   route: null
@@ -375,6 +401,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 21
   lane: 2
   route: null
@@ -386,6 +413,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 22
   lane: 2
   route: null
@@ -397,6 +425,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 23
   lane: 2
   route: null
@@ -408,6 +437,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 24
   lane: 2
   route: null
@@ -419,6 +449,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 25
   lane: 2
   route: null
@@ -432,6 +463,7 @@ vehicles:
     width: 2.5
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
   idm_mobil:
     idm:
       max_accel: 0.3
@@ -455,6 +487,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 27
   lane: 2
   route: null
@@ -466,6 +499,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 28
   lane: 2
   route: null
@@ -479,6 +513,7 @@ vehicles:
     width: 2.5
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
   idm_mobil:
     idm:
       max_accel: 0.3
@@ -502,6 +537,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 30
   lane: 3
   route: null
@@ -513,6 +549,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 31
   lane: 3
   route: null
@@ -526,6 +563,7 @@ vehicles:
     width: 2.5
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
   idm_mobil:
     idm:
       max_accel: 0.3
@@ -549,6 +587,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 33
   lane: 3
   route: null
@@ -560,6 +599,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 34
   lane: 3
   route: null
@@ -573,6 +613,7 @@ vehicles:
     width: 2.5
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
   idm_mobil:
     idm:
       max_accel: 0.3
@@ -596,6 +637,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 36
   lane: 3
   route: null
@@ -607,6 +649,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 37
   lane: 3
   route: null
@@ -618,6 +661,7 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
 - id: 38
   lane: 3
   route: null
@@ -631,6 +675,7 @@ vehicles:
     width: 2.5
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false
   idm_mobil:
     idm:
       max_accel: 0.3
@@ -654,3 +699,4 @@ vehicles:
   size: null
   assumed_others_speed_weight: null
   envelope: null
+  intentions: false

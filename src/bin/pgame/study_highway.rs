@@ -66,14 +66,15 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     write("table.md", &highway::markdown(&result))?;
     write("table.json", &highway::json(&result)?)?;
     write("collisions.csv", &highway::collisions_csv(&result))?;
-    // A scenario file per collision, for `pgame simulate --scenario`.
+    // A scenario file per collision and per episode that left the road, for
+    // `pgame simulate --scenario`.
     let mut replays = 0;
     for c in &result.columns {
         for o in &c.outcomes {
-            if let Some(k) = &o.collision {
-                let sc = study.scenario(c.method, args.seed, k.situation);
+            if o.collision.is_some() || o.off_road {
+                let sc = study.scenario(c.method, args.seed, o.situation);
                 let text = serde_saphyr::to_string(&sc).context("serialising a replay scenario")?;
-                let path = out.join(highway::replay_name(c.method, k.situation));
+                let path = out.join(highway::replay_name(c.method, o.situation));
                 if let Some(parent) = path.parent() {
                     std::fs::create_dir_all(parent)?;
                 }
@@ -85,7 +86,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     }
     print!("{}", highway::markdown(&result));
     println!(
-        "\n{} methods x {} episodes in {:.1} s ({} threads); {} collision replays; outputs in {}",
+        "\n{} methods x {} episodes in {:.1} s ({} threads); {} replays (collisions, off road); outputs in {}",
         methods.len(),
         args.episodes,
         elapsed,

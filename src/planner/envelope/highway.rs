@@ -51,6 +51,11 @@
 //! both stay in one lane and nobody stops within `rho` (the stopping positions bound the
 //! gap); it is [`rss_longitudinal_distance`].
 //!
+//! A lane change towards a lane the road does not have (left of the leftmost, right of the
+//! rightmost lane) is never safe: the drivable area ends there. (The game's off-road cost
+//! makes it expensive, but when the envelope has removed everything else it would be the
+//! game's only choice; the minimal-risk action must win then.)
+//!
 //! If no action is safe, the restriction is the minimal-risk action alone: the strongest
 //! braking available, keeping the lane.
 //!
@@ -296,7 +301,12 @@ fn restrict_finite(
     let all = candidates(actions, p);
     let mut safe = Vec::with_capacity(all.len());
     let mut binding: Vec<(Binding, f64)> = Vec::new();
+    let lane = ego.road.lane_of(ego.d0);
+    let on_road = |a: &Action| (0..ego.road.lanes() as i64).contains(&(lane + a.lane.delta()));
     for a in &all {
+        if !on_road(a) {
+            continue;
+        }
         match first_violation(ego, scene, a, p) {
             None => safe.push(*a),
             Some(o) => {
