@@ -15,6 +15,8 @@
 //!   scene, record the predictions), used by the simulator and the node alike.
 //! - [`control`]: the plan as a path and the tracking law (pure pursuit) that turns it into a
 //!   command at control rate from the latest state, with the actuator model of a real plant.
+//! - [`manoeuvre`]: a lane change in progress, remembered from decision to decision until it
+//!   settles or is aborted, restricting the vehicle's own lane choices meanwhile.
 //!
 //! The simulator's `ne` behaviour and the ROS planner node both reach it through
 //! [`crate::sim::planner::build_restricted_game`].
@@ -23,4 +25,5 @@ pub mod beliefs;
 pub mod control;
 pub mod envelope;
 pub mod intentions;
+pub mod manoeuvre;
 pub mod tracks;

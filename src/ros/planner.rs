@@ -11,8 +11,9 @@
 //! acceleration, and the pure-pursuit steering on the path from the state now, or on a
 //! route the steering its curvature gives), every agent's equilibrium rollout a predicted
 //! trajectory. Between decisions the node's control loop calls [`Planner::control_command`]
-//! with the latest ego state. An ego between two lanes keeps to those two
-//! ([`crate::planner::control::hold_lane_change`]).
+//! with the latest ego state. A lane change in progress is part of the state a decision
+//! starts from: the planner remembers it until it settles or is aborted, and meanwhile
+//! the ego chooses between finishing and aborting it ([`crate::planner::manoeuvre`]).
 //!
 //! On an intersection every vehicle names its route (`VehicleState.route`); its station
 //! along the route is `VehicleState.station` when that agrees with `x, y`, else the
@@ -21,13 +22,14 @@
 
 use std::collections::{HashMap, HashSet};
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::game::BoxDims;
 use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, Weights};
 use crate::planner::control::{self, PathPoint, PurePursuitParams};
 use crate::planner::envelope::{EnvelopeParams, Restriction};
+use crate::planner::manoeuvre::{self, LaneChangeHold};
 use crate::road::{Highway, Route};
 use crate::sim::planner::{
     build_restricted_game, solve_for, ActionKind, Observed, Plan, PlannerConfig as SimPlannerConfig,
@@ -842,6 +844,9 @@ pub struct Planner {
     /// The solver a scenario names (pfo without one); `solver: ""` means this one.
     default_kind: SolverKind,
     kind: SolverKind,
+    /// The ego's lane change in progress, from one decision to the next: the only state a
+    /// decision carries over (shared with the planner a reconfiguration builds).
+    manoeuvre: Arc<Mutex<LaneChangeHold>>,
 }
 
 /// A scenario's per-vehicle settings that shape the game the way `pgame simulate` plays it.
@@ -934,6 +939,7 @@ impl Planner {
             scenario_vehicles,
             default_kind,
             kind,
+            manoeuvre: Arc::default(),
         })
     }
 
@@ -959,13 +965,15 @@ impl Planner {
                 });
             }
         }
-        Self::with(
+        let mut p = Self::with(
             cfg,
             self.env.clone(),
             self.sim_cfg.clone(),
             self.default_kind,
             self.scenario_vehicles.clone(),
-        )
+        )?;
+        p.manoeuvre = Arc::clone(&self.manoeuvre);
+        Ok(p)
     }
 
     /// Name of the solver in use (`pfo`, `brd`).
@@ -1200,6 +1208,7 @@ impl Planner {
         let solver = self.solver(budget);
         let mut plan = solve_for(&game, me, solver.as_ref())?;
         plan.envelope = restriction;
+        self.remember_manoeuvre(ego, &plan.action);
         let mut d = self.decision_from(&game, &plan, ego, &ego_kin);
         d.status.reference_speed = reference_speed;
         Ok(d)
@@ -1270,8 +1279,8 @@ impl Planner {
         }
     }
 
-    /// The game with the ego's set restricted by [`control::hold_lane_change`]: a lane change
-    /// in progress is finished or aborted, not extended to a third lane.
+    /// The game with the ego's set restricted by the lane change in progress
+    /// ([`LaneChangeHold::restrict`]): finished or aborted, not extended to a third lane.
     fn hold_manoeuvre(
         &self,
         game: Game,
@@ -1281,14 +1290,21 @@ impl Planner {
         let (Some(road), Some(i)) = (self.road(), game.index_of(me)) else {
             return Ok(game);
         };
-        let d = road.to_frenet(ego.x, ego.y).d;
-        let Some(held) = control::hold_lane_change(road, d, &game.agents()[i].actions) else {
+        let hold = *self.manoeuvre.lock().unwrap_or_else(|p| p.into_inner());
+        let Some(held) = hold.restrict(road, &model_state(ego), &game.agents()[i].actions) else {
             return Ok(game);
         };
-        let mut agents = game.agents().to_vec();
-        agents[i].actions = held;
-        Game::new(game.env().clone(), agents, *game.config())
+        manoeuvre::with_own_actions(&game, me, held)
             .map_err(|source| DecideError::Sim(crate::sim::SimError::Game { id: me.0, source }))
+    }
+
+    /// Remembers the lane change `action` starts, continues or aborts from `ego`'s state
+    /// ([`LaneChangeHold::record`]).
+    fn remember_manoeuvre(&self, ego: &msgs::VehicleState, action: &Action) {
+        if let Some(road) = self.road() {
+            let mut hold = self.manoeuvre.lock().unwrap_or_else(|p| p.into_inner());
+            hold.record(road, &model_state(ego), action);
+        }
     }
 
     /// The lane the action drives to (highway) or the ego's route (intersection).
@@ -1842,6 +1858,38 @@ mod tests {
         let slow = [car(1, 20.0, 1, 15.0)];
         let d = p.decide(&ego, &slow, None).expect("decision");
         assert_ne!(d.status.lane_change, 1, "{}", d.status.manoeuvre);
+    }
+
+    #[test]
+    fn a_change_under_way_is_remembered_past_the_target_centre() {
+        let cfg = cfg_with(&["-p", "envelope.enabled:=false"]);
+        // A slow car ahead in lane 0, lanes 1 and 2 free: the ego changes to lane 1.
+        let p = Planner::new(cfg.clone()).expect("planner");
+        let ego = car(0, 0.0, 0, 25.0);
+        let d = p
+            .decide(&ego, &[car(1, 25.0, 0, 15.0)], None)
+            .expect("decision");
+        assert_eq!(d.status.lane_change, 1, "{}", d.status.manoeuvre);
+        assert_eq!(d.status.target_lane, 1);
+        // A fast plant has overshot lane 1's centre by 1.6 m, still heading left, and a slow
+        // car is now ahead in lane 1: without the memory the game goes on to lane 2 ...
+        let mut past = car(0, 40.0, 1, 25.0);
+        past.y = 9.1;
+        past.phi = 0.05;
+        let slow = [car(2, 65.0, 1, 15.0)];
+        let fresh = Planner::new(cfg).expect("planner");
+        let f = fresh.decide(&past, &slow, None).expect("decision");
+        assert_eq!(f.status.lane_change, 1, "{}", f.status.manoeuvre);
+        // ... with it, the change to lane 1 is finished (or aborted), and survives a
+        // reconfiguration.
+        let p = p.reconfigure(p.cfg.clone()).expect("reconfigured");
+        let h = p.decide(&past, &slow, None).expect("decision");
+        assert_ne!(h.status.lane_change, 1, "{}", h.status.manoeuvre);
+        assert!(
+            [0, 1].contains(&h.status.target_lane),
+            "{}",
+            h.status.target_lane
+        );
     }
 
     #[test]

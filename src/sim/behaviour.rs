@@ -202,8 +202,13 @@ impl Behaviour {
                     }
                     None => &world.config().planner,
                 };
-                let (game, _restriction) =
+                let (mut game, _restriction) =
                     build_restricted_game(world.env(), v.id, &observed, cfg)?;
+                // A command-driven ego holds its lane change in progress: its own set.
+                if let Some(held) = world.hold_manoeuvre(v.id, &game)? {
+                    key = format!("{key}/manoeuvre of {}", v.id.0);
+                    game = held;
+                }
                 let players: Vec<AgentId> = game.agents().iter().map(|a| a.id).collect();
                 if cache.step != world.step_index() {
                     cache.step = world.step_index();
@@ -252,8 +257,11 @@ impl Behaviour {
                     predicted: prepared.predicted.clone(),
                     ..world.config().planner.clone()
                 };
-                let (game, _restriction) =
+                let (mut game, _restriction) =
                     build_restricted_game(env, v.id, &prepared.vehicles, &cfg)?;
+                if let Some(held) = world.hold_manoeuvre(v.id, &game)? {
+                    game = held;
+                }
                 let plan = solve_for(&game, v.id, solver.as_ref())?;
                 intentions.record(
                     now,

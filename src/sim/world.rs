@@ -5,8 +5,9 @@ use super::behaviour::{Behaviour, Decision, SolveCache};
 use super::collision::{BoxDims, OrientedBox};
 use super::planner::{Observed, PlannerConfig};
 use super::SimError;
-use crate::game::{advance_1d, Action, AgentId, Environment, Kinematics, Weights};
+use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, Weights};
 use crate::planner::control::{self, Actuator, PathPoint, PurePursuitParams};
+use crate::planner::manoeuvre::{self, LaneChangeHold};
 use crate::road::Route;
 use crate::solve::Status;
 use crate::vehicle::{BicycleParams, LaneChoice, LaneDriver, VehicleState};
@@ -35,6 +36,9 @@ pub struct Tracker {
     pub control_steps: u64,
     /// The path of the last decision.
     path: Vec<PathPoint>,
+    /// The lane change in progress, part of the state the next decision starts from, as
+    /// the ROS planner node keeps it ([`crate::planner::manoeuvre`]).
+    hold: LaneChangeHold,
 }
 
 impl CommandPlant {
@@ -69,7 +73,13 @@ impl Tracker {
             pursuit,
             control_steps: control_steps.max(1),
             path: Vec::new(),
+            hold: LaneChangeHold::default(),
         }
+    }
+
+    /// The lane change in progress.
+    pub fn lane_change(&self) -> &LaneChangeHold {
+        &self.hold
     }
 }
 
@@ -433,6 +443,35 @@ impl World {
         self.plant.as_ref()
     }
 
+    /// `game` (vehicle `id`'s) with `id`'s own strategy set restricted by the lane change it
+    /// has in progress ([`LaneChangeHold::restrict`]), when `id` is the ego with a command
+    /// plant the simulator tracks for (the planner side then remembers the change from
+    /// decision to decision, as the ROS planner node does). `None`: nothing restricted.
+    pub fn hold_manoeuvre(&self, id: AgentId, game: &Game) -> Result<Option<Game>, SimError> {
+        let (Some(tr), Environment::Highway(road), true) = (
+            self.plant.as_ref().and_then(|p| p.tracker.as_ref()),
+            &self.env,
+            id == self.ego,
+        ) else {
+            return Ok(None);
+        };
+        let (Some(v), Some(k)) = (
+            self.index_of(id).map(|i| &self.vehicles[i]),
+            game.index_of(id),
+        ) else {
+            return Ok(None);
+        };
+        let Motion::Highway { state, .. } = &v.motion else {
+            return Ok(None);
+        };
+        let Some(held) = tr.hold.restrict(road, state, &game.agents()[k].actions) else {
+            return Ok(None);
+        };
+        manoeuvre::with_own_actions(game, id, held)
+            .map(Some)
+            .map_err(|source| SimError::Game { id: id.0, source })
+    }
+
     /// A command for the command-driven ego, stamped `stamp` (s of simulated time): takes
     /// effect `latency` after the stamp. Refused without a command plant or when non-finite.
     pub fn command_ego(&mut self, stamp: f64, accel: f64, steer: f64) -> Result<(), SimError> {
@@ -501,6 +540,7 @@ impl World {
                         ..self.config.planner.game
                     };
                     tr.path = control::highway_path(road, &game, state, &action, None);
+                    tr.hold.record(road, state, &action);
                 }
                 if let (Environment::Highway(road), Motion::Highway { state, driver }) =
                     (&self.env, &mut v.motion)
