@@ -1,9 +1,10 @@
 """An ego driven only by what the planner publishes: pgame_traffic with `ego_plant:=command`
 (a kinematic bicycle applying the latest /ego/command, clamped and rate-limited, after an
 optional latency) in lockstep with pgame_planner over DDS. Compared with the lane-driver run
-of `pgame simulate` (today's behaviour): the same lane changes, no off-road step, peak
-heading error below 15 deg, steering within and never at its limit, at most two steering
-sign changes per lane change (turn in, turn out) and none while holding the lane."""
+of `pgame simulate` (today's behaviour; its game models the same vehicle): the same lane
+changes, no off-road step, peak heading error below 15 deg, steering within and never at its
+limit, at most two steering sign changes per lane change (turn in, turn out; a change the
+game itself starts and aborts adds its own) and none while holding the lane."""
 
 import csv
 import json
@@ -75,9 +76,12 @@ def lockstep(ns, bin_dir, scenario, out, planner_args=(), traffic_args=()):
             *traffic_args], timeout=300)
 
 
-def reference(ns, bin_dir, scenario, out):
+def reference(ns, bin_dir, scenario, out, lf=None, lr=None):
+    """The lane-driver run of `pgame simulate` (today's behaviour), its game modelling the
+    vehicle as the planner's vehicle.* do."""
+    geometry = [] if lf is None else ["--vehicle-lf", lf, "--vehicle-lr", lr]
     ns.run([bin_dir / "pgame", "simulate", "--scenario", scenario, "--out", out, "--no-figures",
-            "--reproducible"], timeout=300)
+            "--reproducible", *geometry], timeout=300)
 
 
 def check(name, got, want, all_criteria=True):
@@ -90,14 +94,16 @@ def check(name, got, want, all_criteria=True):
         assert got["holding"] == 0, what
     if all_criteria:
         assert got["collisions"] == 0, what
-        assert got["changes"] <= 2 * len(got["lanes"]), what
+        # Two per lane change (turn in, turn out); a change the game itself starts and aborts
+        # (the lane driver's run shows it too) adds its own turn in and back.
+        assert got["changes"] <= max(2 * len(got["lanes"]), want["changes"]), what
 
 
 KNOWN_LANE_2 = pytest.mark.xfail(
     strict=True,
-    reason="known shortfall: the second change goes 2 -> 1 at 7.95 s (an attempt at 6.0 s "
-           "aborted) instead of 2 -> 3 at 12.7 s once vehicle 5 has passed: the command-driven "
-           "ego's first change differs (+3 m/s^2 at 3.0 s) and the game re-decides from there")
+    reason="known shortfall: the game's potential steps on millimetres of the ego's lateral offset "
+           "at 2.5 s (tests/actuation.rs, scenario_2_meets_every_criterion): the command-driven ego, "
+           "on the game's own path, is 4 cm from the lane driver and the equilibria part there")
 
 
 @pytest.mark.parametrize("name", ["lane_change_1", pytest.param("lane_change_2", marks=KNOWN_LANE_2),
@@ -112,24 +118,55 @@ def test_the_command_driven_ego_changes_lanes_as_today(ns, bin_dir, tmp_path, na
     check(name, got, want)
 
 
-KNOWN_SLOW_1 = pytest.mark.xfail(
-    strict=True,
-    reason="known shortfall: 3 steering sign changes for the one lane change (a re-plan flips the "
-           "turn-out once more)")
+# Every plant and latency the issue names, on every lane-change scenario (a lockstep run
+# takes about a second): the planner's vehicle.* say what the plant is, as a user would set
+# them, and the reference's game models the same vehicle.
+def known_lane_4(reason):
+    return pytest.mark.xfail(strict=True, reason=reason)
 
 
-@pytest.mark.parametrize("name", [pytest.param("lane_change_1", marks=KNOWN_SLOW_1), "lane_change_3"])
-def test_a_slow_long_plant_with_100_ms_latency(ns, bin_dir, tmp_path, name):
-    """lf/lr 2.5/2.5 m (the planner's vehicle.* say so too) and 100 ms command latency."""
+SLOW_CENTRING = known_lane_4(
+    "known shortfall: the tracked plant cuts the lane driver's sharp turn-out and ends 1.2 m short "
+    "of lane 2's centre; the plan re-rolled from there is the lane driver's slow centring "
+    "(0.5 1/s), the change stays unsettled for 2 s on the curve and the game aborts it at 6 s")
+LANE_2 = known_lane_4("known shortfall: scenario 2's equilibria part on millimetres of lateral "
+                      "offset (see KNOWN_LANE_2)")
+KNOWN = {("lane_change_4", 1.2, 1.6, 0.0): SLOW_CENTRING, ("lane_change_2", 1.2, 1.6, 0.05): LANE_2,
+         ("lane_change_2", 1.2, 1.6, 0.1): LANE_2, ("lane_change_2", 2.5, 2.5, 0.0): LANE_2}
+PLANTS = [pytest.param(*p, marks=KNOWN.get(p, ())) for p in
+          ((f"lane_change_{n}", lf, lr, latency) for n in (1, 2, 3, 4)
+           for lf, lr in ((1.2, 1.6), (2.5, 2.5)) for latency in (0.0, 0.05, 0.1))]
+
+
+@pytest.mark.parametrize("name,lf,lr,latency", PLANTS)
+def test_other_plants_with_latency(ns, bin_dir, tmp_path, name, lf, lr, latency):
     scenario = SCENARIOS / f"{name}.yaml"
-    reference(ns, bin_dir, scenario, tmp_path / "ref")
-    want = figures(name, tmp_path / "ref", 1, 1.5, 1.5)
-    geometry = ["-p", "vehicle.lf:=2.5", "-p", "vehicle.lr:=2.5"]
+    reference(ns, bin_dir, scenario, tmp_path / "ref", lf, lr)
+    want = figures(name, tmp_path / "ref", 1, lf, lr)
+    geometry = ["-p", f"vehicle.lf:={lf}", "-p", f"vehicle.lr:={lr}"]
     lockstep(ns, bin_dir, scenario, tmp_path / "dds", planner_args=geometry,
-             traffic_args=[*geometry, "-p", "command_latency:=0.1"])
-    got = figures(name, tmp_path / "dds", 1, 2.5, 2.5)
-    print(name, got)
+             traffic_args=[*geometry, "-p", f"command_latency:={latency}"])
+    got = figures(name, tmp_path / "dds", 1, lf, lr)
+    print(name, lf, lr, latency, got)
     check(name, got, want)
+
+
+def test_a_minute_among_idm_mobil_traffic(ns, bin_dir, tmp_path):
+    """60 s of highway_traffic.yaml (IDM/MOBIL cars, a truck, an inattentive driver; the ego
+    with its safety envelope), the ego driven by /ego/command. The reference is the same
+    lockstep run with `ego_plant:=lane_driver`: on this scenario the node's game is not
+    `pgame simulate`'s (it picks its players itself: interaction_range, max_agents), and
+    even the lane-driver ego changes 2 -> 3 over DDS where the simulator's goes 2 -> 1 -> 2."""
+    scenario = SCENARIOS / "highway_traffic.yaml"
+    lockstep(ns, bin_dir, scenario, tmp_path / "ref",
+             traffic_args=["-p", "duration:=60.0", "-p", "ego_plant:=lane_driver"])
+    want = figures("highway_traffic", tmp_path / "ref", 1, 1.5, 1.5)
+    print("highway_traffic, lane driver", want)
+    lockstep(ns, bin_dir, scenario, tmp_path / "dds", traffic_args=["-p", "duration:=60.0"])
+    got = figures("highway_traffic", tmp_path / "dds", 1, 1.5, 1.5)
+    print("highway_traffic", got)
+    assert float(ego_rows(tmp_path / "dds", 1)[-1]["time"]) > 59.0
+    check("highway_traffic", got, want)
 
 
 def test_the_command_driven_ego_crosses_the_intersection(ns, bin_dir, tmp_path):

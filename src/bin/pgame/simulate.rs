@@ -35,10 +35,12 @@ pub struct SimulateArgs {
     /// `--ego-plant command`: delay from command to effect, s.
     #[arg(long, default_value_t = 0.0)]
     command_latency: f64,
-    /// `--ego-plant command`: the ego's centre of mass to front axle, m (default: the game's).
+    /// The ego's centre of mass to front axle, m (default: the scenario's game bicycle): the
+    /// command plant's and the game's model (as `vehicle.lf` on both ROS nodes).
     #[arg(long)]
     vehicle_lf: Option<f64>,
-    /// `--ego-plant command`: the ego's centre of mass to rear axle, m (default: the game's).
+    /// The ego's centre of mass to rear axle, m (default: the scenario's game bicycle): the
+    /// command plant's and the game's model (as `vehicle.lr` on both ROS nodes).
     #[arg(long)]
     vehicle_lr: Option<f64>,
     /// Scenario file (params/scenarios/*.yaml).
@@ -101,7 +103,22 @@ pub fn command_plant(
 }
 
 pub fn run(args: SimulateArgs) -> Result<()> {
-    let scenario = Scenario::load(&args.scenario)?;
+    let mut scenario = Scenario::load(&args.scenario)?;
+    // The planner knows its vehicle: the game models the ego (and, the model being common,
+    // every agent) with the given geometry, as the ROS planner's `vehicle.*` do.
+    for (name, v) in [
+        ("--vehicle-lf", args.vehicle_lf),
+        ("--vehicle-lr", args.vehicle_lr),
+    ] {
+        if let Some(v) = v {
+            if !(v.is_finite() && v > 0.0 && v <= 10.0) {
+                anyhow::bail!("{name} must be in (0, 10] m, got {v}");
+            }
+        }
+    }
+    let bicycle = &mut scenario.game.bicycle;
+    bicycle.lf = args.vehicle_lf.unwrap_or(bicycle.lf);
+    bicycle.lr = args.vehicle_lr.unwrap_or(bicycle.lr);
     let opts = RunOptions {
         solver: args.solver.map(|s| match s {
             SolverArg::Pfo => SolverKind::Pfo,
@@ -115,12 +132,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     }
     let mut world = scenario.build_world(opts)?;
     if args.ego_plant == EgoPlantArg::Command {
-        let plant = command_plant(
-            &world,
-            args.command_latency,
-            args.vehicle_lf,
-            args.vehicle_lr,
-        )?;
+        let plant = command_plant(&world, args.command_latency, None, None)?;
         world.set_ego_plant(plant);
     }
     let env = world.env().clone();
