@@ -70,22 +70,11 @@ pub struct SimulateArgs {
     no_figures: bool,
 }
 
-/// The simulator's command-driven ego: the game's bicycle unless `lf`/`lr` are given, the
-/// default actuator with `latency`, pure pursuit every integration step (20 Hz at 0.05 s).
-pub fn command_plant(
-    world: &pgame::sim::World,
-    latency: f64,
-    lf: Option<f64>,
-    lr: Option<f64>,
-) -> Result<CommandPlant> {
-    let mut bicycle = world.config().planner.game.bicycle;
-    bicycle.lf = lf.unwrap_or(bicycle.lf);
-    bicycle.lr = lr.unwrap_or(bicycle.lr);
-    for (name, v) in [("--vehicle-lf", bicycle.lf), ("--vehicle-lr", bicycle.lr)] {
-        if !(v.is_finite() && v > 0.0 && v <= 10.0) {
-            anyhow::bail!("{name} must be in (0, 10] m, got {v}");
-        }
-    }
+/// The simulator's command-driven ego: the game's bicycle (the vehicle the planner knows),
+/// the default actuator with `latency`, pure pursuit every integration step (20 Hz at
+/// 0.05 s).
+pub fn command_plant(world: &pgame::sim::World, latency: f64) -> Result<CommandPlant> {
+    let bicycle = world.config().planner.game.bicycle;
     let actuator = ActuatorParams {
         latency,
         ..ActuatorParams::default()
@@ -132,7 +121,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     }
     let mut world = scenario.build_world(opts)?;
     if args.ego_plant == EgoPlantArg::Command {
-        let plant = command_plant(&world, args.command_latency, None, None)?;
+        let plant = command_plant(&world, args.command_latency)?;
         world.set_ego_plant(plant);
     }
     let env = world.env().clone();
