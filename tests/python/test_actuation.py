@@ -121,15 +121,15 @@ def test_the_command_driven_ego_changes_lanes_as_today(ns, bin_dir, tmp_path, na
 # Every plant and latency the issue names, on every lane-change scenario (a lockstep run
 # takes about a second): the planner's vehicle.* say what the plant is, as a user would set
 # them, and the reference's game models the same vehicle.
-def known_lane_4(reason):
+def known_shortfall(reason):
     return pytest.mark.xfail(strict=True, reason=reason)
 
 
-SLOW_CENTRING = known_lane_4(
+SLOW_CENTRING = known_shortfall(
     "known shortfall: the tracked plant cuts the lane driver's sharp turn-out and ends 1.2 m short "
     "of lane 2's centre; the plan re-rolled from there is the lane driver's slow centring "
     "(0.5 1/s), the change stays unsettled for 2 s on the curve and the game aborts it at 6 s")
-LANE_2 = known_lane_4("known shortfall: scenario 2's equilibria part on millimetres of lateral "
+LANE_2 = known_shortfall("known shortfall: scenario 2's equilibria part on millimetres of lateral "
                       "offset (see KNOWN_LANE_2)")
 KNOWN = {("lane_change_4", 1.2, 1.6, 0.0): SLOW_CENTRING, ("lane_change_2", 1.2, 1.6, 0.05): LANE_2,
          ("lane_change_2", 1.2, 1.6, 0.1): LANE_2, ("lane_change_2", 2.5, 2.5, 0.0): LANE_2}
