@@ -17,6 +17,8 @@
 //!   vehicle, shared by the simulator's `ne` behaviour with intentions and the ROS node.
 //! - [`control`]: the plan as a path and the tracking law (pure pursuit) that turns it into a
 //!   command at control rate from the latest state, with the actuator model of a real plant.
+//! - [`manoeuvre`]: a lane change in progress, remembered from decision to decision until it
+//!   settles or is aborted, restricting the vehicle's own lane choices meanwhile.
 //!
 //! The simulator's `ne` behaviour with intentions and the ROS planner node both decide
 //! through [`decider::Decider`]; the game itself comes from
@@ -27,4 +29,5 @@ pub mod control;
 pub mod decider;
 pub mod envelope;
 pub mod intentions;
+pub mod manoeuvre;
 pub mod tracks;

@@ -203,8 +203,13 @@ impl Behaviour {
                     }
                     None => &world.config().planner,
                 };
-                let (game, _restriction) =
+                let (mut game, _restriction) =
                     build_restricted_game(world.env(), v.id, &observed, cfg)?;
+                // A command-driven ego holds its lane change in progress: its own set.
+                if let Some(held) = world.hold_manoeuvre(v.id, &game)? {
+                    key = format!("{key}/manoeuvre of {}", v.id.0);
+                    game = held;
+                }
                 let players: Vec<AgentId> = game.agents().iter().map(|a| a.id).collect();
                 if cache.step != world.step_index() {
                     cache.step = world.step_index();
@@ -259,7 +264,8 @@ impl Behaviour {
                     v.id,
                     &observed,
                     &|_| true,
-                    &|g| Ok(g),
+                    // A command-driven ego holds its lane change in progress: its own set.
+                    &|g| Ok(world.hold_manoeuvre(v.id, &g)?.unwrap_or(g)),
                     solver.as_ref(),
                 )?;
                 let mut plan = PlanInfo::of(decided.plan.solution, decided.plan.players);
