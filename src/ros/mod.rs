@@ -8,5 +8,6 @@ pub mod node;
 pub mod params_srv;
 pub mod planner;
 pub mod planner_node;
+pub mod service;
 pub mod topic;
 pub mod traffic_node;

@@ -1,7 +1,7 @@
 //! A ROS 2 node over `ros2-client`: name, namespace and remapping from `--ros-args`,
 //! `ROS_DOMAIN_ID`, typed publishers and subscriptions, terminal + `/rosout` logging,
-//! `/clock` for `use_sim_time`, and the parameter services served with the request/reply
-//! mapping of the RMW the user runs (`RMW_IMPLEMENTATION`).
+//! `/clock` for `use_sim_time`, and the parameter services, answered in whichever
+//! request/reply mapping each caller uses (`RMW_IMPLEMENTATION` pins one).
 //!
 //! This file and `params_srv.rs` are the only ones that touch the `ros2-client` API; an
 //! upgrade of the pinned version should touch nothing else.
@@ -51,13 +51,22 @@ pub fn default_qos() -> QosProfile {
         .history(History::KeepLast { depth: 10 })
 }
 
-/// Which request/reply mapping the parameter services use, from `RMW_IMPLEMENTATION`:
-/// Cyclone's own mapping for `rmw_cyclonedds_cpp`, the "Enhanced" one otherwise (Fast DDS,
-/// Jazzy's default, and Connext in its default "extended" mode).
-pub fn service_mapping_from_env(rmw: Option<&str>) -> ServiceMapping {
-    match rmw {
-        Some(r) if r.contains("cyclonedds") => ServiceMapping::Cyclone,
-        _ => ServiceMapping::Enhanced,
+/// `/parameter_events` as rclcpp declares it: reliable, volatile, keep last 1000.
+pub fn parameter_events_qos() -> QosProfile {
+    default_qos().history(History::KeepLast { depth: 1000 })
+}
+
+/// The request/reply mapping `RMW_IMPLEMENTATION` pins for the parameter services:
+/// Cyclone's own for `rmw_cyclonedds_cpp`, the "Enhanced" one for Fast DDS and Connext
+/// (in its default "extended" mode); `None` (unset or another RMW) serves both, each
+/// request in the mapping it came in (see `service.rs`).
+pub fn service_mapping_from_env(rmw: Option<&str>) -> Option<ServiceMapping> {
+    match rmw.map(str::trim) {
+        Some(r) if r.contains("cyclonedds") => Some(ServiceMapping::Cyclone),
+        Some(r) if r.contains("fastrtps") || r.contains("fastdds") || r.contains("connext") => {
+            Some(ServiceMapping::Enhanced)
+        }
+        _ => None,
     }
 }
 
@@ -222,7 +231,7 @@ pub struct RosNode {
     namespace: String,
     remaps: Vec<(String, String)>,
     store: Arc<ParamStore>,
-    mapping: ServiceMapping,
+    mapping: Option<ServiceMapping>,
     spinning: bool,
     sim_clock: Option<SimClock>,
 }
@@ -286,8 +295,12 @@ impl RosNode {
         }
         log::info!(
             target: "pgame::ros",
-            "node {} on ROS_DOMAIN_ID {domain}, parameter services in {mapping:?} mapping",
-            node.fully_qualified_name()
+            "node {} on ROS_DOMAIN_ID {domain}, parameter services in {} mapping",
+            node.fully_qualified_name(),
+            match mapping {
+                Some(m) => format!("the {m:?} (RMW_IMPLEMENTATION)"),
+                None => "each request's own (Cyclone or Enhanced)".to_string(),
+            }
         );
         Ok(RosNode {
             node,
@@ -438,8 +451,10 @@ impl RosNode {
             return Ok(());
         }
         let events_topic = self._context.get_parameter_events_topic();
+        let participant = self._context.domain_participant();
         let servers = super::params_srv::ParamServers::create(
             &mut self.node,
+            &participant,
             &events_topic,
             self.mapping,
             &self.name,
@@ -488,13 +503,14 @@ mod tests {
     fn mapping_follows_rmw() {
         assert_eq!(
             service_mapping_from_env(Some("rmw_cyclonedds_cpp")),
-            ServiceMapping::Cyclone
+            Some(ServiceMapping::Cyclone)
         );
         assert_eq!(
             service_mapping_from_env(Some("rmw_fastrtps_cpp")),
-            ServiceMapping::Enhanced
+            Some(ServiceMapping::Enhanced)
         );
-        assert_eq!(service_mapping_from_env(None), ServiceMapping::Enhanced);
+        assert_eq!(service_mapping_from_env(None), None);
+        assert_eq!(service_mapping_from_env(Some("")), None);
     }
 
     #[test]

@@ -5,8 +5,10 @@
 //!
 //! `ros2-client` 0.12.1 serves them itself only in the "Enhanced" request/reply mapping
 //! (Fast DDS style), which an `rmw_cyclonedds_cpp` client cannot use: the request arrives,
-//! the reply never matches. We create the servers with the mapping chosen from
-//! `RMW_IMPLEMENTATION` instead.
+//! the reply never matches. We serve them with [`DualServer`], which answers each request
+//! in the mapping it came in (Cyclone's header or Fast DDS's related sample identity), so
+//! `ros2 param` works whichever RMW the user runs; `RMW_IMPLEMENTATION`, when set, pins
+//! one mapping.
 //!
 //! Writes follow rclcpp: `set_parameters` applies each parameter on its own (one result
 //! each), `set_parameters_atomically` all or none. A value passes the same checks as at
@@ -22,13 +24,13 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 use futures::StreamExt;
-use ros2_client::dds::{Node, Publisher, Server, ServiceMapping};
+use ros2_client::dds::{Node, Publisher, ServiceMapping};
 use ros2_client::parameters::raw;
 use ros2_client::rcl_interfaces as rcl;
-use ros2_client::{Name, ServiceTypeName};
 
 use super::args::{ArgsError, ParamDecl, ParamValue, Params, USE_SIM_TIME};
 use super::node::NodeError;
+use super::service::DualServer;
 
 /// A node's rules between parameters, checked on a whole candidate set before a write is
 /// accepted (e.g. `time_budget < decision_period`).
@@ -199,7 +201,7 @@ impl ParamStore {
     }
 }
 
-type Srv<Q, A> = Server<Q, A>;
+type Srv<Q, A> = DualServer<Q, A>;
 
 /// The servers and the event writer, created before the node's spinner starts.
 pub struct ParamServers {
@@ -209,37 +211,39 @@ pub struct ParamServers {
     describe: Srv<rcl::DescribeParametersRequest, rcl::DescribeParametersResponse>,
     set: Srv<rcl::SetParametersRequest, rcl::SetParametersResponse>,
     set_atomic: Srv<rcl::SetParametersRequest, rcl::SetParametersAtomicallyResponse>,
-    events: Publisher<raw::ParameterEvent>,
+    events: Arc<Publisher<raw::ParameterEvent>>,
+    participant: ros2_client::dds::rustdds::DomainParticipant,
     node_fq: String,
 }
 
 impl ParamServers {
+    /// Creates the six services of `node` and its `/parameter_events` writer. `forced`
+    /// pins one request/reply mapping (`RMW_IMPLEMENTATION`); `None` serves both.
     pub fn create(
         node: &mut Node,
+        participant: &ros2_client::dds::rustdds::DomainParticipant,
         events_topic: &ros2_client::dds::rustdds::Topic,
-        mapping: ServiceMapping,
+        forced: Option<ServiceMapping>,
         node_name: &str,
     ) -> Result<ParamServers, NodeError> {
         let qos = super::node::default_qos();
         let fq = node.fully_qualified_name();
+        let base = if fq == "/" { String::new() } else { fq.clone() };
         macro_rules! server {
-            ($srv:literal, $ty:literal) => {{
-                let name = Name::new(&fq, $srv).map_err(|e| NodeError::BadName {
-                    name: format!("{fq}/{}", $srv),
-                    reason: e.to_string(),
-                })?;
-                node.create_server(
-                    mapping,
-                    &name,
-                    &ServiceTypeName::new("rcl_interfaces", $ty),
-                    qos.clone(),
-                    qos.clone(),
-                )
-                .map_err(|e| NodeError::Dds(format!("{node_name}: service {}: {e}", $srv)))?
-            }};
+            ($srv:literal, $ty:literal) => {
+                DualServer::create(
+                    node,
+                    participant,
+                    &format!("{base}/{}", $srv),
+                    "rcl_interfaces",
+                    $ty,
+                    &qos,
+                    forced,
+                )?
+            };
         }
         let events = node
-            .create_publisher(events_topic, None)
+            .create_publisher(events_topic, Some(super::node::parameter_events_qos()))
             .map_err(|e| NodeError::Dds(format!("{node_name}: /parameter_events: {e}")))?;
         Ok(ParamServers {
             list: server!("list_parameters", "ListParameters"),
@@ -248,7 +252,8 @@ impl ParamServers {
             describe: server!("describe_parameters", "DescribeParameters"),
             set: server!("set_parameters", "SetParameters"),
             set_atomic: server!("set_parameters_atomically", "SetParametersAtomically"),
-            events,
+            events: Arc::new(events),
+            participant: participant.clone(),
             node_fq: fq,
         })
     }
@@ -380,13 +385,44 @@ fn descriptor(store: &ParamStore, p: &Params, n: &str) -> raw::ParameterDescript
     }
 }
 
+/// How long the start-up announcement waits for `/parameter_events` subscribers that were
+/// there before the node to be discovered.
+const EVENT_READERS_WAIT: std::time::Duration = std::time::Duration::from_secs(2);
+
+/// Waits until every `/parameter_events` reader discovery has seen so far has had time to
+/// match our writer, or `limit` passes with none seen.
+async fn wait_for_event_readers(
+    participant: &ros2_client::dds::rustdds::DomainParticipant,
+    limit: std::time::Duration,
+) {
+    use ros2_client::dds::rustdds::RTPSEntity;
+    let own = participant.guid().prefix;
+    let start = tokio::time::Instant::now();
+    loop {
+        let seen = participant.discovered_readers().iter().any(|r| {
+            r.subscription_topic_data.topic_name() == "rt/parameter_events"
+                && r.reader_proxy.remote_reader_guid.prefix != own
+        });
+        if seen {
+            // Discovery reports a reader before the writer has matched it and sent its
+            // heartbeat; the match follows within a few event-loop turns.
+            tokio::time::sleep(std::time::Duration::from_millis(300)).await;
+            return;
+        }
+        if start.elapsed() >= limit {
+            return;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    }
+}
+
 /// Serves the requests and publishes the events until the process ends. `stamp` gives the
 /// events' time (ROS time, nanoseconds). The node's parameters are announced first
 /// (`new_parameters`).
 pub fn spawn(s: ParamServers, store: Arc<ParamStore>, stamp: Arc<dyn Fn() -> i64 + Send + Sync>) {
     let publish = {
         let stamp = Arc::clone(&stamp);
-        move |events: &Publisher<raw::ParameterEvent>,
+        move |events: &Arc<Publisher<raw::ParameterEvent>>,
               node: &str,
               new: Vec<(String, ParamValue)>,
               changed: Vec<(String, ParamValue)>| {
@@ -423,50 +459,62 @@ pub fn spawn(s: ParamServers, store: Arc<ParamStore>, stamp: Arc<dyn Fn() -> i64
             .iter()
             .map(|(n, v)| (n.clone(), v.clone()))
             .collect();
-        publish(&s.events, &s.node_fq, initial, Vec::new());
-        let list = s.list.receive_request_stream();
-        let get = s.get.receive_request_stream();
-        let types = s.types.receive_request_stream();
-        let describe = s.describe.receive_request_stream();
-        let set = s.set.receive_request_stream();
-        let set_atomic = s.set_atomic.receive_request_stream();
+        {
+            // rclcpp announces the parameters once at start on a volatile topic; a
+            // subscriber that was there first gets it only once discovery has matched it,
+            // so the announcement waits for that (briefly), without holding up the services.
+            let events = Arc::clone(&s.events);
+            let participant = s.participant.clone();
+            let node = s.node_fq.clone();
+            let publish = publish.clone();
+            tokio::spawn(async move {
+                wait_for_event_readers(&participant, EVENT_READERS_WAIT).await;
+                publish(&events, &node, initial, Vec::new());
+            });
+        }
+        let list = s.list.requests();
+        let get = s.get.requests();
+        let types = s.types.requests();
+        let describe = s.describe.requests();
+        let set = s.set.requests();
+        let set_atomic = s.set_atomic.requests();
         futures::pin_mut!(list, get, types, describe, set, set_atomic);
         loop {
             // One request at a time; reads answer from a snapshot, writes go through the
             // store's checks.
             futures::select! {
-                r = list.select_next_some() => if let Ok((id, req)) = r {
+                r = list.select_next_some() => { let (id, req) = r;
                     let names: Vec<String> = store.snapshot().iter().map(|(n, _)| n.clone()).collect();
                     let (names, prefixes) = list_names(&names, &req.prefixes, req.depth);
                     let resp = rcl::ListParametersResponse {
                         result: rcl::ListParametersResult { names, prefixes },
                     };
-                    if let Err(e) = s.list.async_send_response(id, resp).await {
+                    if let Err(e) = s.list.reply(id, resp).await {
                         log::warn!(target: "pgame::ros", "list_parameters reply: {e:?}");
                     }
                 },
-                r = get.select_next_some() => if let Ok((id, req)) = r {
+                r = get.select_next_some() => { let (id, req) = r;
                     let p = store.snapshot();
                     let values = req.names.iter().map(|n| to_raw(p.get(n))).collect();
-                    if let Err(e) = s.get.async_send_response(id, rcl::GetParametersResponse { values }).await {
+                    if let Err(e) = s.get.reply(id, rcl::GetParametersResponse { values }).await {
                         log::warn!(target: "pgame::ros", "get_parameters reply: {e:?}");
                     }
                 },
-                r = types.select_next_some() => if let Ok((id, req)) = r {
+                r = types.select_next_some() => { let (id, req) = r;
                     let p = store.snapshot();
                     let values = req.names.iter().map(|n| p.get(n).map_or(raw::ParameterType::NOT_SET, type_code)).collect();
-                    if let Err(e) = s.types.async_send_response(id, rcl::GetParameterTypesResponse { values }).await {
+                    if let Err(e) = s.types.reply(id, rcl::GetParameterTypesResponse { values }).await {
                         log::warn!(target: "pgame::ros", "get_parameter_types reply: {e:?}");
                     }
                 },
-                r = describe.select_next_some() => if let Ok((id, req)) = r {
+                r = describe.select_next_some() => { let (id, req) = r;
                     let p = store.snapshot();
                     let values = req.names.iter().map(|n| descriptor(&store, &p, n)).collect();
-                    if let Err(e) = s.describe.async_send_response(id, rcl::DescribeParametersResponse { values }).await {
+                    if let Err(e) = s.describe.reply(id, rcl::DescribeParametersResponse { values }).await {
                         log::warn!(target: "pgame::ros", "describe_parameters reply: {e:?}");
                     }
                 },
-                r = set.select_next_some() => if let Ok((id, req)) = r {
+                r = set.select_next_some() => { let (id, req) = r;
                     let (results, changed) = store.set_each(writes(&req));
                     for (w, r) in req.parameter.iter().zip(&results) {
                         if let Err(why) = r {
@@ -475,17 +523,17 @@ pub fn spawn(s: ParamServers, store: Arc<ParamStore>, stamp: Arc<dyn Fn() -> i64
                     }
                     publish(&s.events, &s.node_fq, Vec::new(), changed);
                     let results = results.into_iter().map(result).collect();
-                    if let Err(e) = s.set.async_send_response(id, rcl::SetParametersResponse { results }).await {
+                    if let Err(e) = s.set.reply(id, rcl::SetParametersResponse { results }).await {
                         log::warn!(target: "pgame::ros", "set_parameters reply: {e:?}");
                     }
                 },
-                r = set_atomic.select_next_some() => if let Ok((id, req)) = r {
+                r = set_atomic.select_next_some() => { let (id, req) = r;
                     let (r, changed) = store.set_atomically(writes(&req));
                     if let Err(why) = &r {
                         log::warn!(target: "pgame::ros", "set_parameters_atomically refused: {why}");
                     }
                     publish(&s.events, &s.node_fq, Vec::new(), changed);
-                    if let Err(e) = s.set_atomic.async_send_response(id, rcl::SetParametersAtomicallyResponse { result: result(r) }).await {
+                    if let Err(e) = s.set_atomic.reply(id, rcl::SetParametersAtomicallyResponse { result: result(r) }).await {
                         log::warn!(target: "pgame::ros", "set_parameters_atomically reply: {e:?}");
                     }
                 },

@@ -84,7 +84,6 @@ def main():
     client = rp.ParamClient(peer, node)
     scene = Scene(peer)
     out = dict(matched=scene.matched, warm_up=client.warm_up())
-    out["start_events"] = events(ev_r, 1.0)
     names = ["solver", "ego_desired_speed", "weights.pair", "time_budget", "max_agents",
              "fallback_deceleration", "decision_period"]
     t0 = time.monotonic()

@@ -308,8 +308,8 @@ class ParamClient:
 
 
 def event_reader(peer):
-    """A reader of /parameter_events; transient-local, so it also gets the last event
-    published before it joined (the node's start-up announcement)."""
+    """A reader of /parameter_events with rclcpp's QoS (reliable, volatile, keep last
+    1000): it sees the events published after it matched, like `ros2 topic echo`."""
     from cyclonedds.core import Policy, Qos
     from cyclonedds.sub import DataReader
     from cyclonedds.topic import Topic
@@ -317,8 +317,8 @@ def event_reader(peer):
 
     qos = Qos(
         Policy.Reliability.Reliable(duration(milliseconds=100)),
-        Policy.Durability.TransientLocal,
-        Policy.History.KeepLast(100),
+        Policy.Durability.Volatile,
+        Policy.History.KeepLast(1000),
     )
     topic = Topic(peer.dp, "rt/parameter_events", ParameterEvent, qos=qos)
     return DataReader(peer.dp, topic, qos=qos)

@@ -18,11 +18,8 @@ def test_parameters_change_live_with_checks_events_and_effect(ns, bin_dir):
     r = ns.peer(HERE / "param_peer.py", "/pgame_planner", timeout=120)
     assert r["matched"] and all(r["warm_up"].values()), r["warm_up"]
 
-    # start-up announcement: every parameter as new_parameters
-    start = [e for e in r["start_events"] if e["new"]]
-    assert start, r["start_events"]
-    assert start[-1]["node"] == "/pgame_planner"
-    assert {"solver", "weights.pair", "decision_period", "use_sim_time"} <= set(start[-1]["new"])
+    # (the start-up announcement reaches subscribers that were there first:
+    # test_conformance.py; this peer joins later, on a volatile topic, as in rclcpp)
 
     b = r["before"]
     assert (b["solver"], b["ego_desired_speed"], b["weights.pair"]) == ("", 30.0, 4.0), b
