@@ -451,13 +451,93 @@ fn flatten(
     }
 }
 
-/// A declared parameter: name, default (which fixes its type), description, a check, and
-/// whether it may change while the node runs.
+/// The physically sensible values of a parameter, announced in its ROS descriptor
+/// (`floating_point_range` / `integer_range`, so `ros2 param describe` and GUIs show them)
+/// and enforced on every write, at start-up and while the node runs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Range {
+    /// No bound beyond the declaration's check (bools).
+    Unbounded,
+    /// `[from, to]`, or `(from, to]` when `open_from` (ROS ranges are closed; the
+    /// descriptor's `additional_constraints` says the lower end is excluded).
+    Float { from: f64, to: f64, open_from: bool },
+    /// `[from, to]`.
+    Integer { from: i64, to: i64 },
+    /// A string of at most this many bytes.
+    MaxLen(usize),
+}
+
+impl Range {
+    /// `(0, to]`.
+    pub const fn above_zero(to: f64) -> Range {
+        Range::Float {
+            from: 0.0,
+            to,
+            open_from: true,
+        }
+    }
+    /// `[from, to]`.
+    pub const fn closed(from: f64, to: f64) -> Range {
+        Range::Float {
+            from,
+            to,
+            open_from: false,
+        }
+    }
+
+    /// Why `v` is outside, if it is.
+    pub fn check(&self, v: &ParamValue) -> Result<(), String> {
+        match (*self, v) {
+            (Range::Unbounded, _) => Ok(()),
+            (
+                Range::Float {
+                    from,
+                    to,
+                    open_from,
+                },
+                _,
+            ) => match v.as_f64() {
+                Some(x) if x.is_finite() && (x > from || (!open_from && x == from)) && x <= to => {
+                    Ok(())
+                }
+                Some(_) => Err(format!("{v} is out of range {}", self.describe())),
+                None => Ok(()),
+            },
+            (Range::Integer { from, to }, ParamValue::Integer(i)) if *i < from || *i > to => {
+                Err(format!("{v} is out of range {}", self.describe()))
+            }
+            (Range::MaxLen(n), ParamValue::String(s)) if s.len() > n => Err(format!(
+                "the value is {} bytes long, more than the limit of {n}",
+                s.len()
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// The range as a reader writes it: `(0, 5]`, `[1, 40]`, `at most 256 bytes`.
+    pub fn describe(&self) -> String {
+        match *self {
+            Range::Unbounded => "any".to_string(),
+            Range::Float {
+                from,
+                to,
+                open_from,
+            } => format!("{}{from}, {to}]", if open_from { "(" } else { "[" }),
+            Range::Integer { from, to } => format!("[{from}, {to}]"),
+            Range::MaxLen(n) => format!("at most {n} bytes"),
+        }
+    }
+}
+
+/// A declared parameter: name, default (which fixes its type), description, its range, a
+/// check, and whether it may change while the node runs.
 pub struct ParamDecl {
     pub name: &'static str,
     pub default: ParamValue,
     pub description: &'static str,
-    /// Returns a reason when the value is not acceptable.
+    /// The sensible values, checked before `check` and announced in the descriptor.
+    pub range: Range,
+    /// Returns a reason when the value is not acceptable (rules a range cannot say).
     pub check: fn(&ParamValue) -> Result<(), String>,
     /// Fixed once the node runs (`set_parameters` refuses it; the descriptor says
     /// `read_only`). Parameters the node reads only at start-up are read-only.
@@ -607,10 +687,13 @@ impl Params {
                 ),
             })?;
         if let Some(d) = decls.iter().find(|d| d.name == name) {
-            (d.check)(&value).map_err(|reason| ArgsError::BadParameter {
-                name: name.to_string(),
-                reason: format!("{reason} (from {source_desc})"),
-            })?;
+            d.range
+                .check(&value)
+                .and_then(|()| (d.check)(&value))
+                .map_err(|reason| ArgsError::BadParameter {
+                    name: name.to_string(),
+                    reason: format!("{reason} (from {source_desc})"),
+                })?;
         }
         self.values.insert(name.to_string(), value);
         Ok(())
@@ -661,6 +744,7 @@ mod tests {
                 name: "decision_period",
                 default: ParamValue::Double(0.5),
                 description: "s",
+                range: Range::Unbounded,
                 check: checks::positive,
                 read_only: false,
             },
@@ -668,6 +752,7 @@ mod tests {
                 name: "max_vehicles",
                 default: ParamValue::Integer(64),
                 description: "",
+                range: Range::Unbounded,
                 check: checks::positive_int,
                 read_only: false,
             },
@@ -675,6 +760,7 @@ mod tests {
                 name: "solver",
                 default: ParamValue::String("pfo_exact".into()),
                 description: "",
+                range: Range::Unbounded,
                 check: checks::non_empty,
                 read_only: false,
             },
@@ -682,10 +768,56 @@ mod tests {
                 name: "road.lane_width",
                 default: ParamValue::Double(5.0),
                 description: "",
+                range: Range::Unbounded,
                 check: checks::positive,
                 read_only: false,
             },
         ]
+    }
+
+    #[test]
+    fn ranges_refuse_outside_values_and_say_so() {
+        let r = Range::above_zero(5.0);
+        assert!(r.check(&ParamValue::Double(5.0)).is_ok());
+        assert!(r.check(&ParamValue::Double(1e-9)).is_ok());
+        let e = r
+            .check(&ParamValue::Double(0.0))
+            .expect_err("open lower end");
+        assert_eq!(e, "0.0 is out of range (0, 5]");
+        assert!(r.check(&ParamValue::Double(5.01)).is_err());
+        assert!(r.check(&ParamValue::Double(f64::NAN)).is_err());
+        assert!(Range::closed(0.0, 1.0)
+            .check(&ParamValue::Double(0.0))
+            .is_ok());
+        let i = Range::Integer { from: 1, to: 40 };
+        assert!(i.check(&ParamValue::Integer(40)).is_ok());
+        assert_eq!(
+            i.check(&ParamValue::Integer(41)),
+            Err("41 is out of range [1, 40]".to_string())
+        );
+        assert!(i.check(&ParamValue::Integer(0)).is_err());
+        let l = Range::MaxLen(3);
+        assert!(l.check(&ParamValue::String("abc".into())).is_ok());
+        assert!(l.check(&ParamValue::String("abcd".into())).is_err());
+        assert!(Range::Unbounded.check(&ParamValue::Bool(true)).is_ok());
+    }
+
+    #[test]
+    fn start_up_values_outside_the_range_are_errors() {
+        let decls = [ParamDecl {
+            name: "horizon_steps",
+            default: ParamValue::Integer(8),
+            description: "",
+            range: Range::Integer { from: 1, to: 40 },
+            check: checks::positive_int,
+            read_only: false,
+        }];
+        let args = parse_ros_args(["--ros-args", "-p", "horizon_steps:=41"]).expect("args");
+        let e = Params::resolve(&decls, &args, "/", "n").expect_err("out of range");
+        assert_eq!(
+            e.to_string(),
+            "parameter `horizon_steps`: 41 is out of range [1, 40] (from -p)"
+        );
     }
 
     #[test]

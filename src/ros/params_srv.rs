@@ -28,7 +28,7 @@ use ros2_client::dds::{Node, Publisher, ServiceMapping};
 use ros2_client::parameters::raw;
 use ros2_client::rcl_interfaces as rcl;
 
-use super::args::{ArgsError, ParamDecl, ParamValue, Params, USE_SIM_TIME};
+use super::args::{ArgsError, ParamDecl, ParamValue, Params, Range, USE_SIM_TIME};
 use super::node::NodeError;
 use super::service::DualServer;
 
@@ -369,19 +369,51 @@ fn descriptor(store: &ParamStore, p: &Params, n: &str) -> raw::ParameterDescript
         None if n == USE_SIM_TIME => "follow /clock instead of the system clock",
         None => "",
     };
+    let range = decl.map_or(Range::Unbounded, |d| d.range);
+    let (floating_point_range, integer_range) = ranges(&range);
+    let when = if decl.is_some_and(|d| !d.read_only) {
+        "checked as at start-up; a change takes effect at the next cycle"
+    } else {
+        "fixed while the node runs"
+    };
+    let additional_constraints = match range {
+        Range::Unbounded => when.to_string(),
+        r => format!("in {}; {when}", r.describe()),
+    };
     raw::ParameterDescriptor {
         name: n.to_string(),
         r#type: p.get(n).map_or(raw::ParameterType::NOT_SET, type_code),
         description: description.to_string(),
-        additional_constraints: if decl.is_some_and(|d| !d.read_only) {
-            "checked as at start-up; a change takes effect at the next cycle".into()
-        } else {
-            "fixed while the node runs".into()
-        },
+        additional_constraints,
         read_only: store.is_read_only(n),
         dynamic_typing: false,
-        floating_point_range: Vec::new(),
-        integer_range: Vec::new(),
+        floating_point_range,
+        integer_range,
+    }
+}
+
+/// A range as the descriptor's `floating_point_range` / `integer_range` (step 0: any
+/// value between). ROS ranges are closed; an open lower end is said in
+/// `additional_constraints`. String lengths have no descriptor field.
+fn ranges(r: &Range) -> (Vec<raw::FloatingPointRange>, Vec<raw::IntegerRange>) {
+    match *r {
+        Range::Float { from, to, .. } => (
+            vec![raw::FloatingPointRange {
+                from_value: from,
+                to_value: to,
+                step: 0.0,
+            }],
+            Vec::new(),
+        ),
+        Range::Integer { from, to } => (
+            Vec::new(),
+            vec![raw::IntegerRange {
+                from_value: from,
+                to_value: to,
+                step: 0,
+            }],
+        ),
+        Range::Unbounded | Range::MaxLen(_) => (Vec::new(), Vec::new()),
     }
 }
 
@@ -574,6 +606,7 @@ mod tests {
             name: "period",
             default: ParamValue::Double(0.5),
             description: "",
+            range: Range::Unbounded,
             check: checks::positive,
             read_only: true,
         },
@@ -581,6 +614,7 @@ mod tests {
             name: "budget",
             default: ParamValue::Double(0.2),
             description: "",
+            range: Range::Unbounded,
             check: checks::positive,
             read_only: false,
         },
@@ -588,6 +622,7 @@ mod tests {
             name: "agents",
             default: ParamValue::Integer(5),
             description: "",
+            range: Range::Unbounded,
             check: checks::positive_int,
             read_only: false,
         },
@@ -678,6 +713,16 @@ mod tests {
         ]);
         assert!(r.is_ok() && changed.len() == 2);
         assert_eq!(s.snapshot().i64("agents"), Ok(2));
+    }
+
+    #[test]
+    fn descriptors_announce_ranges() {
+        assert_eq!(ranges(&Range::above_zero(5.0)).0[0].to_value, 5.0);
+        let (f, i) = ranges(&Range::Integer { from: 1, to: 40 });
+        assert!(f.is_empty());
+        assert_eq!((i[0].from_value, i[0].to_value, i[0].step), (1, 40, 0));
+        let (f, i) = ranges(&Range::MaxLen(256));
+        assert!(f.is_empty() && i.is_empty());
     }
 
     #[test]

@@ -288,8 +288,11 @@ class ParamClient:
         r = self._srv("describe_parameters").call(names=list(names))
         if isinstance(r, dict):
             return r
+        rng = lambda rs: [[x.from_value, x.to_value, x.step] for x in rs]  # noqa: E731
         return [dict(name=x.name, type=x.type, description=x.description, read_only=x.read_only,
-                     additional_constraints=x.additional_constraints) for x in r.descriptors]
+                     additional_constraints=x.additional_constraints,
+                     floating_point_range=rng(x.floating_point_range),
+                     integer_range=rng(x.integer_range)) for x in r.descriptors]
 
     def set(self, values):
         """values: list of (name, python value); one result dict per parameter."""

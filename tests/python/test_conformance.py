@@ -4,8 +4,9 @@ parameter event reaches a subscriber that was there first; the QoS the endpoints
 announce."""
 
 import os
+import subprocess
 
-from conftest import HERE, start_planner
+from conftest import HERE, REPO, start_planner
 
 
 def test_parameter_services_answer_both_mappings_without_rmw_implementation(ns, bin_dir):
@@ -30,3 +31,55 @@ def test_parameter_services_answer_both_mappings_without_rmw_implementation(ns, 
     assert r["cyclone_get"] == {"max_agents": 4, "solver": ""}, r
     assert r["cyclone_set"] == [{"successful": True, "reason": ""}], r
     assert r["cyclone_after"] == {"max_agents": 2}, r
+
+
+def test_every_parameter_has_a_range_and_writes_outside_are_refused(ns, bin_dir):
+    start_planner(ns, bin_dir)
+    ns.popen([bin_dir / "pgame_traffic", "--ros-args", "-p",
+              f"scenario:={REPO / 'params/scenarios/lane_change_1.yaml'}", "-p", "duration:=60.0"],
+             stdout=subprocess.DEVNULL)
+    r = ns.peer(HERE / "range_peer.py", "/pgame_planner", "/pgame_traffic", timeout=90)
+    for node in ("/pgame_planner", "/pgame_traffic"):
+        n = r[node]
+        assert "describe" in n, (node, n)
+        desc = {d["name"]: d for d in n["describe"]}
+        assert len(desc) > 10, desc.keys()
+        for name, d in desc.items():
+            ranges = d["floating_point_range"] + d["integer_range"]
+            if name == "use_sim_time" or d["type"] == 1:  # bools
+                assert not ranges, d
+            elif d["type"] in (2, 3):  # integer, double: exactly one range, lo < hi
+                assert len(ranges) == 1 and ranges[0][0] < ranges[0][1], d
+                assert (d["type"] == 3) == bool(d["floating_point_range"]), d
+            elif d["type"] == 4:  # strings: a length limit
+                assert "at most " in d["additional_constraints"], d
+        tried = {t["name"] for t in n["tries"]}
+        assert tried == {k for k, d in desc.items() if d["type"] in (2, 3, 4)}, tried
+        for t in n["tries"]:
+            res = t["result"]
+            assert not res["successful"], t
+            assert f"`{t['name']}`" in res["reason"], t
+            if not desc[t["name"]]["read_only"]:
+                assert "out of range" in res["reason"] or "limit" in res["reason"], t
+        assert n["after"] == n["before"], node
+    p = r["/pgame_planner"]
+    d = {x["name"]: x for x in p["describe"]}
+    assert d["horizon_steps"]["integer_range"] == [[1, 40, 0]], d["horizon_steps"]
+    assert d["state_timeout"]["floating_point_range"] == [[0.0, 5.0, 0.0]], d["state_timeout"]
+    assert d["state_timeout"]["additional_constraints"].startswith("in (0, 5]"), d["state_timeout"]
+    assert "at most 256 bytes" in d["frame_id"]["additional_constraints"], d["frame_id"]
+
+
+def test_out_of_range_start_up_values_are_typed_errors(ns, bin_dir, tmp_path):
+    r = ns.run([bin_dir / "pgame_planner", "--ros-args", "-p", "horizon_steps:=41"],
+               timeout=20, check=False)
+    assert r.returncode != 0, r
+    assert "parameter `horizon_steps`: 41 is out of range [1, 40] (from -p)" in r.stderr, r.stderr
+    f = tmp_path / "p.yaml"
+    f.write_text("/**:\n  ros__parameters:\n    frame_id: " + "f" * 257 + "\n")
+    r = ns.run([bin_dir / "pgame_planner", "--ros-args", "--params-file", f], timeout=20, check=False)
+    assert r.returncode != 0 and "`frame_id`" in r.stderr and "256" in r.stderr, r.stderr
+    r = ns.run([bin_dir / "pgame_traffic", "--ros-args", "-p", "scenario:=x", "-p",
+                "command_latency:=2.0"], timeout=20, check=False)
+    assert r.returncode != 0, r
+    assert "parameter `command_latency`: 2.0 is out of range [0, 1]" in r.stderr, r.stderr
