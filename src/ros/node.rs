@@ -70,6 +70,13 @@ pub fn service_mapping_from_env(rmw: Option<&str>) -> Option<ServiceMapping> {
     }
 }
 
+/// The logger name rcl gives a node: its fully qualified name without the leading slash,
+/// namespaces joined by dots (`/car1/pgame_planner` -> `car1.pgame_planner`), which is
+/// what `/rosout` consumers (rqt_console, `ros2 run ... --log-level NAME:=debug`) match on.
+pub fn rcl_logger_name(fully_qualified: &str) -> String {
+    fully_qualified.trim_start_matches('/').replace('/', ".")
+}
+
 /// Parses `ROS_DOMAIN_ID` (unset or empty means 0).
 pub fn domain_id_from_env(v: Option<&str>) -> Result<u16, NodeError> {
     match v.map(str::trim) {
@@ -289,9 +296,10 @@ impl RosNode {
             .new_node(node_name, options)
             .map_err(|e| NodeError::Dds(format!("cannot create node: {e}")))?;
         if let Some(logger) = LOGGER.get() {
-            let _ = logger
-                .rosout
-                .set((node.logging_handle(), node.fully_qualified_name()));
+            let _ = logger.rosout.set((
+                node.logging_handle(),
+                rcl_logger_name(&node.fully_qualified_name()),
+            ));
         }
         log::info!(
             target: "pgame::ros",
@@ -511,6 +519,12 @@ mod tests {
         );
         assert_eq!(service_mapping_from_env(None), None);
         assert_eq!(service_mapping_from_env(Some("")), None);
+    }
+
+    #[test]
+    fn logger_names_follow_rcl() {
+        assert_eq!(rcl_logger_name("/pgame_planner"), "pgame_planner");
+        assert_eq!(rcl_logger_name("/car1/pgame_planner"), "car1.pgame_planner");
     }
 
     #[test]

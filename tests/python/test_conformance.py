@@ -83,3 +83,48 @@ def test_out_of_range_start_up_values_are_typed_errors(ns, bin_dir, tmp_path):
                 "command_latency:=2.0"], timeout=20, check=False)
     assert r.returncode != 0, r
     assert "parameter `command_latency`: 2.0 is out of range [0, 1]" in r.stderr, r.stderr
+
+
+def test_start_up_event_reaches_an_earlier_subscriber_and_endpoints_announce_declared_qos(ns, bin_dir):
+    import sys
+
+    from conftest import Lines
+
+    peer = ns.popen([sys.executable, HERE / "qos_peer.py", "/pgame_planner"])
+    lines = Lines(peer)
+    assert lines.wait_for(lambda d: d.get("ready"), 20), ns.logs()
+    start_planner(ns, bin_dir)
+    r = lines.wait_for(lambda d: "endpoints" in d, 40)
+    assert r is not None, ns.logs()
+
+    # The start-up announcement on a volatile topic, to a subscriber that was there first.
+    start = [e for e in r["events"] if e["node"] == "/pgame_planner" and e["new"]]
+    assert start, r["events"]
+    assert {"solver", "weights.pair", "decision_period", "use_sim_time"} <= set(start[0]["new"])
+
+    eps = r["endpoints"]
+    planner = {e["participant"] for e in eps
+               if e["topic"] == "rq/pgame_planner/list_parametersRequest" and not e["writer"]}
+    assert len(planner) == 1, eps
+    mine = [e for e in eps if e["participant"] in planner]
+    by_topic = lambda t, w: [e for e in mine if e["topic"] == t and e["writer"] == w]  # noqa: E731
+    volatile, reliable = "Policy.Durability.Volatile", "Policy.Reliability.Reliable"
+
+    # Data topics and services: reliable, volatile (rclcpp's default profile).
+    data = by_topic("rt/planner/status", True) + by_topic("rt/ego/command", True) + \
+        by_topic("rt/ego/state", False) + by_topic("rt/traffic/vehicles", False) + \
+        by_topic("rr/pgame_planner/get_parametersReply", True) + \
+        by_topic("rq/pgame_planner/get_parametersRequest", False)
+    assert len(data) == 6, mine
+    for e in data:
+        assert e["durability"] == volatile and e["reliability"].startswith(reliable), e
+    # Logger names as rcl gives them: no leading slash.
+    assert r["loggers"] == ["pgame_planner"], r["loggers"]
+    # /rosout: transient local, as rcl declares it.
+    rosout = by_topic("rt/rosout", True)
+    assert rosout and all(e["durability"] == "Policy.Durability.TransientLocal" for e in rosout), rosout
+    # /parameter_events: the node's writer is reliable and volatile, as rclcpp's. (ros2-client
+    # 0.12.1 adds a transient-local writer of its own that no option turns off.)
+    events = by_topic("rt/parameter_events", True)
+    declared = [e for e in events if e["durability"] == volatile and e["reliability"].startswith(reliable)]
+    assert len(declared) == 1, events

@@ -143,7 +143,7 @@ def test_bad_parameter_value_fails_start_up_naming_it(ns, bin_dir, tmp_path):
     r = ns.run([bin_dir / "pgame_planner", "--ros-args", "-p", "decision_period:=-1.0"],
                timeout=30, check=False)
     assert r.returncode != 0
-    assert "`decision_period`" in r.stderr and "> 0" in r.stderr, r.stderr
+    assert "`decision_period`" in r.stderr and "out of range (0, 5]" in r.stderr, r.stderr
     r = ns.run([bin_dir / "pgame_planner", "--ros-args", "-p", "solver:=magic"], timeout=30, check=False)
     assert r.returncode != 0 and "`solver`" in r.stderr and "available" in r.stderr, r.stderr
     f = tmp_path / "bad.yaml"
