@@ -1,4 +1,5 @@
-cmake_minimum_required(VERSION 3.8)
+# 3.10 or later: CMake 3.31+ warns that compatibility with < 3.10 will be removed (Jazzy ships 3.28)
+cmake_minimum_required(VERSION 3.16)
 project(pgame_msgs)
 
 find_package(ament_cmake REQUIRED)
