@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # DDS tests (tests/python): the independent peer is PyPI cyclonedds; each test runs in its
 # own network namespace (unshare/nsenter from util-linux, ip from iproute2).
-python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1 pytest
+python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1 pytest mcap==1.6.0
 if ! command -v ip >/dev/null || ! command -v unshare >/dev/null || ! command -v nsenter >/dev/null; then
   apt-get update -qq && apt-get install -y -qq iproute2 util-linux
 fi

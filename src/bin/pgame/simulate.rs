@@ -66,6 +66,11 @@ pub struct SimulateArgs {
     /// Skip the PNG figures.
     #[arg(long)]
     no_figures: bool,
+    /// Also write the run as an MCAP file (ROS 2 schemas, CDR messages: /clock, /ego/state,
+    /// /traffic/vehicles) for `ros2 bag play` and Foxglove.
+    #[cfg(feature = "mcap")]
+    #[arg(long, value_name = "FILE")]
+    mcap: Option<PathBuf>,
 }
 
 /// The simulator's command-driven ego: the game's bicycle unless `lf`/`lr` are given, the
@@ -143,6 +148,17 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     )?;
     write("timing.json", serde_json::to_string_pretty(&timing)? + "\n")?;
     write("log.csv", episode.to_csv())?;
+    #[cfg(feature = "mcap")]
+    if let Some(p) = &args.mcap {
+        let f = std::fs::File::create(p).with_context(|| format!("creating {}", p.display()))?;
+        let n = pgame::ros::mcap_log::write_episode(
+            std::io::BufWriter::new(f),
+            &episode,
+            world.vehicles(),
+        )
+        .with_context(|| format!("writing {}", p.display()))?;
+        log::info!("wrote {} ({n} messages)", p.display());
+    }
     if !args.no_figures {
         let figs = pgame::plot::figures(&env, &episode, &args.out).context("drawing figures")?;
         for f in figs {
