@@ -3,10 +3,13 @@
 //! and it is the only place that knows DDS (`ros2-client`, pinned in Cargo.toml).
 
 pub mod args;
+#[cfg(feature = "mcap")]
+pub mod mcap_log;
 pub mod msgs;
 pub mod node;
 pub mod params_srv;
 pub mod planner;
 pub mod planner_node;
+pub mod service;
 pub mod topic;
 pub mod traffic_node;

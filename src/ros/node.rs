@@ -1,7 +1,7 @@
 //! A ROS 2 node over `ros2-client`: name, namespace and remapping from `--ros-args`,
 //! `ROS_DOMAIN_ID`, typed publishers and subscriptions, terminal + `/rosout` logging,
-//! `/clock` for `use_sim_time`, and the parameter services served with the request/reply
-//! mapping of the RMW the user runs (`RMW_IMPLEMENTATION`).
+//! `/clock` for `use_sim_time`, and the parameter services, answered in whichever
+//! request/reply mapping each caller uses (`RMW_IMPLEMENTATION` pins one).
 //!
 //! This file and `params_srv.rs` are the only ones that touch the `ros2-client` API; an
 //! upgrade of the pinned version should touch nothing else.
@@ -42,6 +42,12 @@ pub enum NodeError {
 }
 
 /// QoS for our topics: the ROS 2 default (reliable, volatile, keep last 10).
+///
+/// Reliability and durability are announced in discovery as set here; the history depth
+/// is not: RustDDS 0.15.1 keeps no history in its publication/subscription data and never
+/// sends `PID_HISTORY`, so peers assume the DDS default (keep last 1) in
+/// `ros2 topic info -v`. Only a patched RustDDS can change that; the local writer and
+/// reader caches do keep 10.
 pub fn default_qos() -> QosProfile {
     QosProfile::publisher_default()
         .reliability(Reliability::Reliable {
@@ -51,14 +57,30 @@ pub fn default_qos() -> QosProfile {
         .history(History::KeepLast { depth: 10 })
 }
 
-/// Which request/reply mapping the parameter services use, from `RMW_IMPLEMENTATION`:
-/// Cyclone's own mapping for `rmw_cyclonedds_cpp`, the "Enhanced" one otherwise (Fast DDS,
-/// Jazzy's default, and Connext in its default "extended" mode).
-pub fn service_mapping_from_env(rmw: Option<&str>) -> ServiceMapping {
-    match rmw {
-        Some(r) if r.contains("cyclonedds") => ServiceMapping::Cyclone,
-        _ => ServiceMapping::Enhanced,
+/// `/parameter_events` as rclcpp declares it: reliable, volatile, keep last 1000.
+pub fn parameter_events_qos() -> QosProfile {
+    default_qos().history(History::KeepLast { depth: 1000 })
+}
+
+/// The request/reply mapping `RMW_IMPLEMENTATION` pins for the parameter services:
+/// Cyclone's own for `rmw_cyclonedds_cpp`, the "Enhanced" one for Fast DDS and Connext
+/// (in its default "extended" mode); `None` (unset or another RMW) serves both, each
+/// request in the mapping it came in (see `service.rs`).
+pub fn service_mapping_from_env(rmw: Option<&str>) -> Option<ServiceMapping> {
+    match rmw.map(str::trim) {
+        Some(r) if r.contains("cyclonedds") => Some(ServiceMapping::Cyclone),
+        Some(r) if r.contains("fastrtps") || r.contains("fastdds") || r.contains("connext") => {
+            Some(ServiceMapping::Enhanced)
+        }
+        _ => None,
     }
+}
+
+/// The logger name rcl gives a node: its fully qualified name without the leading slash,
+/// namespaces joined by dots (`/car1/pgame_planner` -> `car1.pgame_planner`), which is
+/// what `/rosout` consumers (rqt_console, `ros2 run ... --log-level NAME:=debug`) match on.
+pub fn rcl_logger_name(fully_qualified: &str) -> String {
+    fully_qualified.trim_start_matches('/').replace('/', ".")
 }
 
 /// Parses `ROS_DOMAIN_ID` (unset or empty means 0).
@@ -222,7 +244,7 @@ pub struct RosNode {
     namespace: String,
     remaps: Vec<(String, String)>,
     store: Arc<ParamStore>,
-    mapping: ServiceMapping,
+    mapping: Option<ServiceMapping>,
     spinning: bool,
     sim_clock: Option<SimClock>,
 }
@@ -280,14 +302,19 @@ impl RosNode {
             .new_node(node_name, options)
             .map_err(|e| NodeError::Dds(format!("cannot create node: {e}")))?;
         if let Some(logger) = LOGGER.get() {
-            let _ = logger
-                .rosout
-                .set((node.logging_handle(), node.fully_qualified_name()));
+            let _ = logger.rosout.set((
+                node.logging_handle(),
+                rcl_logger_name(&node.fully_qualified_name()),
+            ));
         }
         log::info!(
             target: "pgame::ros",
-            "node {} on ROS_DOMAIN_ID {domain}, parameter services in {mapping:?} mapping",
-            node.fully_qualified_name()
+            "node {} on ROS_DOMAIN_ID {domain}, parameter services in {} mapping",
+            node.fully_qualified_name(),
+            match mapping {
+                Some(m) => format!("the {m:?} (RMW_IMPLEMENTATION)"),
+                None => "each request's own (Cyclone or Enhanced)".to_string(),
+            }
         );
         Ok(RosNode {
             node,
@@ -438,8 +465,10 @@ impl RosNode {
             return Ok(());
         }
         let events_topic = self._context.get_parameter_events_topic();
+        let participant = self._context.domain_participant();
         let servers = super::params_srv::ParamServers::create(
             &mut self.node,
+            &participant,
             &events_topic,
             self.mapping,
             &self.name,
@@ -488,13 +517,20 @@ mod tests {
     fn mapping_follows_rmw() {
         assert_eq!(
             service_mapping_from_env(Some("rmw_cyclonedds_cpp")),
-            ServiceMapping::Cyclone
+            Some(ServiceMapping::Cyclone)
         );
         assert_eq!(
             service_mapping_from_env(Some("rmw_fastrtps_cpp")),
-            ServiceMapping::Enhanced
+            Some(ServiceMapping::Enhanced)
         );
-        assert_eq!(service_mapping_from_env(None), ServiceMapping::Enhanced);
+        assert_eq!(service_mapping_from_env(None), None);
+        assert_eq!(service_mapping_from_env(Some("")), None);
+    }
+
+    #[test]
+    fn logger_names_follow_rcl() {
+        assert_eq!(rcl_logger_name("/pgame_planner"), "pgame_planner");
+        assert_eq!(rcl_logger_name("/car1/pgame_planner"), "car1.pgame_planner");
     }
 
     #[test]

@@ -288,8 +288,11 @@ class ParamClient:
         r = self._srv("describe_parameters").call(names=list(names))
         if isinstance(r, dict):
             return r
+        rng = lambda rs: [[x.from_value, x.to_value, x.step] for x in rs]  # noqa: E731
         return [dict(name=x.name, type=x.type, description=x.description, read_only=x.read_only,
-                     additional_constraints=x.additional_constraints) for x in r.descriptors]
+                     additional_constraints=x.additional_constraints,
+                     floating_point_range=rng(x.floating_point_range),
+                     integer_range=rng(x.integer_range)) for x in r.descriptors]
 
     def set(self, values):
         """values: list of (name, python value); one result dict per parameter."""
@@ -308,8 +311,8 @@ class ParamClient:
 
 
 def event_reader(peer):
-    """A reader of /parameter_events; transient-local, so it also gets the last event
-    published before it joined (the node's start-up announcement)."""
+    """A reader of /parameter_events with rclcpp's QoS (reliable, volatile, keep last
+    1000): it sees the events published after it matched, like `ros2 topic echo`."""
     from cyclonedds.core import Policy, Qos
     from cyclonedds.sub import DataReader
     from cyclonedds.topic import Topic
@@ -317,8 +320,8 @@ def event_reader(peer):
 
     qos = Qos(
         Policy.Reliability.Reliable(duration(milliseconds=100)),
-        Policy.Durability.TransientLocal,
-        Policy.History.KeepLast(100),
+        Policy.Durability.Volatile,
+        Policy.History.KeepLast(1000),
     )
     topic = Topic(peer.dp, "rt/parameter_events", ParameterEvent, qos=qos)
     return DataReader(peer.dp, topic, qos=qos)
