@@ -3,6 +3,8 @@
 //! and it is the only place that knows DDS (`ros2-client`, pinned in Cargo.toml).
 
 pub mod args;
+pub mod liveness;
+pub mod memlimit;
 pub mod msgs;
 pub mod node;
 pub mod params_srv;

@@ -3,6 +3,9 @@
 //! `/clock` for `use_sim_time`, and the parameter services served with the request/reply
 //! mapping of the RMW the user runs (`RMW_IMPLEMENTATION`).
 //!
+//! The nodes made by [`RosNode::create`] set their memory ceiling (memlimit.rs) and run
+//! the DDS-liveness watchdog (liveness.rs).
+//!
 //! This file and `params_srv.rs` are the only ones that touch the `ros2-client` API; an
 //! upgrade of the pinned version should touch nothing else.
 
@@ -39,6 +42,8 @@ pub enum NodeError {
     BadName { name: String, reason: String },
     #[error("DDS: {0}")]
     Dds(String),
+    #[error("{0}")]
+    Config(String),
 }
 
 /// QoS for our topics: the ROS 2 default (reliable, volatile, keep last 10).
@@ -225,6 +230,8 @@ pub struct RosNode {
     mapping: ServiceMapping,
     spinning: bool,
     sim_clock: Option<SimClock>,
+    /// Start the DDS-liveness watchdog with the node (the nodes, not the one-shot tools).
+    watch_liveness: bool,
 }
 
 impl RosNode {
@@ -238,7 +245,12 @@ impl RosNode {
     ) -> Result<RosNode, NodeError> {
         let ros_args = args::parse_ros_args(argv)?;
         init_logging(ros_args.log_level.as_deref());
-        Self::create_with(default_name, decls, &ros_args)
+        // Before the participant exists: its receive buffers are what a hostile datagram
+        // inflates (see memlimit.rs).
+        super::memlimit::apply_from_env().map_err(NodeError::Config)?;
+        let mut node = Self::create_with(default_name, decls, &ros_args)?;
+        node.watch_liveness = true;
+        Ok(node)
     }
 
     /// [`RosNode::create`] with parsed arguments.
@@ -299,6 +311,7 @@ impl RosNode {
             mapping,
             spinning: false,
             sim_clock: None,
+            watch_liveness: false,
         })
     }
 
@@ -465,7 +478,33 @@ impl RosNode {
         });
         super::params_srv::spawn(servers, Arc::clone(&self.store), stamp);
         self.spinning = true;
+        if self.watch_liveness {
+            self.watch_dds_liveness();
+        }
         Ok(())
+    }
+
+    /// Starts the DDS-liveness watchdog (see liveness.rs): if the DDS library's threads
+    /// end (a SIGSTOP/SIGCONT does that), the process re-executes itself. [`RosNode::create`]
+    /// (the nodes) starts it with [`RosNode::start`]; the one-shot tools do without. Logs
+    /// the restart count after a restart.
+    pub fn watch_dds_liveness(&self) {
+        let n = super::liveness::restarts();
+        if n > 0 {
+            log::warn!(
+                target: "pgame::ros",
+                "{} restarted by the DDS-liveness watchdog ({n} time(s) so far)",
+                self.fully_qualified_name()
+            );
+        }
+        super::liveness::spawn_watchdog(self.fully_qualified_name());
+    }
+}
+
+impl Drop for RosNode {
+    /// The DDS threads end with the participant: not a reason to restart.
+    fn drop(&mut self) {
+        super::liveness::shutting_down();
     }
 }
 

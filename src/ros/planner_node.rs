@@ -372,6 +372,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         _ = tokio::signal::ctrl_c() => {}
         _ = sigterm.recv() => {}
     }
+    super::liveness::shutting_down();
     shared.stop.store(true, Ordering::Release);
     shared.notify();
     let joined = tokio::time::timeout(

@@ -1,0 +1,73 @@
+"""Containment of what the DDS library (rustdds) cannot survive, tried from outside.
+
+- A paused process (SIGSTOP 0.3 s, SIGCONT: a debugger, `docker pause`, a suspended
+  laptop) ends rustdds's event loop (`dp_event_loop poll failed: Interrupted system
+  call`): the node's DDS-liveness watchdog sees the loop gone and re-executes the node,
+  which talks again within 3 s.
+"""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+from conftest import HERE, REPO, Lines, start_planner
+
+SCENARIO = REPO / "params" / "scenarios" / "lane_change_1.yaml"
+
+
+def peer(ns, mode):
+    p = ns.popen([sys.executable, HERE / "reliability_peer.py", mode])
+    lines = Lines(p)
+    assert lines.wait_for(lambda d: d.get("ready"), 20), ns.logs()
+    return lines
+
+
+def pause(pid, seconds=0.3):
+    """SIGSTOP, then SIGCONT after `seconds`; returns time.monotonic() of the SIGCONT."""
+    os.kill(pid, signal.SIGSTOP)
+    time.sleep(seconds)
+    os.kill(pid, signal.SIGCONT)
+    return time.monotonic()
+
+
+def stops_on_sigint(proc):
+    """The restarted node still ends on SIGINT (a signal is no reason to restart)."""
+    assert proc.poll() is None
+    proc.send_signal(signal.SIGINT)
+    assert proc.wait(5) == 0
+
+
+def after(t0, pred):
+    return lambda d: d.get("t", 0.0) > t0 and pred(d)
+
+
+def test_planner_talks_again_after_sigstop_sigcont(ns, bin_dir):
+    planner = start_planner(ns, bin_dir)
+    lines = peer(ns, "drive")
+    assert lines.wait_for(lambda d: d.get("topic") == "status" and not d["fallback"], 20), ns.logs()
+    resumed = pause(planner.pid)
+    got = lines.wait_for(after(resumed + 0.1, lambda d: d.get("topic") == "cmd"), 3.0)
+    assert got is not None, "no /ego/command within 3 s of SIGCONT\n" + ns.logs()
+    normal = lines.wait_for(after(resumed, lambda d: d.get("topic") == "status" and not d["fallback"]), 3.0)
+    assert normal is not None, "no normal decision within 3 s of SIGCONT\n" + ns.logs()
+    print(f"planner: first command {got['t'] - resumed:.2f} s, normal decision {normal['t'] - resumed:.2f} s after SIGCONT")
+    stops_on_sigint(planner)
+
+
+def test_traffic_node_talks_again_after_sigstop_sigcont(ns, bin_dir):
+    start_planner(ns, bin_dir, "--params-file", REPO / "params" / "planner.yaml",
+                  "-p", f"scenario:={SCENARIO}")
+    traffic = ns.popen([bin_dir / "pgame_traffic", "--ros-args", "--params-file", REPO / "params" / "traffic.yaml",
+                        "-p", f"scenario:={SCENARIO}", "-p", "publish_clock:=false", "-p", "duration:=60.0"],
+                       stdout=subprocess.DEVNULL)
+    lines = peer(ns, "watch")
+    assert lines.wait_for(lambda d: d.get("topic") == "status" and not d["fallback"], 20), ns.logs()
+    resumed = pause(traffic.pid)
+    got = lines.wait_for(after(resumed + 0.1, lambda d: d.get("topic") == "ego"), 3.0)
+    assert got is not None, "no /ego/state within 3 s of SIGCONT\n" + ns.logs()
+    normal = lines.wait_for(after(got["t"], lambda d: d.get("topic") == "status" and not d["fallback"]), 3.0)
+    assert normal is not None, "the planner did not plan normally within 3 s of the states returning\n" + ns.logs()
+    print(f"traffic: first state {got['t'] - resumed:.2f} s, normal decision {normal['t'] - resumed:.2f} s after SIGCONT")
+    stops_on_sigint(traffic)
