@@ -18,7 +18,9 @@ OUT="$(mktemp -d)"
 cleanup() { kill -TERM ${PLANNER:-} ${ECHO:-} 2>/dev/null || true; wait 2>/dev/null || true; }
 trap cleanup EXIT
 mkfifo "$OUT/status.fifo"
-"$BIN/pgame_planner" --ros-args --params-file params/planner.yaml \
+# Under supervision: an abnormal end (the memory ceiling stopping a runaway allocation in
+# the DDS library, see README "Known limits") restarts the planner.
+bash launch_scripts/supervise.sh "$BIN/pgame_planner" --ros-args --params-file params/planner.yaml \
   -p use_sim_time:=true -p scenario:="$SCENARIO" 2>"$OUT/planner.log" &
 PLANNER=$!
 "$BIN/pgame" topic echo /planner/status --json >"$OUT/status.fifo" 2>/dev/null &
@@ -28,7 +30,7 @@ LINE=$!
 echo "pgame demo: $SCENARIO at ${SPEEDUP}x, ROS_DOMAIN_ID=$ROS_DOMAIN_ID (logs in $OUT)"
 "$BIN/pgame_traffic" --ros-args --params-file params/traffic.yaml \
   -p scenario:="$SCENARIO" -p speedup:="$SPEEDUP" -p summary_dir:="$OUT" 2>"$OUT/traffic.log"
-kill -INT "$PLANNER" 2>/dev/null || true
+kill -TERM "$PLANNER" 2>/dev/null || true  # the supervisor passes it on to the planner
 kill -TERM "$ECHO" 2>/dev/null || true  # background jobs ignore SIGINT
 wait "$LINE" 2>/dev/null || true
 wait 2>/dev/null || true

@@ -34,7 +34,10 @@ def generate_launch_description():
             cmd=[str(BIN / "pgame_planner"), "--ros-args",
                  "--params-file", str(REPO / "params/planner.yaml"),
                  "-p", ["use_sim_time:=", use_sim_time], "-p", ["scenario:=", scenario]],
-            name="pgame_planner", output="screen"),
+            name="pgame_planner", output="screen",
+            # The memory ceiling aborts the node on a runaway allocation in the DDS library
+            # (README, "Known limits"): start it again.
+            respawn=True, respawn_delay=0.2),
         ExecuteProcess(
             cmd=[str(BIN / "pgame_traffic"), "--ros-args",
                  "--params-file", str(REPO / "params/traffic.yaml"),

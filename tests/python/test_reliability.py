@@ -12,6 +12,7 @@ import subprocess
 import sys
 import time
 
+import rtps_attack
 from conftest import HERE, REPO, Lines, start_planner
 
 SCENARIO = REPO / "params" / "scenarios" / "lane_change_1.yaml"
@@ -71,3 +72,67 @@ def test_traffic_node_talks_again_after_sigstop_sigcont(ns, bin_dir):
     assert normal is not None, "the planner did not plan normally within 3 s of the states returning\n" + ns.logs()
     print(f"traffic: first state {got['t'] - resumed:.2f} s, normal decision {normal['t'] - resumed:.2f} s after SIGCONT")
     stops_on_sigint(traffic)
+
+
+def rss_mb(pid):
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1]) / 1024
+    except (FileNotFoundError, ProcessLookupError):
+        pass
+    return None
+
+
+def children(pid):
+    try:
+        with open(f"/proc/{pid}/task/{pid}/children") as f:
+            return [int(c) for c in f.read().split()]
+    except FileNotFoundError:
+        return []
+
+
+def wait_child(pid, timeout, other_than=None):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        kids = [c for c in children(pid) if c != other_than]
+        if kids:
+            return kids[0]
+        time.sleep(0.02)
+    return None
+
+
+def test_one_datagram_cannot_take_the_planners_memory(ns, bin_dir):
+    """One 120-byte DATA_FRAG announcing a 2^32-1 byte sample, sent to each of the
+    planner's unicast ports: rustdds allocates the whole sample at the first fragment; under the node's memory ceiling
+    (RLIMIT_DATA, 1 GiB by default) the allocation fails at once, the node aborts and
+    launch_scripts/supervise.sh starts it again: it stays under 500 MB and commands flow
+    again within 3 s."""
+    sup = ns.popen(["bash", REPO / "launch_scripts" / "supervise.sh", bin_dir / "pgame_planner"],
+                   stdout=subprocess.DEVNULL)
+    planner = wait_child(sup.pid, 10)
+    assert planner, ns.logs()
+    lines = peer(ns, "drive")
+    assert lines.wait_for(lambda d: d.get("topic") == "status" and not d["fallback"], 20), ns.logs()
+    ports = rtps_attack.unicast_ports(ns, planner)
+    assert ports, "no unicast port of the planner found"
+    datagram = rtps_attack.huge_data_frag()
+    assert len(datagram) == 120
+    rtps_attack.send(ns, datagram, ports)
+    sent = time.monotonic()
+    peak = 0.0
+    restarted = None
+    while time.monotonic() - sent < 3.0 and restarted is None:
+        peak = max(peak, rss_mb(planner) or 0.0)
+        kid = wait_child(sup.pid, 0.05, other_than=planner)
+        if kid and rss_mb(planner) is None:
+            restarted = kid
+            restart_s = time.monotonic() - sent
+    assert peak < 500, f"planner RSS reached {peak:.0f} MB"
+    assert restarted, "the datagram did not stop the planner (did it reach rustdds?)\n" + ns.logs()
+    assert "memory allocation of 4294967295 bytes failed" in ns.logs(20000), ns.logs()
+    got = lines.wait_for(after(sent, lambda d: d.get("topic") == "cmd"), sent + 3.0 - time.monotonic())
+    assert got is not None, "no /ego/command within 3 s of the datagram\n" + ns.logs()
+    print(f"peak RSS {peak:.0f} MB, new planner {restart_s:.2f} s and its first command "
+          f"{got['t'] - sent:.2f} s after the datagram")
