@@ -3,6 +3,7 @@
 //! and it is the only place that knows DDS (`ros2-client`, pinned in Cargo.toml).
 
 pub mod args;
+pub mod clock;
 pub mod liveness;
 pub mod memlimit;
 pub mod msgs;

@@ -18,6 +18,7 @@ use ros2_client::qos::{Durability, History, QosProfile, Reliability, WhenFull};
 use ros2_client::{MessageTypeName, Name, NodeName, NodeOptions};
 
 use super::args::{self, ArgsError, ParamDecl, Params, RosArgs};
+use super::clock::{ClockCounts, ClockFilter, Verdict};
 use super::msgs::{Clock, RosMessage, Time};
 use super::params_srv::ParamStore;
 
@@ -54,6 +55,17 @@ pub fn default_qos() -> QosProfile {
         })
         .durability(Durability::Volatile)
         .history(History::KeepLast { depth: 10 })
+}
+
+/// QoS of our `/clock` subscription: best effort, keep last 1 (rclcpp's and rclpy's
+/// `ClockQoS`). A best-effort reader matches reliable and best-effort publishers alike
+/// (`ros2 bag play --clock`, Gazebo, our traffic node); a reliable one would refuse the
+/// best-effort ones, and then nothing is ever decided.
+pub fn clock_qos() -> QosProfile {
+    QosProfile::publisher_default()
+        .reliability(Reliability::BestEffort)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth: 1 })
 }
 
 /// Which request/reply mapping the parameter services use, from `RMW_IMPLEMENTATION`:
@@ -184,30 +196,77 @@ fn normalise_level(f: &str) -> String {
 /// A hook called on every `/clock` message (from the subscription task; keep it short).
 pub type ClockHook = Arc<dyn Fn() + Send + Sync>;
 
-/// A simulated-time source fed by `/clock` (`rosgraph_msgs/Clock`).
+/// A simulated-time source fed by `/clock` (`rosgraph_msgs/Clock`), every sample judged
+/// by a [`ClockFilter`] (backward = new episode, implausible = rejected; see clock.rs).
 #[derive(Clone, Default)]
 pub struct SimClock {
-    now: Arc<Mutex<Option<Time>>>,
+    state: Arc<Mutex<ClockFilter>>,
     notify: Arc<tokio::sync::Notify>,
     hooks: Arc<Mutex<Vec<ClockHook>>>,
 }
 
 impl SimClock {
-    /// The latest `/clock` time, if any arrived.
+    /// The latest accepted `/clock` time, if any arrived.
     pub fn now(&self) -> Option<Time> {
-        self.now.lock().map(|g| *g).unwrap_or(None)
+        self.state
+            .lock()
+            .ok()
+            .and_then(|g| g.last())
+            .map(Time::from_nanos)
     }
-    fn set(&self, t: Time) {
-        if let Ok(mut g) = self.now.lock() {
-            *g = Some(t);
-        }
-        self.notify.notify_waiters();
-        let hooks: Vec<ClockHook> = self.hooks.lock().map(|h| h.clone()).unwrap_or_default();
-        for h in hooks {
-            h();
-        }
+    /// Anomaly counters; `back_jumps` is also the episode number.
+    pub fn counts(&self) -> ClockCounts {
+        self.state.lock().map(|g| g.counts).unwrap_or_default()
     }
-    /// Calls `hook` on every `/clock` message (lets a plain thread wait for the clock).
+    /// How long ago (wall time) the last sample was accepted; None before the first.
+    pub fn silent_for(&self) -> Option<Duration> {
+        self.state
+            .lock()
+            .ok()
+            .and_then(|g| g.last_accepted_at())
+            .map(|at| at.elapsed())
+    }
+    /// Offers a sample (the subscription task does; public for tests and replays).
+    pub fn offer(&self, t: Time) -> Verdict {
+        let t_ns = t.to_nanos();
+        let (verdict, counts) = match self.state.lock() {
+            Ok(mut g) => (g.offer(t_ns), g.counts),
+            Err(_) => return Verdict::Rejected,
+        };
+        let secs = |ns: i64| ns as f64 * 1e-9;
+        match verdict {
+            Verdict::Back { from } => log::warn!(
+                target: "pgame::ros",
+                "/clock jumped back from {:.3} s to {:.3} s: a new episode ({} so far)",
+                secs(from),
+                secs(t_ns),
+                counts.back_jumps
+            ),
+            Verdict::Forward { by } => log::warn!(
+                target: "pgame::ros",
+                "/clock jumped forward by {:.3} s to {:.3} s",
+                secs(by),
+                secs(t_ns)
+            ),
+            Verdict::Rejected if counts.rejected.is_power_of_two() => log::warn!(
+                target: "pgame::ros",
+                "/clock sample at {:.3} s rejected as implausible ({} so far)",
+                secs(t_ns),
+                counts.rejected
+            ),
+            _ => {}
+        }
+        if verdict.accepted() {
+            self.notify.notify_waiters();
+            let hooks: Vec<ClockHook> = self.hooks.lock().map(|h| h.clone()).unwrap_or_default();
+            for h in hooks {
+                h();
+            }
+        }
+        verdict
+    }
+    /// Calls `hook` on every accepted `/clock` message (lets a plain thread wait for the
+    /// clock).
     pub fn on_change(&self, hook: ClockHook) {
         if let Ok(mut h) = self.hooks.lock() {
             h.push(hook);
@@ -222,6 +281,8 @@ impl SimClock {
 /// A node: the `ros2-client` node plus what `--ros-args` and the environment said.
 pub struct RosNode {
     node: Node,
+    /// Never spun (see [`RosNode::start`]); dropped after `node`, which signals it.
+    spinner: Option<ros2_client::dds::Spinner>,
     _context: Context,
     name: String,
     namespace: String,
@@ -303,6 +364,7 @@ impl RosNode {
         );
         Ok(RosNode {
             node,
+            spinner: None,
             _context: context,
             name,
             namespace,
@@ -416,7 +478,15 @@ impl RosNode {
         &mut self,
         topic: &str,
     ) -> Result<Subscription<M>, NodeError> {
-        let qos = default_qos();
+        self.subscription_with_qos(topic, default_qos())
+    }
+
+    /// A subscription on `topic` (remapped) with `qos`.
+    pub fn subscription_with_qos<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: QosProfile,
+    ) -> Result<Subscription<M>, NodeError> {
         let (t, resolved) = self.topic::<M>(topic, &qos)?;
         log::debug!(target: "pgame::ros", "subscribing {} on {resolved}", M::ros_type());
         self.node
@@ -427,7 +497,7 @@ impl RosNode {
     /// Subscribes to `/clock` and returns the clock it feeds (the task runs until the
     /// returned handle is aborted or the process ends).
     pub fn sim_clock(&mut self) -> Result<SimClock, NodeError> {
-        let sub = self.subscription::<Clock>("/clock")?;
+        let sub = self.subscription_with_qos::<Clock>("/clock", clock_qos())?;
         let clock = SimClock::default();
         self.sim_clock = Some(clock.clone());
         let c = clock.clone();
@@ -436,7 +506,9 @@ impl RosNode {
             futures::pin_mut!(stream);
             while let Some(msg) = stream.next().await {
                 match msg {
-                    Ok((m, _)) => c.set(m.clock),
+                    Ok((m, _)) => {
+                        c.offer(m.clock);
+                    }
                     Err(e) => log::debug!(target: "pgame::ros", "/clock read error: {e:?}"),
                 }
             }
@@ -444,8 +516,8 @@ impl RosNode {
         Ok(clock)
     }
 
-    /// Starts the node's background work on the current tokio runtime: the `ros2-client`
-    /// spinner (discovery, ROS graph) and our parameter services.
+    /// Starts the node's background work on the current tokio runtime: our parameter
+    /// services (and announces the node on the ROS graph).
     pub fn start(&mut self) -> Result<(), NodeError> {
         if self.spinning {
             return Ok(());
@@ -457,15 +529,17 @@ impl RosNode {
             self.mapping,
             &self.name,
         )?;
-        let spinner = self
-            .node
-            .spinner()
-            .map_err(|e| NodeError::Dds(format!("cannot start spinner: {e}")))?;
-        tokio::spawn(async move {
-            if let Err(e) = spinner.spin().await {
-                log::error!(target: "pgame::ros", "ROS spinner stopped: {e}");
-            }
-        });
+        // The spinner is created, not run: creating it announces the node on the ROS graph
+        // (`ros_discovery_info`), and running it would add what we do not use (ros2-client's
+        // own parameter services are off, we track no graph) plus its simulated-clock
+        // reader: a best-effort `rt/clock` subscription of type `builtin_interfaces/msg/Time`
+        // next to our `rosgraph_msgs/msg/Clock` one, which makes `ros2 topic echo /clock`
+        // refuse ("more than one type"). Kept so that the node's drop can signal it.
+        self.spinner = Some(
+            self.node
+                .spinner()
+                .map_err(|e| NodeError::Dds(format!("cannot create spinner: {e}")))?,
+        );
         let sim = self
             .params()
             .bool(args::USE_SIM_TIME)

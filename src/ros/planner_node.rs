@@ -42,6 +42,7 @@ use futures::StreamExt;
 use ros2_client::dds::Publisher;
 
 use super::args::USE_SIM_TIME;
+use super::clock::ClockCounts;
 use super::msgs::*;
 use super::node::{self, system_time_ns, RosNode, SimClock};
 use super::params_srv::ParamStore;
@@ -78,6 +79,9 @@ struct Inputs {
     rejected: [u64; KINDS],
     ego_rejected: u64,
     last_rejection: String,
+    /// An input arrived before the first `/clock` (its arrival time is set to the first
+    /// clock's, so that the first decision does not find it "stale" by the whole clock).
+    pre_clock: bool,
 }
 
 impl Inputs {
@@ -298,7 +302,23 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
     });
     if let RosClock::Sim(c) = &clock {
         let s = Arc::clone(&shared);
-        c.on_change(Arc::new(move || s.notify()));
+        let c2 = c.clone();
+        c.on_change(Arc::new(move || {
+            let mut inp = lock(&s.inputs);
+            if inp.pre_clock {
+                // The first clock: inputs that came before it arrived "now".
+                if let Some(t) = c2.now().map(Time::to_nanos) {
+                    if let Some((_, rx)) = inp.ego.as_mut() {
+                        *rx = t;
+                    }
+                    if let Some((_, rx, _)) = inp.traffic.as_mut() {
+                        *rx = t;
+                    }
+                    inp.pre_clock = false;
+                }
+            }
+            s.wake.notify_all();
+        }));
     }
 
     // Ego state reader.
@@ -313,11 +333,14 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
                     log::warn!(target: "pgame::planner", "undecodable /ego/state sample dropped");
                     continue;
                 };
-                let now = clock.now_ns().unwrap_or(0);
+                let now = clock.now_ns();
                 let checked = shared.planner().check(&msg);
                 let mut inp = lock(&shared.inputs);
                 match checked {
-                    Ok(()) => inp.ego = Some((msg, now)),
+                    Ok(()) => {
+                        inp.ego = Some((msg, now.unwrap_or(0)));
+                        inp.pre_clock |= now.is_none();
+                    }
                     Err((_, why)) => {
                         inp.ego_rejected += 1;
                         if inp.ego_rejected.is_power_of_two() {
@@ -342,7 +365,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
                     log::warn!(target: "pgame::planner", "undecodable /traffic/vehicles sample dropped");
                     continue;
                 };
-                let now = clock.now_ns().unwrap_or(0);
+                let now = clock.now_ns();
                 let planner = shared.planner();
                 let ego_id = lock(&shared.inputs).ego.as_ref().map(|(e, _)| e.id);
                 let screened = planner.screen(&msg.vehicles, ego_id);
@@ -350,7 +373,12 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
                 for (r, why) in screened.rejected {
                     inp.count(r, why);
                 }
-                inp.traffic = Some((screened.accepted, now, msg.header.stamp.to_nanos()));
+                inp.traffic = Some((
+                    screened.accepted,
+                    now.unwrap_or(0),
+                    msg.header.stamp.to_nanos(),
+                ));
+                inp.pre_clock |= now.is_none();
                 shared.wake.notify_all();
             }
         });
@@ -503,6 +531,8 @@ struct Meta {
     overrun: bool,
     /// When the decision thread started on this instant (None: published by the watchdog).
     trigger: Option<Instant>,
+    /// `/clock` anomalies so far (sim time).
+    clock: ClockCounts,
 }
 
 /// The publishing end, shared by the decision thread and the watchdog: each decision
@@ -521,6 +551,8 @@ struct Outbox {
     active: Option<ActivePlan>,
     /// When the last command (decision or control tick) went out.
     last_command: Option<Instant>,
+    /// Episodes of ROS time (a backward jump starts one; the control loop follows).
+    episode: u64,
 }
 
 impl Outbox {
@@ -537,7 +569,25 @@ impl Outbox {
             use_sim_time,
             active: None,
             last_command: None,
+            episode: 0,
         }
+    }
+
+    /// ROS time went back: stamps start again (the decision counter goes on).
+    fn new_episode(&mut self) {
+        self.last_stamp = None;
+        self.active = None;
+        self.episode += 1;
+    }
+
+    /// Publishes `d` even if its instant is not after the last published one (the
+    /// clock-silence fallback, stamped with the time the clock is stuck at); the grid of
+    /// decisions is not moved by it.
+    fn publish_regardless(&mut self, d: Decision, m: Meta) -> bool {
+        let keep = self.last_stamp.take();
+        let published = self.publish(d, m);
+        self.last_stamp = keep;
+        published
     }
 
     fn command_sent(&mut self, at: Instant) {
@@ -592,6 +642,7 @@ impl Outbox {
             &m.last_rejection,
             m.solve_time,
             self.overruns,
+            m.clock,
         );
         let published = self.sink.send(cmd, d.status, diag, path);
         self.command_sent(published);
@@ -688,6 +739,7 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             time_budget: a.time_budget,
             overrun: true,
             trigger: None,
+            clock: ClockCounts::default(),
         };
         lock(&outbox).publish(d, m);
         // Still solving: cover the next instant too, at the same point of its period.
@@ -695,6 +747,55 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
         a.hard += period;
         a.reason = "deadline: the solver is still busy with an earlier decision".into();
     }
+}
+
+/// Publishes the stale fallback while `/clock` is silent (sim time): stamped with the time
+/// the clock is stuck at, the reason saying so.
+fn publish_clock_silence(
+    shared: &Shared,
+    outbox: &Mutex<Outbox>,
+    clock: &SimClock,
+    cfg: &PlannerConfig,
+    silent: Duration,
+) {
+    let Some(stuck) = clock.now().map(Time::to_nanos) else {
+        return;
+    };
+    let (ego, rejected_total, rejected_by, last_rejection) = {
+        let inp = lock(&shared.inputs);
+        (
+            inp.ego.as_ref().map(|(e, _)| e.clone()),
+            inp.total_rejected(),
+            inp.rejected,
+            inp.last_rejection.clone(),
+        )
+    };
+    let frame = if cfg.frame_id.is_empty() {
+        ego.as_ref()
+            .map(|e| e.header.frame_id.clone())
+            .unwrap_or_default()
+    } else {
+        cfg.frame_id.clone()
+    };
+    let reason = format!(
+        "/clock silent for {:.2} s (ROS time stuck at {:.3} s)",
+        silent.as_secs_f64(),
+        stuck as f64 * 1e-9
+    );
+    let d = shared.planner().fallback(ego.as_ref(), &reason);
+    let m = Meta {
+        t_ns: stuck,
+        frame,
+        rejected_total,
+        rejected_by,
+        last_rejection,
+        solve_time: 0.0,
+        time_budget: cfg.time_budget,
+        overrun: false,
+        trigger: None,
+        clock: clock.counts(),
+    };
+    lock(outbox).publish_regardless(d, m);
 }
 
 /// Waits (on the system clock) until `target_ns`: sleeps in slices of at most 50 ms until
@@ -735,8 +836,18 @@ fn control_loop(shared: Arc<Shared>, outbox: Arc<Mutex<Outbox>>, clock: RosClock
     // Stamp of the last command sent: stamps only increase (a late decision's plan starts
     // after the ticks already sent with the previous one).
     let mut last_sent = i64::MIN;
+    let mut episode = 0;
     while !shared.stop.load(Ordering::Acquire) {
-        let active = lock(&outbox).active.clone();
+        let (active, now_episode) = {
+            let out = lock(&outbox);
+            (out.active.clone(), out.episode)
+        };
+        if now_episode != episode {
+            // ROS time went back: the stamps of the old episode mean nothing now.
+            episode = now_episode;
+            last_sent = i64::MIN;
+            current = None;
+        }
         let Some(active) = active else {
             let g = lock(&shared.inputs);
             drop(shared.wake.wait_timeout(g, Duration::from_millis(10)));
@@ -889,6 +1000,13 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
     let mut generation = store.generation();
     let mut wake_late = Vec::new();
     let mut next_ns: Option<i64> = None;
+    // Sim time: the episode (backward jumps of /clock so far) and when the next
+    // clock-silence fallback is due.
+    let mut episode = match &clock {
+        RosClock::Sim(c) => c.counts().back_jumps,
+        RosClock::System => 0,
+    };
+    let mut silence_next: Option<Instant> = None;
 
     loop {
         // --- wait for the decision instant (ROS time)
@@ -909,14 +1027,56 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                     if shared.stop.load(Ordering::Acquire) {
                         break None;
                     }
+                    // ROS time went back (a simulator restart, a bag loop): a new episode.
+                    let back_jumps = c.counts().back_jumps;
+                    if back_jumps != episode {
+                        episode = back_jumps;
+                        next_ns = None;
+                        g.ego = None;
+                        g.traffic = None;
+                        drop(g);
+                        lock(&outbox).new_episode();
+                        log::warn!(
+                            target: "pgame::planner",
+                            "new episode (ROS time went back): decision grid and inputs reset"
+                        );
+                        g = lock(&shared.inputs);
+                        continue;
+                    }
                     if let Some(now) = c.now().map(Time::to_nanos) {
                         // Sim time: decisions on multiples of the period.
                         let next = *next_ns.get_or_insert(now.div_euclid(period_ns) * period_ns);
+                        if now >= next + period_ns {
+                            // Whole periods at once (a forward jump, a stall): the grid
+                            // starts again at now, not at instants long past.
+                            let anchored = now.div_euclid(period_ns) * period_ns;
+                            log::warn!(
+                                target: "pgame::planner",
+                                "ROS time is {:.3} s past the next decision instant: decision grid re-anchored at {:.3} s",
+                                (now - next) as f64 * 1e-9,
+                                anchored as f64 * 1e-9
+                            );
+                            break Some(anchored);
+                        }
                         if now >= next {
                             break Some(next);
                         }
                     }
-                    g = match shared.wake.wait_timeout(g, Duration::from_millis(100)) {
+                    // The clock silent for state_timeout of wall time: the stale fallback,
+                    // once per decision period of wall time, until it returns.
+                    match c.silent_for() {
+                        Some(silent) if silent.as_secs_f64() > cfg.state_timeout => {
+                            if silence_next.is_none_or(|at| Instant::now() >= at) {
+                                silence_next = Some(Instant::now() + period);
+                                drop(g);
+                                publish_clock_silence(&shared, &outbox, c, &cfg, silent);
+                                g = lock(&shared.inputs);
+                                continue;
+                            }
+                        }
+                        _ => silence_next = None,
+                    }
+                    g = match shared.wake.wait_timeout(g, Duration::from_millis(50)) {
                         Ok((g, _)) => g,
                         Err(p) => p.into_inner().0,
                     };
@@ -1052,6 +1212,10 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
             time_budget: cfg.time_budget,
             overrun,
             trigger: Some(trigger),
+            clock: match &clock {
+                RosClock::Sim(c) => c.counts(),
+                RosClock::System => ClockCounts::default(),
+            },
         };
         let mut out = lock(&outbox);
         if !out.publish(d, meta) {
@@ -1109,11 +1273,15 @@ fn diagnostics(
     last_rejection: &str,
     solve_time: f64,
     overruns: u64,
+    clock: ClockCounts,
 ) -> DiagnosticArray {
     let mut input_values = vec![KeyValue::new("rejected_total", s.rejected_vehicles)];
     for (k, n) in Rejection::ALL.iter().zip(rejected_by) {
         input_values.push(KeyValue::new(k.key(), n));
     }
+    input_values.push(KeyValue::new("clock_rejected", clock.rejected));
+    input_values.push(KeyValue::new("clock_back_jumps", clock.back_jumps));
+    input_values.push(KeyValue::new("clock_forward_jumps", clock.forward_jumps));
     input_values.push(KeyValue::new("last_rejection", last_rejection));
     let (level, message) = if s.fallback {
         (
@@ -1219,6 +1387,7 @@ mod tests {
             time_budget: 0.2,
             overrun: false,
             trigger: Some(Instant::now()),
+            clock: ClockCounts::default(),
         }
     }
 

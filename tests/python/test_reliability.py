@@ -12,6 +12,7 @@ import subprocess
 import sys
 import time
 
+import pytest
 import rtps_attack
 from conftest import HERE, REPO, Lines, start_planner
 
@@ -136,3 +137,83 @@ def test_one_datagram_cannot_take_the_planners_memory(ns, bin_dir):
     assert got is not None, "no /ego/command within 3 s of the datagram\n" + ns.logs()
     print(f"peak RSS {peak:.0f} MB, new planner {restart_s:.2f} s and its first command "
           f"{got['t'] - sent:.2f} s after the datagram")
+
+
+# --- time that cannot be held hostage (use_sim_time) ---------------------------------
+
+
+def sim_planner(ns, bin_dir, qos="best_effort", events=""):
+    start_planner(ns, bin_dir, "-p", "use_sim_time:=true")
+    p = ns.popen([sys.executable, HERE / "reliability_peer.py", "sim", qos, events])
+    lines = Lines(p)
+    assert lines.wait_for(lambda d: d.get("ready"), 20), ns.logs()
+    return lines
+
+
+def normal_status(d):
+    return d.get("topic") == "status" and not d["fallback"]
+
+
+def event(lines, name, timeout=20):
+    got = lines.wait_for(lambda d: d.get("topic") == "event" and d["name"] == name, timeout)
+    assert got, f"event {name} not seen"
+    return got["t"]
+
+
+@pytest.mark.parametrize("qos", ["best_effort", "reliable"])
+def test_planner_follows_best_effort_and_reliable_clock_publishers(ns, bin_dir, qos):
+    lines = sim_planner(ns, bin_dir, qos)
+    first = lines.wait_for(normal_status, 15)
+    assert first, f"no normal decision with a {qos} /clock\n" + ns.logs()
+    assert first["stamp"] >= 100.0  # stamped in sim time
+
+
+def test_clock_jump_back_is_a_new_episode(ns, bin_dir):
+    lines = sim_planner(ns, bin_dir, events="back@4:50")
+    assert lines.wait_for(normal_status, 15), ns.logs()
+    t = event(lines, "back")
+    got = lines.wait_for(after(t, lambda d: normal_status(d) and d["stamp"] < 60.0), 3.0)
+    assert got, "no normal decision in the new episode within 3 s of the jump\n" + ns.logs()
+    print(f"back jump: normal decision {got['t'] - t:.2f} s after, stamped {got['stamp']:.2f} s")
+    assert "new episode" in ns.logs(20000)
+
+
+def test_clock_jump_forward_re_anchors_the_grid(ns, bin_dir):
+    lines = sim_planner(ns, bin_dir, events="fwd@4:1000")
+    assert lines.wait_for(normal_status, 15), ns.logs()
+    t = event(lines, "fwd")
+    got = lines.wait_for(after(t, lambda d: normal_status(d) and d["stamp"] > 1000.0), 3.0)
+    assert got, "no normal decision after the forward jump within 3 s\n" + ns.logs()
+    print(f"forward jump: normal decision {got['t'] - t:.2f} s after")
+    assert "re-anchored" in ns.logs(20000) and "jumped forward" in ns.logs(20000)
+
+
+def test_an_implausible_clock_sample_is_rejected(ns, bin_dir):
+    lines = sim_planner(ns, bin_dir, events="wild@4")
+    assert lines.wait_for(normal_status, 15), ns.logs()
+    t = event(lines, "wild")
+    # Decisions go on at the decision period: not silenced until sim time reaches 2^31 s.
+    got = lines.wait_for(after(t + 1.0, normal_status), 3.0)
+    assert got and got["stamp"] < 1e6, "decisions stopped after one int32-max /clock sample\n" + ns.logs()
+    assert "rejected as implausible" in ns.logs(20000)
+
+
+def test_a_silent_clock_gives_the_fallback_then_normal_again(ns, bin_dir):
+    lines = sim_planner(ns, bin_dir, events="silent@4:4")
+    assert lines.wait_for(normal_status, 15), ns.logs()
+    t = event(lines, "silent")
+    fb = lines.wait_for(after(t, lambda d: d.get("topic") == "status" and d["fallback"]), 1.5 + 0.1)
+    assert fb, "no fallback within 1.5 s of the clock going silent\n" + ns.logs()
+    assert "/clock silent" in fb["reason"], fb
+    back = t + 4.0
+    got = lines.wait_for(after(back, normal_status), back + 3.0 - time.monotonic())
+    assert got, "no normal decision within 3 s of the clock returning\n" + ns.logs()
+    print(f"silent clock: fallback {fb['t'] - t:.2f} s after, normal {got['t'] - back:.2f} s after it returned")
+
+
+def test_inputs_before_the_first_clock_are_not_stale(ns, bin_dir):
+    lines = sim_planner(ns, bin_dir, events="late@3")
+    t = event(lines, "late")
+    first = lines.wait_for(lambda d: d.get("topic") == "status", 5)
+    assert first, ns.logs()
+    assert "stale" not in first["reason"], first
