@@ -82,6 +82,56 @@ struct Inputs {
     /// An input arrived before the first `/clock` (its arrival time is set to the first
     /// clock's, so that the first decision does not find it "stale" by the whole clock).
     pre_clock: bool,
+    /// Who published the current scene (the writer's GID, printed).
+    traffic_from: String,
+    /// Arrays that did not replace the last good scene (see [`keep_scene`]).
+    scenes_kept: u64,
+    /// Samples that could not be decoded (both topics).
+    undecodable: u64,
+}
+
+impl Inputs {
+    /// Counts an undecodable sample; logs the 1st, 10th, 100th, ... (a flood of them must
+    /// not become a flood of log).
+    fn undecodable(&mut self, topic: &str) {
+        self.undecodable += 1;
+        let digits = self.undecodable.to_string();
+        if digits.starts_with('1') && digits[1..].bytes().all(|b| b == b'0') {
+            log::warn!(target: "pgame::planner", "undecodable {topic} sample dropped ({} so far)", self.undecodable);
+        }
+    }
+}
+
+/// Whether an incoming `/traffic/vehicles` array must leave the current scene in place
+/// (`Some(why)`), given the current scene's (publisher, header stamp): a non-empty array
+/// with no acceptable vehicle (rejected whole, or every vehicle invalid) never replaces
+/// it; an empty one only from the current scene's publisher (the road really emptied);
+/// an array older than the current scene does not either. The kept scene keeps its
+/// arrival time: it goes stale, and the fallback follows, if no good one comes.
+fn keep_scene(
+    current: Option<(&str, i64)>,
+    publisher: &str,
+    stamp: i64,
+    received: usize,
+    accepted: usize,
+) -> Option<String> {
+    let (from, current_stamp) = current?;
+    if received > 0 && accepted == 0 {
+        return Some(format!(
+            "none of the {received} vehicle(s) of the array is acceptable"
+        ));
+    }
+    if received == 0 && from != publisher {
+        return Some("an empty array from another publisher than the scene's".into());
+    }
+    if stamp < current_stamp {
+        return Some(format!(
+            "stamped {:.3} s, older than the scene's {:.3} s",
+            stamp as f64 * 1e-9,
+            current_stamp as f64 * 1e-9
+        ));
+    }
+    None
 }
 
 impl Inputs {
@@ -330,7 +380,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             futures::pin_mut!(stream);
             while let Some(m) = stream.next().await {
                 let Ok((msg, _)) = m else {
-                    log::warn!(target: "pgame::planner", "undecodable /ego/state sample dropped");
+                    lock(&shared.inputs).undecodable("/ego/state");
                     continue;
                 };
                 let now = clock.now_ns();
@@ -361,24 +411,44 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             let stream = traffic_sub.async_stream();
             futures::pin_mut!(stream);
             while let Some(m) = stream.next().await {
-                let Ok((msg, _)) = m else {
-                    log::warn!(target: "pgame::planner", "undecodable /traffic/vehicles sample dropped");
+                let Ok((msg, info)) = m else {
+                    lock(&shared.inputs).undecodable("/traffic/vehicles");
                     continue;
                 };
                 let now = clock.now_ns();
                 let planner = shared.planner();
                 let ego_id = lock(&shared.inputs).ego.as_ref().map(|(e, _)| e.id);
                 let screened = planner.screen(&msg.vehicles, ego_id);
+                let publisher = format!("{:?}", info.publisher_gid());
+                let stamp = msg.header.stamp.to_nanos();
                 let mut inp = lock(&shared.inputs);
                 for (r, why) in screened.rejected {
                     inp.count(r, why);
                 }
-                inp.traffic = Some((
-                    screened.accepted,
-                    now.unwrap_or(0),
-                    msg.header.stamp.to_nanos(),
-                ));
-                inp.pre_clock |= now.is_none();
+                let current = inp
+                    .traffic
+                    .as_ref()
+                    .map(|(_, _, st)| (inp.traffic_from.as_str(), *st));
+                match keep_scene(
+                    current,
+                    &publisher,
+                    stamp,
+                    msg.vehicles.len(),
+                    screened.accepted.len(),
+                ) {
+                    None => {
+                        inp.traffic = Some((screened.accepted, now.unwrap_or(0), stamp));
+                        inp.traffic_from = publisher;
+                        inp.pre_clock |= now.is_none();
+                    }
+                    Some(why) => {
+                        inp.scenes_kept += 1;
+                        if inp.scenes_kept.is_power_of_two() {
+                            log::warn!(target: "pgame::planner", "/traffic/vehicles: last good scene kept ({} time(s) so far): {why}", inp.scenes_kept);
+                        }
+                        inp.last_rejection = format!("scene: {why}");
+                    }
+                }
                 shared.wake.notify_all();
             }
         });
@@ -533,6 +603,8 @@ struct Meta {
     trigger: Option<Instant>,
     /// `/clock` anomalies so far (sim time).
     clock: ClockCounts,
+    /// (scenes kept, undecodable samples) so far.
+    kept_undecodable: (u64, u64),
 }
 
 /// The publishing end, shared by the decision thread and the watchdog: each decision
@@ -635,15 +707,7 @@ impl Outbox {
         let fallback = d.status.fallback;
         let budget_exceeded = d.status.budget_exceeded;
         let reason = d.status.fallback_reason.clone();
-        let diag = diagnostics(
-            header,
-            &d.status,
-            m.rejected_by,
-            &m.last_rejection,
-            m.solve_time,
-            self.overruns,
-            m.clock,
-        );
+        let diag = diagnostics(header, &d.status, &m, self.overruns);
         let published = self.sink.send(cmd, d.status, diag, path);
         self.command_sent(published);
 
@@ -719,13 +783,14 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             continue;
         }
         let Some(a) = g.as_mut() else { continue };
-        let (ego, rejected_total, rejected_by, last_rejection) = {
+        let (ego, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
             let inp = lock(&shared.inputs);
             (
                 inp.ego.as_ref().map(|(e, _)| e.clone()),
                 inp.total_rejected(),
                 inp.rejected,
                 inp.last_rejection.clone(),
+                (inp.scenes_kept, inp.undecodable),
             )
         };
         let d = a.planner.fallback(ego.as_ref(), &a.reason);
@@ -740,6 +805,7 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             overrun: true,
             trigger: None,
             clock: ClockCounts::default(),
+            kept_undecodable,
         };
         lock(&outbox).publish(d, m);
         // Still solving: cover the next instant too, at the same point of its period.
@@ -761,13 +827,14 @@ fn publish_clock_silence(
     let Some(stuck) = clock.now().map(Time::to_nanos) else {
         return;
     };
-    let (ego, rejected_total, rejected_by, last_rejection) = {
+    let (ego, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
         let inp = lock(&shared.inputs);
         (
             inp.ego.as_ref().map(|(e, _)| e.clone()),
             inp.total_rejected(),
             inp.rejected,
             inp.last_rejection.clone(),
+            (inp.scenes_kept, inp.undecodable),
         )
     };
     let frame = if cfg.frame_id.is_empty() {
@@ -794,6 +861,7 @@ fn publish_clock_silence(
         overrun: false,
         trigger: None,
         clock: clock.counts(),
+        kept_undecodable,
     };
     lock(outbox).publish_regardless(d, m);
 }
@@ -1129,7 +1197,15 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
         let timeout_ns = (cfg.state_timeout * 1e9).round() as i64;
 
         // --- snapshot inputs and check freshness
-        let (ego, traffic, stale_reason, rejected_total, rejected_by, last_rejection) = {
+        let (
+            ego,
+            traffic,
+            stale_reason,
+            rejected_total,
+            rejected_by,
+            last_rejection,
+            kept_undecodable,
+        ) = {
             let inp = lock(&shared.inputs);
             let age = |rx: i64| (t_ns - rx) as f64 * 1e-9;
             let stale_reason = match (&inp.ego, &inp.traffic) {
@@ -1153,6 +1229,7 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                 inp.total_rejected(),
                 inp.rejected,
                 inp.last_rejection.clone(),
+                (inp.scenes_kept, inp.undecodable),
             )
         };
         let frame = if cfg.frame_id.is_empty() {
@@ -1216,6 +1293,7 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                 RosClock::Sim(c) => c.counts(),
                 RosClock::System => ClockCounts::default(),
             },
+            kept_undecodable,
         };
         let mut out = lock(&outbox);
         if !out.publish(d, meta) {
@@ -1266,15 +1344,14 @@ fn finish(cfg: &PlannerConfig, stats: &Stats) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn diagnostics(
-    header: Header,
-    s: &PlannerStatus,
-    rejected_by: [u64; KINDS],
-    last_rejection: &str,
-    solve_time: f64,
-    overruns: u64,
-    clock: ClockCounts,
-) -> DiagnosticArray {
+fn diagnostics(header: Header, s: &PlannerStatus, m: &Meta, overruns: u64) -> DiagnosticArray {
+    let (rejected_by, last_rejection, solve_time, clock) = (
+        m.rejected_by,
+        m.last_rejection.as_str(),
+        m.solve_time,
+        m.clock,
+    );
+    let (scenes_kept, undecodable) = m.kept_undecodable;
     let mut input_values = vec![KeyValue::new("rejected_total", s.rejected_vehicles)];
     for (k, n) in Rejection::ALL.iter().zip(rejected_by) {
         input_values.push(KeyValue::new(k.key(), n));
@@ -1282,6 +1359,8 @@ fn diagnostics(
     input_values.push(KeyValue::new("clock_rejected", clock.rejected));
     input_values.push(KeyValue::new("clock_back_jumps", clock.back_jumps));
     input_values.push(KeyValue::new("clock_forward_jumps", clock.forward_jumps));
+    input_values.push(KeyValue::new("scenes_kept", scenes_kept));
+    input_values.push(KeyValue::new("undecodable_samples", undecodable));
     input_values.push(KeyValue::new("last_rejection", last_rejection));
     let (level, message) = if s.fallback {
         (
@@ -1388,11 +1467,29 @@ mod tests {
             overrun: false,
             trigger: Some(Instant::now()),
             clock: ClockCounts::default(),
+            kept_undecodable: (0, 0),
         }
     }
 
     fn outbox(rec: &Recorder) -> Arc<Mutex<Outbox>> {
         Arc::new(Mutex::new(Outbox::new(Box::new(rec.clone()), true)))
+    }
+
+    #[test]
+    fn the_last_good_scene_is_kept() {
+        // No scene yet: anything is taken.
+        assert_eq!(keep_scene(None, "b", 5, 0, 0), None);
+        let cur = Some(("a", 10));
+        assert_eq!(keep_scene(cur, "a", 11, 3, 3), None);
+        assert_eq!(keep_scene(cur, "b", 11, 3, 2), None);
+        // Rejected whole, or all invalid, from anyone.
+        assert!(keep_scene(cur, "a", 11, 300, 0).is_some());
+        assert!(keep_scene(cur, "b", 11, 2, 0).is_some());
+        // Empty: only from the scene's publisher.
+        assert_eq!(keep_scene(cur, "a", 11, 0, 0), None);
+        assert!(keep_scene(cur, "b", 11, 0, 0).is_some());
+        // Older than the scene.
+        assert!(keep_scene(cur, "a", 9, 3, 3).is_some());
     }
 
     #[test]

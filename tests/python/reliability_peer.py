@@ -18,9 +18,15 @@ Modes (first argument):
             wild@T      at T one /clock sample at int32-max seconds, then normal again
             silent@T:D  from T for D seconds no /clock (the scene keeps coming, stamped
                         with the time the clock would show)
-            late@T      the scene starts at 0 and the clock only at T (inputs before the
-                        first clock)
+            late@T      the clock starts only at T (the scene before it, stamped with the
+                        sim time to come), then the scene only every 2 s
           Prints {"t": ..., "topic": "event", "name": ...} when an event happens.
+  blank   publishes only hostile /traffic/vehicles arrays at 20 Hz, in turn: empty, all
+          vehicles invalid (NaN), too long (rejected whole); prints nothing more
+  endpoints SECONDS
+          collects the DDS readers and writers other participants announce for SECONDS
+          (built-in DCPSSubscription/DCPSPublication topics) and prints them as one JSON
+          list of {"topic", "type", "reader", "reliable"}.
 Runs until interrupted (SIGINT).
 """
 
@@ -95,12 +101,14 @@ def sim(qos_name, events):
         elif t >= silent_until and t >= clock_from:
             clock_w.write(p.new("rosgraph_msgs/msg/Clock", clock=stamp))
         ego["x"] = 25.0 * t
-        hdr = p.new("std_msgs/msg/Header", frame_id="road",
-                    stamp=stamp if t >= clock_from else p.new("builtin_interfaces/msg/Time"))
+        hdr = p.new("std_msgs/msg/Header", frame_id="road", stamp=stamp)
         cars = publish_traffic.scene(t, ego, set(), 0)
-        ego_w.write(p.new("pgame_msgs/msg/VehicleState", header=hdr, **ego))
-        tr_w.write(p.new("pgame_msgs/msg/VehicleStateArray", header=hdr,
-                         vehicles=[p.new("pgame_msgs/msg/VehicleState", header=hdr, **c) for c in cars]))
+        # late: once the clock runs, the scene only every 2 s (the first decision must
+        # make do with what came before the clock)
+        if not clock_from or t < clock_from or k % 40 == 0:
+            ego_w.write(p.new("pgame_msgs/msg/VehicleState", header=hdr, **ego))
+            tr_w.write(p.new("pgame_msgs/msg/VehicleStateArray", header=hdr,
+                             vehicles=[p.new("pgame_msgs/msg/VehicleState", header=hdr, **c) for c in cars]))
         for c in cmd_r.take(N=50):
             if not isinstance(c, InvalidSample):
                 emit(t=time.monotonic(), topic="cmd", stamp=stamp_s(c.header), a=c.drive.acceleration)
@@ -110,6 +118,50 @@ def sim(qos_name, events):
                      stamp=stamp_s(s.header))
         k += 1
         time.sleep(max(0.0, start + k * 0.05 - time.monotonic()))
+
+
+def endpoints(seconds):
+    from cyclonedds.builtin import BuiltinDataReader, BuiltinTopicDcpsPublication, BuiltinTopicDcpsSubscription
+    from cyclonedds.core import Policy
+    from cyclonedds.domain import DomainParticipant
+
+    dp = DomainParticipant(p.domain_id())
+    readers = [(BuiltinDataReader(dp, BuiltinTopicDcpsSubscription), True),
+               (BuiltinDataReader(dp, BuiltinTopicDcpsPublication), False)]
+    seen = {}
+    start = time.monotonic()
+    while time.monotonic() - start < seconds:
+        for r, is_reader in readers:
+            for e in r.take(N=100):
+                if isinstance(e, InvalidSample) or e.participant_key == dp.guid:
+                    continue
+                rel = e.qos[Policy.Reliability] if Policy.Reliability in e.qos else None
+                seen[str(e.key)] = dict(topic=e.topic_name, type=e.type_name, reader=is_reader,
+                                        reliable=rel is not None and "Reliable" in type(rel).__name__)
+        time.sleep(0.05)
+    print(json.dumps(list(seen.values())), flush=True)
+
+
+def blank():
+    peer = p.Peer()
+    tr_w = peer.writer("/traffic/vehicles")
+    emit(ready=True)
+    base = dict(id=50, x=40.0, y=7.5, speed=20.0, phi=0.0, beta=0.0, length=4.5, width=1.8,
+                lane=1, route="", desired_speed=20.0)
+    k = 0
+    while True:
+        hdr = p.new("std_msgs/msg/Header", frame_id="road")
+        kind = k % 3
+        if kind == 0:
+            cars = []
+        elif kind == 1:
+            cars = [dict(base, id=50 + j, x=float("nan")) for j in range(3)]
+        else:
+            cars = [dict(base, id=100 + j, x=10.0 * j) for j in range(1000)]
+        tr_w.write(p.new("pgame_msgs/msg/VehicleStateArray", header=hdr,
+                         vehicles=[p.new("pgame_msgs/msg/VehicleState", header=hdr, **c) for c in cars]))
+        k += 1
+        time.sleep(0.05)
 
 
 def main(mode, seconds):
@@ -137,7 +189,7 @@ def main(mode, seconds):
         for s in st_r.take(N=50):
             if not isinstance(s, InvalidSample):
                 emit(t=time.monotonic(), topic="status", fallback=s.fallback, reason=s.fallback_reason,
-                     stamp=stamp_s(s.header))
+                     stamp=stamp_s(s.header), agents=s.num_agents)
         for e in ego_r.take(N=50):
             if not isinstance(e, InvalidSample) and (mode != "drive"):
                 emit(t=time.monotonic(), topic="ego", x=e.x, stamp=stamp_s(e.header))
@@ -147,7 +199,11 @@ def main(mode, seconds):
 
 if __name__ == "__main__":
     try:
-        if sys.argv[1] == "sim":
+        if sys.argv[1] == "blank":
+            blank()
+        elif sys.argv[1] == "endpoints":
+            endpoints(float(sys.argv[2]))
+        elif sys.argv[1] == "sim":
             sim(sys.argv[2], parse_events(sys.argv[3] if len(sys.argv) > 3 else ""))
         else:
             main(sys.argv[1], float(sys.argv[2]) if len(sys.argv) > 2 else 0.0)

@@ -133,7 +133,9 @@ def test_one_datagram_cannot_take_the_planners_memory(ns, bin_dir):
     assert peak < 500, f"planner RSS reached {peak:.0f} MB"
     assert restarted, "the datagram did not stop the planner (did it reach rustdds?)\n" + ns.logs()
     assert "memory allocation of 4294967295 bytes failed" in ns.logs(20000), ns.logs()
-    got = lines.wait_for(after(sent, lambda d: d.get("topic") == "cmd"), sent + 3.0 - time.monotonic())
+    # A command of the new planner (the old one may have sent one while the datagram was
+    # on its way).
+    got = lines.wait_for(after(sent + restart_s, lambda d: d.get("topic") == "cmd"), sent + 3.0 - time.monotonic())
     assert got is not None, "no /ego/command within 3 s of the datagram\n" + ns.logs()
     print(f"peak RSS {peak:.0f} MB, new planner {restart_s:.2f} s and its first command "
           f"{got['t'] - sent:.2f} s after the datagram")
@@ -217,3 +219,38 @@ def test_inputs_before_the_first_clock_are_not_stale(ns, bin_dir):
     first = lines.wait_for(lambda d: d.get("topic") == "status", 5)
     assert first, ns.logs()
     assert "stale" not in first["reason"], first
+
+
+def test_only_rosgraph_clock_is_on_rt_clock(ns, bin_dir):
+    """One type on /clock (issue 13, "clean /clock"): our participants subscribe
+    `rosgraph_msgs/msg/Clock` best effort, and nothing else there (ros2-client's spinner
+    used to add a `builtin_interfaces/msg/Time` reader)."""
+    start_planner(ns, bin_dir, "-p", "use_sim_time:=true")
+    ns.popen([bin_dir / "pgame_traffic", "--ros-args", "--params-file", REPO / "params" / "traffic.yaml",
+              "-p", f"scenario:={SCENARIO}"], stdout=subprocess.DEVNULL)
+    found = ns.peer(HERE / "reliability_peer.py", "endpoints", "3")
+    clock = [e for e in found if e["topic"] == "rt/clock"]
+    assert {e["type"] for e in clock} == {"rosgraph_msgs::msg::dds_::Clock_"}, clock
+    readers = [e for e in clock if e["reader"]]
+    assert len(readers) == 1 and not readers[0]["reliable"], clock  # the planner's, best effort
+    assert any(not e["reader"] for e in clock), clock  # the traffic node's publisher
+
+
+def test_a_blanking_publisher_leaves_every_decision_with_the_real_scene(ns, bin_dir):
+    """Another participant publishes empty, all-invalid and too-long /traffic/vehicles
+    arrays at the same rate as the real scene: no decision is planned without the three
+    real cars (the ego + 3 in the game)."""
+    start_planner(ns, bin_dir)
+    lines = peer(ns, "drive")
+    assert lines.wait_for(lambda d: normal_status(d) and d["agents"] == 4, 20), ns.logs()
+    blanker = ns.popen([sys.executable, HERE / "reliability_peer.py", "blank"])
+    assert Lines(blanker).wait_for(lambda d: d.get("ready"), 20)
+    time.sleep(1.0)  # matched and blanking
+    seen = []
+    deadline = time.monotonic() + 4.0
+    while time.monotonic() < deadline:
+        d = lines.wait_for(lambda d: d.get("topic") == "status", deadline - time.monotonic())
+        if d:
+            seen.append(d)
+    assert len(seen) >= 6, seen
+    assert all(not d["fallback"] and d["agents"] == 4 for d in seen), seen
