@@ -148,9 +148,10 @@ pub fn quiet_transport() {
 
 /// The default log filter: our messages at `info`, the DDS transport's only when they are
 /// errors (RustDDS warns a lot, harmlessly, at start and stop). RustDDS's discovery database
-/// is silenced: ros2-client's spinner reads `/clock` as `builtin_interfaces/Time` while ROS
-/// (and we) publish `rosgraph_msgs/Clock` (the same CDR), which it reports as an
-/// "inconsistent topic" error on every start. `RUST_LOG` or
+/// is silenced: ros2-client still creates a local `/clock` topic of type
+/// `builtin_interfaces/Time` for its spinner (which we no longer run, see
+/// [`RosNode::start`]) while ROS (and we) use `rosgraph_msgs/Clock`, which it reports as an
+/// "inconsistent topic" error. `RUST_LOG` or
 /// `--ros-args --log-level FILTER` replace it.
 pub const DEFAULT_LOG_FILTER: &str =
     "warn,pgame=info,rustdds=error,rustdds::discovery::discovery_db=off,ros2_client=error";

@@ -31,6 +31,14 @@
 //!   decision thread; with sim time each tick waits for `/clock` and for the ego state of
 //!   its instant). A stale ego state there brakes at `fallback_deceleration`, steering held.
 //!
+//! # Sim time (`use_sim_time`)
+//! `/clock` is read best effort (any publisher's QoS matches) and every sample is judged
+//! ([`super::clock`]): a backward jump starts a new episode (grid, inputs and stamps
+//! reset), a jump of whole periods re-anchors the grid at the new time, an implausible
+//! sample is rejected; while the clock is silent for `state_timeout` of wall time the
+//! fallback goes out once per period of wall time, stamped with the time it is stuck at.
+//! Inputs that arrive before the first clock count as arriving with it.
+//!
 //! `thread_priority` > 0 puts the threads under SCHED_FIFO (the watchdog one level above
 //! the decision and control threads).
 
