@@ -54,8 +54,10 @@ def generate_launch_description():
             {"use_sim_time": use_sim_time, "scenario": ParameterValue(arg("scenario"), value_type=str)},
         ],
         ros_arguments=["--log-level", arg("log_level")],
+        # The memory ceiling aborts the node on a runaway allocation in the DDS library
+        # (README, "Known limits"), and the liveness watchdog may exit: start it again.
         respawn=True,
-        respawn_delay=1.0,
+        respawn_delay=0.2,
         output="screen",
     )
     traffic = Node(

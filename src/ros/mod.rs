@@ -3,8 +3,11 @@
 //! and it is the only place that knows DDS (`ros2-client`, pinned in Cargo.toml).
 
 pub mod args;
+pub mod clock;
+pub mod liveness;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;
+pub mod memlimit;
 pub mod msgs;
 pub mod node;
 pub mod params_srv;

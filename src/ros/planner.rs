@@ -1078,9 +1078,11 @@ impl Planner {
         }
     }
 
-    /// Forgets every track and belief (a new episode: the clock went backwards).
-    pub fn reset_tracks(&self) {
+    /// Forgets what earlier decisions carry over, every track and belief and the lane change
+    /// in progress (a new episode: the clock went backwards).
+    pub fn reset_episode(&self) {
         lock_decider(&self.decider).reset();
+        *self.manoeuvre.lock().unwrap_or_else(|p| p.into_inner()) = LaneChangeHold::default();
     }
 
     /// Name of the solver in use (`pfo`, `brd`).

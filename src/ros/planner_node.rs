@@ -31,6 +31,14 @@
 //!   decision thread; with sim time each tick waits for `/clock` and for the ego state of
 //!   its instant). A stale ego state there brakes at `fallback_deceleration`, steering held.
 //!
+//! # Sim time (`use_sim_time`)
+//! `/clock` is read best effort (any publisher's QoS matches) and every sample is judged
+//! ([`super::clock`]): a backward jump starts a new episode (grid, inputs and stamps
+//! reset), a jump of whole periods re-anchors the grid at the new time, an implausible
+//! sample is rejected; while the clock is silent for `state_timeout` of wall time the
+//! fallback goes out once per period of wall time, stamped with the time it is stuck at.
+//! Inputs that arrive before the first clock count as arriving with it.
+//!
 //! `thread_priority` > 0 puts the threads under SCHED_FIFO (the watchdog one level above
 //! the decision and control threads).
 
@@ -42,6 +50,7 @@ use futures::StreamExt;
 use ros2_client::dds::Publisher;
 
 use super::args::USE_SIM_TIME;
+use super::clock::ClockCounts;
 use super::msgs::*;
 use super::node::{self, system_time_ns, RosNode, SimClock};
 use super::params_srv::ParamStore;
@@ -78,6 +87,59 @@ struct Inputs {
     rejected: [u64; KINDS],
     ego_rejected: u64,
     last_rejection: String,
+    /// An input arrived before the first `/clock` (its arrival time is set to the first
+    /// clock's, so that the first decision does not find it "stale" by the whole clock).
+    pre_clock: bool,
+    /// Who published the current scene (the writer's GID, printed).
+    traffic_from: String,
+    /// Arrays that did not replace the last good scene (see [`keep_scene`]).
+    scenes_kept: u64,
+    /// Samples that could not be decoded (both topics).
+    undecodable: u64,
+}
+
+impl Inputs {
+    /// Counts an undecodable sample; logs the 1st, 10th, 100th, ... (a flood of them must
+    /// not become a flood of log).
+    fn undecodable(&mut self, topic: &str) {
+        self.undecodable += 1;
+        let digits = self.undecodable.to_string();
+        if digits.starts_with('1') && digits[1..].bytes().all(|b| b == b'0') {
+            log::warn!(target: "pgame::planner", "undecodable {topic} sample dropped ({} so far)", self.undecodable);
+        }
+    }
+}
+
+/// Whether an incoming `/traffic/vehicles` array must leave the current scene in place
+/// (`Some(why)`), given the current scene's (publisher, header stamp): a non-empty array
+/// with no acceptable vehicle (rejected whole, or every vehicle invalid) never replaces
+/// it; an empty one only from the current scene's publisher (the road really emptied);
+/// an array older than the current scene does not either. The kept scene keeps its
+/// arrival time: it goes stale, and the fallback follows, if no good one comes.
+fn keep_scene(
+    current: Option<(&str, i64)>,
+    publisher: &str,
+    stamp: i64,
+    received: usize,
+    accepted: usize,
+) -> Option<String> {
+    let (from, current_stamp) = current?;
+    if received > 0 && accepted == 0 {
+        return Some(format!(
+            "none of the {received} vehicle(s) of the array is acceptable"
+        ));
+    }
+    if received == 0 && from != publisher {
+        return Some("an empty array from another publisher than the scene's".into());
+    }
+    if stamp < current_stamp {
+        return Some(format!(
+            "stamped {:.3} s, older than the scene's {:.3} s",
+            stamp as f64 * 1e-9,
+            current_stamp as f64 * 1e-9
+        ));
+    }
+    None
 }
 
 impl Inputs {
@@ -298,7 +360,23 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
     });
     if let RosClock::Sim(c) = &clock {
         let s = Arc::clone(&shared);
-        c.on_change(Arc::new(move || s.notify()));
+        let c2 = c.clone();
+        c.on_change(Arc::new(move || {
+            let mut inp = lock(&s.inputs);
+            if inp.pre_clock {
+                // The first clock: inputs that came before it arrived "now".
+                if let Some(t) = c2.now().map(Time::to_nanos) {
+                    if let Some((_, rx)) = inp.ego.as_mut() {
+                        *rx = t;
+                    }
+                    if let Some((_, rx, _)) = inp.traffic.as_mut() {
+                        *rx = t;
+                    }
+                    inp.pre_clock = false;
+                }
+            }
+            s.wake.notify_all();
+        }));
     }
 
     // Ego state reader.
@@ -310,14 +388,17 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             futures::pin_mut!(stream);
             while let Some(m) = stream.next().await {
                 let Ok((msg, _)) = m else {
-                    log::warn!(target: "pgame::planner", "undecodable /ego/state sample dropped");
+                    lock(&shared.inputs).undecodable("/ego/state");
                     continue;
                 };
-                let now = clock.now_ns().unwrap_or(0);
+                let now = clock.now_ns();
                 let checked = shared.planner().check(&msg);
                 let mut inp = lock(&shared.inputs);
                 match checked {
-                    Ok(()) => inp.ego = Some((msg, now)),
+                    Ok(()) => {
+                        inp.ego = Some((msg, now.unwrap_or(0)));
+                        inp.pre_clock |= now.is_none();
+                    }
                     Err((_, why)) => {
                         inp.ego_rejected += 1;
                         if inp.ego_rejected.is_power_of_two() {
@@ -338,21 +419,49 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             let stream = traffic_sub.async_stream();
             futures::pin_mut!(stream);
             while let Some(m) = stream.next().await {
-                let Ok((msg, _)) = m else {
-                    log::warn!(target: "pgame::planner", "undecodable /traffic/vehicles sample dropped");
+                let Ok((msg, info)) = m else {
+                    lock(&shared.inputs).undecodable("/traffic/vehicles");
                     continue;
                 };
-                let now = clock.now_ns().unwrap_or(0);
+                let now = clock.now_ns();
                 let planner = shared.planner();
                 let ego_id = lock(&shared.inputs).ego.as_ref().map(|(e, _)| e.id);
                 let screened = planner.screen(&msg.vehicles, ego_id);
-                // Tracks see every accepted state at its arrival time (node clock).
-                planner.observe(&screened.accepted, now as f64 * 1e-9);
+                let publisher = format!("{:?}", info.publisher_gid());
+                let stamp = msg.header.stamp.to_nanos();
                 let mut inp = lock(&shared.inputs);
                 for (r, why) in screened.rejected {
                     inp.count(r, why);
                 }
-                inp.traffic = Some((screened.accepted, now, msg.header.stamp.to_nanos()));
+                let current = inp
+                    .traffic
+                    .as_ref()
+                    .map(|(_, _, st)| (inp.traffic_from.as_str(), *st));
+                match keep_scene(
+                    current,
+                    &publisher,
+                    stamp,
+                    msg.vehicles.len(),
+                    screened.accepted.len(),
+                ) {
+                    None => {
+                        // Tracks see every state of an accepted scene at its arrival time
+                        // (node clock; none before the first clock sample).
+                        if let Some(t) = now {
+                            planner.observe(&screened.accepted, t as f64 * 1e-9);
+                        }
+                        inp.traffic = Some((screened.accepted, now.unwrap_or(0), stamp));
+                        inp.traffic_from = publisher;
+                        inp.pre_clock |= now.is_none();
+                    }
+                    Some(why) => {
+                        inp.scenes_kept += 1;
+                        if inp.scenes_kept.is_power_of_two() {
+                            log::warn!(target: "pgame::planner", "/traffic/vehicles: last good scene kept ({} time(s) so far): {why}", inp.scenes_kept);
+                        }
+                        inp.last_rejection = format!("scene: {why}");
+                    }
+                }
                 shared.wake.notify_all();
             }
         });
@@ -374,6 +483,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         _ = tokio::signal::ctrl_c() => {}
         _ = sigterm.recv() => {}
     }
+    super::liveness::shutting_down();
     shared.stop.store(true, Ordering::Release);
     shared.notify();
     let joined = tokio::time::timeout(
@@ -504,6 +614,10 @@ struct Meta {
     overrun: bool,
     /// When the decision thread started on this instant (None: published by the watchdog).
     trigger: Option<Instant>,
+    /// `/clock` anomalies so far (sim time).
+    clock: ClockCounts,
+    /// (scenes kept, undecodable samples) so far.
+    kept_undecodable: (u64, u64),
 }
 
 /// The publishing end, shared by the decision thread and the watchdog: each decision
@@ -522,6 +636,8 @@ struct Outbox {
     active: Option<ActivePlan>,
     /// When the last command (decision or control tick) went out.
     last_command: Option<Instant>,
+    /// Episodes of ROS time (a backward jump starts one; the control loop follows).
+    episode: u64,
 }
 
 impl Outbox {
@@ -538,7 +654,25 @@ impl Outbox {
             use_sim_time,
             active: None,
             last_command: None,
+            episode: 0,
         }
+    }
+
+    /// ROS time went back: stamps start again (the decision counter goes on).
+    fn new_episode(&mut self) {
+        self.last_stamp = None;
+        self.active = None;
+        self.episode += 1;
+    }
+
+    /// Publishes `d` even if its instant is not after the last published one (the
+    /// clock-silence fallback, stamped with the time the clock is stuck at); the grid of
+    /// decisions is not moved by it.
+    fn publish_regardless(&mut self, d: Decision, m: Meta) -> bool {
+        let keep = self.last_stamp.take();
+        let published = self.publish(d, m);
+        self.last_stamp = keep;
+        published
     }
 
     fn command_sent(&mut self, at: Instant) {
@@ -586,14 +720,7 @@ impl Outbox {
         let fallback = d.status.fallback;
         let budget_exceeded = d.status.budget_exceeded;
         let reason = d.status.fallback_reason.clone();
-        let diag = diagnostics(
-            header,
-            &d.status,
-            m.rejected_by,
-            &m.last_rejection,
-            m.solve_time,
-            self.overruns,
-        );
+        let diag = diagnostics(header, &d.status, &m, self.overruns);
         let published = self.sink.send(cmd, d.status, diag, path);
         self.command_sent(published);
 
@@ -669,13 +796,14 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             continue;
         }
         let Some(a) = g.as_mut() else { continue };
-        let (ego, rejected_total, rejected_by, last_rejection) = {
+        let (ego, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
             let inp = lock(&shared.inputs);
             (
                 inp.ego.as_ref().map(|(e, _)| e.clone()),
                 inp.total_rejected(),
                 inp.rejected,
                 inp.last_rejection.clone(),
+                (inp.scenes_kept, inp.undecodable),
             )
         };
         let d = a.planner.fallback(ego.as_ref(), &a.reason);
@@ -689,6 +817,8 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             time_budget: a.time_budget,
             overrun: true,
             trigger: None,
+            clock: ClockCounts::default(),
+            kept_undecodable,
         };
         lock(&outbox).publish(d, m);
         // Still solving: cover the next instant too, at the same point of its period.
@@ -696,6 +826,57 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
         a.hard += period;
         a.reason = "deadline: the solver is still busy with an earlier decision".into();
     }
+}
+
+/// Publishes the stale fallback while `/clock` is silent (sim time): stamped with the time
+/// the clock is stuck at, the reason saying so.
+fn publish_clock_silence(
+    shared: &Shared,
+    outbox: &Mutex<Outbox>,
+    clock: &SimClock,
+    cfg: &PlannerConfig,
+    silent: Duration,
+) {
+    let Some(stuck) = clock.now().map(Time::to_nanos) else {
+        return;
+    };
+    let (ego, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
+        let inp = lock(&shared.inputs);
+        (
+            inp.ego.as_ref().map(|(e, _)| e.clone()),
+            inp.total_rejected(),
+            inp.rejected,
+            inp.last_rejection.clone(),
+            (inp.scenes_kept, inp.undecodable),
+        )
+    };
+    let frame = if cfg.frame_id.is_empty() {
+        ego.as_ref()
+            .map(|e| e.header.frame_id.clone())
+            .unwrap_or_default()
+    } else {
+        cfg.frame_id.clone()
+    };
+    let reason = format!(
+        "/clock silent for {:.2} s (ROS time stuck at {:.3} s)",
+        silent.as_secs_f64(),
+        stuck as f64 * 1e-9
+    );
+    let d = shared.planner().fallback(ego.as_ref(), &reason);
+    let m = Meta {
+        t_ns: stuck,
+        frame,
+        rejected_total,
+        rejected_by,
+        last_rejection,
+        solve_time: 0.0,
+        time_budget: cfg.time_budget,
+        overrun: false,
+        trigger: None,
+        clock: clock.counts(),
+        kept_undecodable,
+    };
+    lock(outbox).publish_regardless(d, m);
 }
 
 /// Waits (on the system clock) until `target_ns`: sleeps in slices of at most 50 ms until
@@ -736,8 +917,18 @@ fn control_loop(shared: Arc<Shared>, outbox: Arc<Mutex<Outbox>>, clock: RosClock
     // Stamp of the last command sent: stamps only increase (a late decision's plan starts
     // after the ticks already sent with the previous one).
     let mut last_sent = i64::MIN;
+    let mut episode = 0;
     while !shared.stop.load(Ordering::Acquire) {
-        let active = lock(&outbox).active.clone();
+        let (active, now_episode) = {
+            let out = lock(&outbox);
+            (out.active.clone(), out.episode)
+        };
+        if now_episode != episode {
+            // ROS time went back: the stamps of the old episode mean nothing now.
+            episode = now_episode;
+            last_sent = i64::MIN;
+            current = None;
+        }
         let Some(active) = active else {
             let g = lock(&shared.inputs);
             drop(shared.wake.wait_timeout(g, Duration::from_millis(10)));
@@ -890,6 +1081,13 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
     let mut generation = store.generation();
     let mut wake_late = Vec::new();
     let mut next_ns: Option<i64> = None;
+    // Sim time: the episode (backward jumps of /clock so far) and when the next
+    // clock-silence fallback is due.
+    let mut episode = match &clock {
+        RosClock::Sim(c) => c.counts().back_jumps,
+        RosClock::System => 0,
+    };
+    let mut silence_next: Option<Instant> = None;
 
     loop {
         // --- wait for the decision instant (ROS time)
@@ -910,14 +1108,58 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                     if shared.stop.load(Ordering::Acquire) {
                         break None;
                     }
+                    // ROS time went back (a simulator restart, a bag loop): a new episode.
+                    let back_jumps = c.counts().back_jumps;
+                    if back_jumps != episode {
+                        episode = back_jumps;
+                        next_ns = None;
+                        g.ego = None;
+                        g.traffic = None;
+                        drop(g);
+                        lock(&outbox).new_episode();
+                        // The tracks of the old episode would be read as absurd motion.
+                        shared.planner().reset_episode();
+                        log::warn!(
+                            target: "pgame::planner",
+                            "new episode (ROS time went back): decision grid, inputs, tracks and beliefs reset"
+                        );
+                        g = lock(&shared.inputs);
+                        continue;
+                    }
                     if let Some(now) = c.now().map(Time::to_nanos) {
                         // Sim time: decisions on multiples of the period.
                         let next = *next_ns.get_or_insert(now.div_euclid(period_ns) * period_ns);
+                        if now >= next + period_ns {
+                            // Whole periods at once (a forward jump, a stall): the grid
+                            // starts again at now, not at instants long past.
+                            let anchored = now.div_euclid(period_ns) * period_ns;
+                            log::warn!(
+                                target: "pgame::planner",
+                                "ROS time is {:.3} s past the next decision instant: decision grid re-anchored at {:.3} s",
+                                (now - next) as f64 * 1e-9,
+                                anchored as f64 * 1e-9
+                            );
+                            break Some(anchored);
+                        }
                         if now >= next {
                             break Some(next);
                         }
                     }
-                    g = match shared.wake.wait_timeout(g, Duration::from_millis(100)) {
+                    // The clock silent for state_timeout of wall time: the stale fallback,
+                    // once per decision period of wall time, until it returns.
+                    match c.silent_for() {
+                        Some(silent) if silent.as_secs_f64() > cfg.state_timeout => {
+                            if silence_next.is_none_or(|at| Instant::now() >= at) {
+                                silence_next = Some(Instant::now() + period);
+                                drop(g);
+                                publish_clock_silence(&shared, &outbox, c, &cfg, silent);
+                                g = lock(&shared.inputs);
+                                continue;
+                            }
+                        }
+                        _ => silence_next = None,
+                    }
+                    g = match shared.wake.wait_timeout(g, Duration::from_millis(50)) {
                         Ok((g, _)) => g,
                         Err(p) => p.into_inner().0,
                     };
@@ -970,7 +1212,15 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
         let timeout_ns = (cfg.state_timeout * 1e9).round() as i64;
 
         // --- snapshot inputs and check freshness
-        let (ego, traffic, stale_reason, rejected_total, rejected_by, last_rejection) = {
+        let (
+            ego,
+            traffic,
+            stale_reason,
+            rejected_total,
+            rejected_by,
+            last_rejection,
+            kept_undecodable,
+        ) = {
             let inp = lock(&shared.inputs);
             let age = |rx: i64| (t_ns - rx) as f64 * 1e-9;
             let stale_reason = match (&inp.ego, &inp.traffic) {
@@ -994,6 +1244,7 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                 inp.total_rejected(),
                 inp.rejected,
                 inp.last_rejection.clone(),
+                (inp.scenes_kept, inp.undecodable),
             )
         };
         let frame = if cfg.frame_id.is_empty() {
@@ -1053,6 +1304,11 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
             time_budget: cfg.time_budget,
             overrun,
             trigger: Some(trigger),
+            clock: match &clock {
+                RosClock::Sim(c) => c.counts(),
+                RosClock::System => ClockCounts::default(),
+            },
+            kept_undecodable,
         };
         let mut out = lock(&outbox);
         if !out.publish(d, meta) {
@@ -1103,18 +1359,23 @@ fn finish(cfg: &PlannerConfig, stats: &Stats) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn diagnostics(
-    header: Header,
-    s: &PlannerStatus,
-    rejected_by: [u64; KINDS],
-    last_rejection: &str,
-    solve_time: f64,
-    overruns: u64,
-) -> DiagnosticArray {
+fn diagnostics(header: Header, s: &PlannerStatus, m: &Meta, overruns: u64) -> DiagnosticArray {
+    let (rejected_by, last_rejection, solve_time, clock) = (
+        m.rejected_by,
+        m.last_rejection.as_str(),
+        m.solve_time,
+        m.clock,
+    );
+    let (scenes_kept, undecodable) = m.kept_undecodable;
     let mut input_values = vec![KeyValue::new("rejected_total", s.rejected_vehicles)];
     for (k, n) in Rejection::ALL.iter().zip(rejected_by) {
         input_values.push(KeyValue::new(k.key(), n));
     }
+    input_values.push(KeyValue::new("clock_rejected", clock.rejected));
+    input_values.push(KeyValue::new("clock_back_jumps", clock.back_jumps));
+    input_values.push(KeyValue::new("clock_forward_jumps", clock.forward_jumps));
+    input_values.push(KeyValue::new("scenes_kept", scenes_kept));
+    input_values.push(KeyValue::new("undecodable_samples", undecodable));
     input_values.push(KeyValue::new("last_rejection", last_rejection));
     let (level, message) = if s.fallback {
         (
@@ -1220,11 +1481,30 @@ mod tests {
             time_budget: 0.2,
             overrun: false,
             trigger: Some(Instant::now()),
+            clock: ClockCounts::default(),
+            kept_undecodable: (0, 0),
         }
     }
 
     fn outbox(rec: &Recorder) -> Arc<Mutex<Outbox>> {
         Arc::new(Mutex::new(Outbox::new(Box::new(rec.clone()), true)))
+    }
+
+    #[test]
+    fn the_last_good_scene_is_kept() {
+        // No scene yet: anything is taken.
+        assert_eq!(keep_scene(None, "b", 5, 0, 0), None);
+        let cur = Some(("a", 10));
+        assert_eq!(keep_scene(cur, "a", 11, 3, 3), None);
+        assert_eq!(keep_scene(cur, "b", 11, 3, 2), None);
+        // Rejected whole, or all invalid, from anyone.
+        assert!(keep_scene(cur, "a", 11, 300, 0).is_some());
+        assert!(keep_scene(cur, "b", 11, 2, 0).is_some());
+        // Empty: only from the scene's publisher.
+        assert_eq!(keep_scene(cur, "a", 11, 0, 0), None);
+        assert!(keep_scene(cur, "b", 11, 0, 0).is_some());
+        // Older than the scene.
+        assert!(keep_scene(cur, "a", 9, 3, 3).is_some());
     }
 
     #[test]
