@@ -13,7 +13,7 @@
 
 use super::beliefs::{Belief, BeliefParams, Beliefs, DriverKind, Predictions};
 use super::tracks::{Sample, TrackError, TrackParams, Tracks};
-use crate::game::{Action, ActionSpace, AgentId, Environment, Game, Kinematics};
+use crate::game::{Action, ActionSpace, AgentId, Environment, Game, Kinematics, TrajPoint};
 use crate::sim::planner::Observed;
 
 /// A vehicle ahead closer than this (bumper gap, m) means the vehicle is not driving freely,
@@ -214,10 +214,20 @@ impl Intentions {
         predicted: &[(AgentId, Action)],
         full_space: &ActionSpace,
     ) {
+        // The equilibrium's trajectories, rolled out once for every best response below.
+        let rolled: Vec<Vec<TrajPoint>> = if predicted.is_empty() {
+            Vec::new()
+        } else {
+            profile
+                .iter()
+                .enumerate()
+                .map(|(j, a)| game.rollout(j, a))
+                .collect()
+        };
         for v in vehicles.iter().filter(|v| v.id != me) {
             let player = game.index_of(v.id).and_then(|i| {
                 if predicted.iter().any(|(id, _)| *id == v.id) {
-                    best_response(game, i, full_space, profile)
+                    best_response(game, i, full_space, &rolled)
                 } else {
                     profile.get(i).map(|a| a.accel)
                 }
@@ -236,17 +246,32 @@ impl Intentions {
     }
 }
 
-/// Agent `i`'s best response (its acceleration) to `profile` if its strategy set were
-/// `full` instead of the single prediction the game held it to.
-fn best_response(game: &Game, i: usize, full: &ActionSpace, profile: &[Action]) -> Option<f64> {
-    let mut agents = game.agents().to_vec();
-    agents.get_mut(i)?.actions = full.clone();
-    let g = Game::new(game.env().clone(), agents, *game.config()).ok()?;
-    let mut trial = profile.to_vec();
+/// Agent `i`'s best response (its acceleration) to the equilibrium whose trajectories are
+/// `rolled` (one per player) if its strategy set were `full` instead of the single prediction
+/// the game held it to. Its cost depends only on its own strategy and the others' fixed
+/// trajectories, so those are rolled out once (by the caller) and only its own candidates
+/// here; the strategy set is not part of the cost, so no new game is built.
+fn best_response(
+    game: &Game,
+    i: usize,
+    full: &ActionSpace,
+    rolled: &[Vec<TrajPoint>],
+) -> Option<f64> {
+    let candidates: Vec<Action> = match full {
+        ActionSpace::Finite(list) => list.clone(),
+        ActionSpace::Interval { lo, hi } => (0..25)
+            .map(|k| Action::keep(lo + (hi - lo) * k as f64 / 24.0))
+            .collect(),
+    };
     let mut best: Option<(f64, f64)> = None;
-    for a in g.sample_actions(i, 25) {
-        *trial.get_mut(i)? = a;
-        let c = g.agent_cost(i, &trial);
+    for a in candidates {
+        let ti = game.rollout(i, &a);
+        let mut c = game.self_cost(i, &ti, &a);
+        for (j, tj) in rolled.iter().enumerate() {
+            if game.interacts(i, j) {
+                c += game.pair_cost(i, j, &ti, tj);
+            }
+        }
         if best.is_none_or(|(bc, _)| c < bc) {
             best = Some((c, a.accel));
         }
