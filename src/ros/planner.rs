@@ -740,10 +740,21 @@ pub enum Rejection {
     Unsupported,
     UnknownRoute,
     OffRoute,
+    /// `length` / `width` not within (0, [`MAX_BODY_LENGTH`]] / (0, [`MAX_BODY_WIDTH`]]
+    /// (0, -0, negative, below [`MIN_BODY_SIZE`] such as denormals, or absurdly large).
+    BadSize,
+    /// `phi` beyond +-[`MAX_HEADING`] or `beta` beyond +-pi/2.
+    BadHeading,
+    /// Highway: `lane` beyond the road's lanes, or not the lane `y` lies in.
+    BadLane,
+    /// Highway: the reference point farther than [`OFF_ROAD_MARGIN`] lanes outside the road.
+    OffRoad,
+    /// `route` or `header.frame_id` longer than [`MAX_ROUTE_BYTES`] / [`MAX_FRAME_ID_BYTES`].
+    LongString,
 }
 
 impl Rejection {
-    pub const ALL: [Rejection; 7] = [
+    pub const ALL: [Rejection; 12] = [
         Rejection::NonFinite,
         Rejection::Implausible,
         Rejection::DuplicateId,
@@ -751,6 +762,11 @@ impl Rejection {
         Rejection::Unsupported,
         Rejection::UnknownRoute,
         Rejection::OffRoute,
+        Rejection::BadSize,
+        Rejection::BadHeading,
+        Rejection::BadLane,
+        Rejection::OffRoad,
+        Rejection::LongString,
     ];
     pub fn key(self) -> &'static str {
         match self {
@@ -761,11 +777,49 @@ impl Rejection {
             Rejection::Unsupported => "rejected_unsupported",
             Rejection::UnknownRoute => "rejected_unknown_route",
             Rejection::OffRoute => "rejected_off_route",
+            Rejection::BadSize => "rejected_bad_size",
+            Rejection::BadHeading => "rejected_bad_heading",
+            Rejection::BadLane => "rejected_bad_lane",
+            Rejection::OffRoad => "rejected_off_road",
+            Rejection::LongString => "rejected_long_string",
         }
     }
     /// Position in [`Rejection::ALL`].
     pub fn index(self) -> usize {
         self as usize
+    }
+}
+
+/// [m] Smallest plausible body dimension. `VehicleState.msg` documents `length` and
+/// `width` as required and `> 0` (no "0 = unknown", unlike `desired_speed`), so 0 and -0
+/// are invalid; this floor also refuses denormals and other sizes no road user has.
+pub const MIN_BODY_SIZE: f64 = 0.1;
+/// [m] Longest plausible body (a long road train is about 25 m).
+pub const MAX_BODY_LENGTH: f64 = 30.0;
+/// [m] Widest plausible body (wide loads are about 4.5 m).
+pub const MAX_BODY_WIDTH: f64 = 5.0;
+/// [rad] Headings are accepted within +-2 pi (one turn either way: a sender that does not
+/// wrap its yaw, or wraps it to [0, 2 pi), is still understood) and normalised to
+/// (-pi, pi] as the .msg documents ([`normalized_heading`]); beyond that the number is
+/// not a heading any sender meant and the vehicle is rejected.
+pub const MAX_HEADING: f64 = 2.0 * std::f64::consts::PI;
+/// [lanes] Highway: a vehicle whose reference point lies farther than this many lane widths
+/// outside the road edges is not on this road (an ego there gets the fallback).
+pub const OFF_ROAD_MARGIN: f64 = 0.5;
+/// [bytes] Longest accepted `route` name.
+pub const MAX_ROUTE_BYTES: usize = 64;
+/// [bytes] Longest accepted `header.frame_id` (the `frame_id` parameter's limit: the ego's
+/// is copied into every outgoing message when that parameter is empty).
+pub const MAX_FRAME_ID_BYTES: usize = 256;
+
+/// `phi` wrapped to (-pi, pi].
+pub fn normalized_heading(phi: f64) -> f64 {
+    use std::f64::consts::PI;
+    let r = phi.rem_euclid(2.0 * PI); // [0, 2 pi)
+    if r > PI {
+        r - 2.0 * PI
+    } else {
+        r
     }
 }
 
@@ -798,8 +852,26 @@ pub fn validate_vehicle(
             format!("vehicle {}: desired_speed = {}", v.id, v.desired_speed),
         ));
     }
-    let implausible =
-        |what: String| Err((Rejection::Implausible, format!("vehicle {}: {what}", v.id)));
+    let reject = |kind: Rejection, what: String| Err((kind, format!("vehicle {}: {what}", v.id)));
+    if v.route.len() > MAX_ROUTE_BYTES {
+        return reject(
+            Rejection::LongString,
+            format!(
+                "route name of {} bytes (max {MAX_ROUTE_BYTES})",
+                v.route.len()
+            ),
+        );
+    }
+    if v.header.frame_id.len() > MAX_FRAME_ID_BYTES {
+        return reject(
+            Rejection::LongString,
+            format!(
+                "frame_id of {} bytes (max {MAX_FRAME_ID_BYTES})",
+                v.header.frame_id.len()
+            ),
+        );
+    }
+    let implausible = |what: String| reject(Rejection::Implausible, what);
     if v.x.abs() > 1e7 || v.y.abs() > 1e7 {
         return implausible(format!("position ({}, {}) is outside +-1e7 m", v.x, v.y));
     }
@@ -815,17 +887,29 @@ pub fn validate_vehicle(
             v.desired_speed, cfg.max_speed
         ));
     }
-    if v.beta.abs() > std::f64::consts::FRAC_PI_2 || v.phi.abs() > 4.0 * std::f64::consts::PI {
-        return implausible(format!("angles phi {} / beta {} rad", v.phi, v.beta));
+    if v.beta.abs() > std::f64::consts::FRAC_PI_2 || v.phi.abs() > MAX_HEADING {
+        return reject(
+            Rejection::BadHeading,
+            format!(
+                "phi {} rad beyond +-2 pi or beta {} rad beyond +-pi/2",
+                v.phi, v.beta
+            ),
+        );
     }
-    if !(0.0..=30.0).contains(&v.length) || !(0.0..=6.0).contains(&v.width) {
-        return implausible(format!("size {} x {} m", v.length, v.width));
+    // NaN is already refused above; `!(a..=b).contains` also catches -0 (== 0 < MIN).
+    if !(MIN_BODY_SIZE..=MAX_BODY_LENGTH).contains(&v.length)
+        || !(MIN_BODY_SIZE..=MAX_BODY_WIDTH).contains(&v.width)
+    {
+        return reject(
+            Rejection::BadSize,
+            format!(
+                "size {:e} x {:e} m outside [{MIN_BODY_SIZE}, {MAX_BODY_LENGTH}] x [{MIN_BODY_SIZE}, {MAX_BODY_WIDTH}]",
+                v.length, v.width
+            ),
+        );
     }
-    if v.lane < msgs::VehicleState::LANE_UNKNOWN || v.lane > 64 {
-        return implausible(format!("lane index {}", v.lane));
-    }
-    if v.route.len() > 64 {
-        return implausible(format!("route name of {} bytes", v.route.len()));
+    if v.lane < msgs::VehicleState::LANE_UNKNOWN {
+        return reject(Rejection::BadLane, format!("lane index {}", v.lane));
     }
     Ok(())
 }
@@ -886,9 +970,55 @@ fn model_state(v: &msgs::VehicleState) -> ModelState {
         x: v.x,
         y: v.y,
         v: v.speed,
-        phi: v.phi,
+        phi: normalized_heading(v.phi),
         beta: v.beta,
     }
+}
+
+/// Highway: the vehicle is on the road (at most [`OFF_ROAD_MARGIN`] lane widths outside
+/// its edges) and its `lane`, when given, is one of the road's and the one its position
+/// lies in (the lane centre within half a lane width of the position).
+fn on_the_road(road: &Highway, v: &msgs::VehicleState) -> Result<(), (Rejection, String)> {
+    let d = road.to_frenet(v.x, v.y).d;
+    let w = road.lane_width();
+    let margin = OFF_ROAD_MARGIN * w;
+    if !d.is_finite() || d < -margin || d > road.width() + margin {
+        return Err((
+            Rejection::OffRoad,
+            format!(
+                "vehicle {}: ({:.2}, {:.2}) is {d:.2} m from the right edge, off the {:.2} m wide road",
+                v.id,
+                v.x,
+                v.y,
+                road.width()
+            ),
+        ));
+    }
+    if v.lane == msgs::VehicleState::LANE_UNKNOWN {
+        return Ok(());
+    }
+    if v.lane < 0 || v.lane as usize >= road.lanes() {
+        return Err((
+            Rejection::BadLane,
+            format!(
+                "vehicle {}: lane {} beyond the road's {} lanes",
+                v.id,
+                v.lane,
+                road.lanes()
+            ),
+        ));
+    }
+    let off = d - road.lane_center(i64::from(v.lane));
+    if off.abs() > 0.5 * w + 1e-9 {
+        return Err((
+            Rejection::BadLane,
+            format!(
+                "vehicle {}: lane {} disagrees with its position ({off:+.2} m from the lane centre, more than half a lane)",
+                v.id, v.lane
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// A published `station` is used when its pose is this close to the published `x, y` [m].
@@ -1126,8 +1256,9 @@ impl Planner {
     /// intersection its route and the station along it (see the module documentation).
     pub fn locate(&self, v: &msgs::VehicleState) -> Result<Kinematics, (Rejection, String)> {
         match &self.env {
-            Environment::Highway(_) => {
+            Environment::Highway(road) => {
                 if v.route.is_empty() {
+                    on_the_road(road, v)?;
                     Ok(Kinematics::Highway(model_state(v)))
                 } else {
                     Err((
@@ -1938,6 +2069,143 @@ mod tests {
         routed.route = "south_straight".into();
         let r = p.screen(&[routed], Some(0));
         assert_eq!(r.rejected[0].0, Rejection::Unsupported);
+    }
+
+    /// The kind of `v`'s rejection by `p` (None: accepted).
+    fn kind_of(p: &Planner, v: &msgs::VehicleState) -> Option<Rejection> {
+        p.check(v).err().map(|e| e.0)
+    }
+
+    #[test]
+    fn body_sizes_must_be_plausible_and_positive_as_the_msg_says() {
+        let p = Planner::new(cfg()).expect("planner");
+        let sized = |length: f64, width: f64| {
+            let mut v = car(1, 10.0, 1, 20.0);
+            (v.length, v.width) = (length, width);
+            v
+        };
+        for (l, w) in [
+            (0.0, 1.8),
+            (-0.0, 1.8),
+            (4.5, 0.0),
+            (4.5, -0.0),
+            (-4.5, 1.8),
+            (5e-324, 1.8),
+            (4.5, f64::MIN_POSITIVE / 2.0),
+            (30.5, 1.8),
+            (4.5, 5.01),
+            (1e300, 1e300),
+        ] {
+            assert_eq!(
+                kind_of(&p, &sized(l, w)),
+                Some(Rejection::BadSize),
+                "{l} x {w}"
+            );
+        }
+        for (l, w) in [(4.5, 1.8), (30.0, 5.0), (MIN_BODY_SIZE, MIN_BODY_SIZE)] {
+            assert_eq!(kind_of(&p, &sized(l, w)), None, "{l} x {w}");
+        }
+        // Accepted sizes reach the game unchanged (no silent default).
+        assert_eq!(sized(12.0, 2.5).footprint().length, 12.0);
+    }
+
+    #[test]
+    fn headings_are_normalised_within_one_turn_and_rejected_beyond() {
+        use std::f64::consts::PI;
+        let p = Planner::new(cfg()).expect("planner");
+        let headed = |phi: f64, beta: f64| {
+            let mut v = car(1, 10.0, 1, 20.0);
+            (v.phi, v.beta) = (phi, beta);
+            v
+        };
+        for (phi, beta) in [(4.0 * PI, 0.0), (-2.0 * PI - 1e-6, 0.0), (0.0, 1.6)] {
+            assert_eq!(
+                kind_of(&p, &headed(phi, beta)),
+                Some(Rejection::BadHeading),
+                "{phi} / {beta}"
+            );
+        }
+        for phi in [PI, -PI, 1.5 * PI, 2.0 * PI, -2.0 * PI] {
+            assert_eq!(kind_of(&p, &headed(phi, 0.0)), None, "{phi}");
+        }
+        assert_eq!(normalized_heading(PI), PI);
+        assert_eq!(normalized_heading(-PI), PI);
+        assert_eq!(normalized_heading(2.0 * PI), 0.0);
+        assert!((normalized_heading(1.5 * PI) + 0.5 * PI).abs() < 1e-12);
+        assert!((normalized_heading(-0.25) + 0.25).abs() < 1e-15);
+        // The game sees the normalised heading.
+        assert!((model_state(&headed(1.5 * PI, 0.0)).phi + 0.5 * PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn lanes_must_be_the_roads_and_agree_with_y() {
+        let p = Planner::new(cfg()).expect("planner");
+        // The default road: 3 lanes of 5 m.
+        let beyond = car(1, 10.0, 3, 20.0);
+        let e = p.check(&beyond).unwrap_err();
+        assert_eq!(e.0, Rejection::BadLane);
+        assert!(e.1.contains("beyond the road's 3 lanes"), "{}", e.1);
+        let mut negative = car(1, 10.0, 1, 20.0);
+        negative.lane = -2;
+        assert_eq!(kind_of(&p, &negative), Some(Rejection::BadLane));
+        let mut wrong = car(1, 10.0, 1, 20.0);
+        wrong.lane = 0; // y = 7.5 is lane 1's centre: 5 m from lane 0's
+        let e = p.check(&wrong).unwrap_err();
+        assert_eq!(e.0, Rejection::BadLane);
+        assert!(e.1.contains("disagrees"), "{}", e.1);
+        let mut edge = car(1, 10.0, 1, 20.0);
+        edge.y = 7.5 + 2.5; // on the boundary: still half a lane
+        assert_eq!(kind_of(&p, &edge), None);
+        edge.y = 7.5 + 2.6;
+        assert_eq!(kind_of(&p, &edge), Some(Rejection::BadLane));
+        edge.lane = msgs::VehicleState::LANE_UNKNOWN; // derived from y: fine
+        assert_eq!(kind_of(&p, &edge), None);
+    }
+
+    #[test]
+    fn vehicles_off_the_road_are_rejected_and_an_ego_there_falls_back_with_the_reason() {
+        let p = Planner::new(cfg()).expect("planner");
+        let at = |y: f64| {
+            let mut v = car(1, 10.0, 1, 20.0);
+            (v.y, v.lane) = (y, msgs::VehicleState::LANE_UNKNOWN);
+            v
+        };
+        for y in [1000.0, -2.6, 15.0 + 2.6, -1000.0] {
+            assert_eq!(kind_of(&p, &at(y)), Some(Rejection::OffRoad), "y {y}");
+        }
+        for y in [-2.5, 0.0, 15.0, 17.5] {
+            assert_eq!(kind_of(&p, &at(y)), None, "y {y}");
+        }
+        let mut ego = car(0, 0.0, 1, 25.0);
+        (ego.y, ego.lane) = (1000.0, msgs::VehicleState::LANE_UNKNOWN);
+        match p.decide(&ego, &[car(1, 40.0, 1, 20.0)], 0.0, None) {
+            Err(DecideError::BadEgo(why)) => assert!(why.contains("off the"), "{why}"),
+            other => panic!("an ego 1 km off the road was planned for: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn long_routes_and_frame_ids_are_rejected() {
+        let p = Planner::new(cfg()).expect("planner");
+        let mut route = car(1, 10.0, 1, 20.0);
+        route.route = "r".repeat(MAX_ROUTE_BYTES + 1);
+        assert_eq!(kind_of(&p, &route), Some(Rejection::LongString));
+        let mut frame = car(1, 10.0, 1, 20.0);
+        frame.header.frame_id = "f".repeat(MAX_FRAME_ID_BYTES + 1);
+        let e = p.check(&frame).unwrap_err();
+        assert_eq!(e.0, Rejection::LongString);
+        assert!(e.1.contains("frame_id of 257 bytes"), "{}", e.1);
+        frame.header.frame_id = "f".repeat(MAX_FRAME_ID_BYTES);
+        assert_eq!(kind_of(&p, &frame), None);
+    }
+
+    #[test]
+    fn every_rejection_kind_has_its_own_diagnostics_key() {
+        let keys: HashSet<&str> = Rejection::ALL.iter().map(|r| r.key()).collect();
+        assert_eq!(keys.len(), Rejection::ALL.len());
+        for (i, r) in Rejection::ALL.iter().enumerate() {
+            assert_eq!(r.index(), i);
+        }
     }
 
     #[test]

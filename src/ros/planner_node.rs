@@ -86,6 +86,9 @@ struct Inputs {
     traffic: Option<(Vec<VehicleState>, i64, i64)>,
     rejected: [u64; KINDS],
     ego_rejected: u64,
+    /// Why the newest ego state was rejected (cleared by an accepted one): the decision
+    /// falls back with this reason rather than planning from the last accepted state.
+    ego_rejection: Option<String>,
     last_rejection: String,
     /// An input arrived before the first `/clock` (its arrival time is set to the first
     /// clock's, so that the first decision does not find it "stale" by the whole clock).
@@ -154,7 +157,8 @@ impl Inputs {
         self.last_rejection = why;
     }
     fn total_rejected(&self) -> u64 {
-        self.rejected.iter().sum::<u64>() + self.ego_rejected
+        // The ego's rejections are counted per kind in `rejected` as well.
+        self.rejected.iter().sum::<u64>()
     }
 }
 
@@ -398,8 +402,11 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
                     Ok(()) => {
                         inp.ego = Some((msg, now.unwrap_or(0)));
                         inp.pre_clock |= now.is_none();
+                        inp.ego_rejection = None;
                     }
-                    Err((_, why)) => {
+                    Err((kind, why)) => {
+                        inp.rejected[kind.index()] += 1;
+                        inp.ego_rejection = Some(why.clone());
                         inp.ego_rejected += 1;
                         if inp.ego_rejected.is_power_of_two() {
                             log::warn!(target: "pgame::planner", "ego state rejected ({} so far): {why}", inp.ego_rejected);
@@ -1224,6 +1231,10 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
             let inp = lock(&shared.inputs);
             let age = |rx: i64| (t_ns - rx) as f64 * 1e-9;
             let stale_reason = match (&inp.ego, &inp.traffic) {
+                _ if inp.ego_rejection.is_some() => inp
+                    .ego_rejection
+                    .as_ref()
+                    .map(|why| format!("ego state rejected: {why}")),
                 (None, _) => Some("ego state never received".to_string()),
                 (_, None) => Some("traffic never received".to_string()),
                 (Some((_, e)), _) if t_ns - e > timeout_ns => {
