@@ -42,7 +42,7 @@ def scene(t, ego, bad, n_oversized):
     if "inf" in bad:
         out.append(dict(base, id=91, x=50.0, y=7.5, speed=float("inf")))
     if "dup" in bad:
-        out.append(dict(base, id=1, x=80.0, y=2.5, speed=20.0))
+        out.append(dict(base, id=1, x=80.0, y=2.5, lane=0, speed=20.0))
     if "oversized" in bad and n_oversized:
         out = [dict(base, id=100 + k, x=10.0 * k, y=2.5, speed=20.0) for k in range(n_oversized)]
     return out

@@ -2,7 +2,11 @@
 
 Modes (first argument):
   drive SECONDS [BAD]   publish a scene at 20 Hz (ego + 3 cars, BAD = comma list of
-                        nan,inf,dup,oversized mixed in; or `dense`: ego + 39 cars in
+                        nan,inf,dup,oversized mixed in, or what VehicleState.msg calls
+                        invalid: sizes (0, -0, denormal, 40 m), heading (4 pi), lanes
+                        (beyond the road, disagreeing with y), offroad (1 km), strings
+                        (long route and frame_id); egooff: the ego 1 km off the road
+                        from the middle of the run on; or `dense`: ego + 39 cars in
                         three lanes; or `routes:N`: ego + N vehicles on the four straight
                         routes of params/scenarios/intersection.yaml), collect what the
                         planner sends (commands, statuses with their stamp and the
@@ -31,6 +35,25 @@ def valid(samples):
 
 def stamp_s(h):
     return h.stamp.sec + h.stamp.nanosec * 1e-9
+
+
+def invalid_cars(bad):
+    """Vehicles VehicleState.msg calls invalid (each kind of `bad`), near the ego's lane 1."""
+    base = dict(x=40.0, y=7.5, speed=20.0, phi=0.0, beta=0.0, length=4.5, width=1.8, lane=1, route="",
+                desired_speed=20.0)
+    out = []
+    if "sizes" in bad:
+        out += [dict(base, id=60, length=0.0), dict(base, id=61, width=-0.0),
+                dict(base, id=62, length=5e-324), dict(base, id=63, length=40.0)]
+    if "heading" in bad:
+        out.append(dict(base, id=64, phi=4.0 * math.pi))
+    if "lanes" in bad:
+        out += [dict(base, id=65, lane=7), dict(base, id=66, lane=0)]
+    if "offroad" in bad:
+        out.append(dict(base, id=67, y=1000.0, lane=-1))
+    if "strings" in bad:
+        out += [dict(base, id=68, route="r" * 100), dict(base, id=69, frame_id="f" * 300)]
+    return out
 
 
 def drive(seconds, bad):
@@ -72,10 +95,14 @@ def drive(seconds, bad):
                          phi=0.0, beta=0.0, length=4.5, width=1.8, lane=k % 3, route="",
                          desired_speed=20.0 + (k % 5) * 2.0) for k in range(1, 40)]
         else:
-            cars = publish_traffic.scene(t, ego, bad, 100)
+            cars = publish_traffic.scene(t, ego, bad, 100) + invalid_cars(bad)
+        if "egooff" in bad:
+            ego["y"], ego["lane"] = (1000.0, -1) if t > seconds / 2 else (7.5, 1)
         ego_w.write(p.new("pgame_msgs/msg/VehicleState", header=hdr, **ego))
         tr_w.write(p.new("pgame_msgs/msg/VehicleStateArray", header=hdr,
-                         vehicles=[p.new("pgame_msgs/msg/VehicleState", header=hdr, **c) for c in cars]))
+                         vehicles=[p.new("pgame_msgs/msg/VehicleState",
+                                         header=p.new("std_msgs/msg/Header", frame_id=c.pop("frame_id"))
+                                         if "frame_id" in c else hdr, **c) for c in cars]))
         for c in valid(cmd_r.take(N=50)):
             cmds.append(dict(t=time.monotonic(), wall=time.time(), stamp=stamp_s(c.header), a=c.drive.acceleration,
                              steer=c.drive.steering_angle, speed=c.drive.speed))

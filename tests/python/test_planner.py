@@ -107,6 +107,28 @@ def test_bad_traffic_is_rejected_and_counted_while_commands_continue(ns, bin_dir
     assert int(kv["rejected_oversized"]) >= 100
 
 
+def test_vehicles_the_msg_calls_invalid_are_rejected_per_kind_and_an_ego_off_the_road_falls_back(ns, bin_dir):
+    start_planner(ns, bin_dir)
+    r = ns.peer(HERE / "planner_peer.py", "drive", "3", "sizes,heading,lanes,offroad,strings", timeout=60)
+    cmds = r["commands"]
+    assert len(cmds) >= 5 and all(bounded(c) for c in cmds)
+    last = [s for s in r["statuses"] if not s["fallback"]][-1]
+    assert last["num_agents"] == 4  # the three good cars still planned with
+    inputs = [st for st in r["diagnostics"][-1]["status"] if st["name"] == "pgame_planner: inputs"][0]
+    kv = {v["key"]: int(v["value"]) for v in inputs["values"] if v["key"].startswith("rejected_")}
+    for kind in ("bad_size", "bad_heading", "bad_lane", "off_road", "long_string"):
+        assert kv[f"rejected_{kind}"] > 0, kv
+    # Per array: 4 sizes, 1 heading, 2 lanes, 1 off the road, 2 strings.
+    assert kv["rejected_bad_size"] == 4 * kv["rejected_off_road"], kv
+    assert kv["rejected_bad_lane"] == 2 * kv["rejected_off_road"], kv
+
+    r = ns.peer(HERE / "planner_peer.py", "drive", "3", "egooff", timeout=60)
+    assert len(r["commands"]) >= 5 and all(bounded(c) for c in r["commands"])
+    off = [s for s in r["statuses"] if s["fallback"] and "ego state rejected" in s["fallback_reason"]]
+    assert off and "off the" in off[-1]["fallback_reason"], [s["fallback_reason"] for s in r["statuses"]]
+    assert r["statuses"][-1]["fallback"]
+
+
 def test_stale_traffic_triggers_fallback_and_recovery(ns, bin_dir):
     start_planner(ns, bin_dir)
     listener = ns.popen([sys.executable, HERE / "planner_peer.py", "listen"])
