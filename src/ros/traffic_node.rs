@@ -33,9 +33,11 @@ use super::msgs::*;
 use super::node::{self, RosNode};
 use crate::game::{Action, Environment};
 use crate::planner::control::ActuatorParams;
+use crate::sim::log::{self as episode_log, RunningSummary};
 use crate::sim::scenario::{RunOptions, Scenario, SolverKind};
+use crate::sim::world::StepRecord;
 use crate::sim::world::{CommandPlant, Motion};
-use crate::sim::{Behaviour, Controller, Decision, Episode, SimError, World};
+use crate::sim::{Behaviour, Controller, Decision, SimError, Summary, World};
 use crate::vehicle::BicycleParams;
 use crate::vehicle::LaneChoice;
 
@@ -616,18 +618,30 @@ async fn run(ros: &mut RosNode, cfg: TrafficConfig) -> anyhow::Result<()> {
         }
     );
 
+    // The log streams to `log.csv` as the episode runs; only the running summary stays in
+    // memory (an hour of steps kept whole was about 53 MB).
+    let csv = if cfg.summary_dir.is_empty() {
+        None
+    } else {
+        let dir = std::path::Path::new(&cfg.summary_dir);
+        std::fs::create_dir_all(dir)?;
+        Some(std::io::BufWriter::new(std::fs::File::create(
+            dir.join("log.csv"),
+        )?))
+    };
+    let recorder = Recorder::new(world.ego(), world.config().sim_dt, csv)?;
     let cfg2 = cfg.clone();
     let pubs2 = Arc::clone(&pubs);
-    let sim =
-        tokio::task::spawn_blocking(move || simulate(world, duration, &cfg2, &pubs2, commands));
-    let episode = tokio::select! {
+    let sim = tokio::task::spawn_blocking(move || {
+        simulate(world, duration, &cfg2, &pubs2, commands, recorder)
+    });
+    let summary = tokio::select! {
         r = sim => r??,
         _ = tokio::signal::ctrl_c() => {
             log::info!(target: "pgame::traffic", "interrupted");
             return Ok(());
         }
     };
-    let summary = episode.summary();
     let collisions = summary.collision_count;
     if collisions > 0 {
         log::error!(target: "pgame::traffic", "{collisions} collision(s) in the episode");
@@ -641,14 +655,53 @@ async fn run(ros: &mut RosNode, cfg: TrafficConfig) -> anyhow::Result<()> {
     );
     if !cfg.summary_dir.is_empty() {
         let dir = std::path::Path::new(&cfg.summary_dir);
-        std::fs::create_dir_all(dir)?;
         std::fs::write(
             dir.join("summary.json"),
             serde_json::to_string_pretty(&summary)? + "\n",
         )?;
-        std::fs::write(dir.join("log.csv"), episode.to_csv())?;
     }
     Ok(())
+}
+
+/// What the node keeps of an episode: the running summary, and `log.csv` written step by
+/// step when there is a summary directory (the same bytes [`crate::sim::Episode::to_csv`]
+/// gives), so its memory does not grow with the episode's length.
+struct Recorder<W: std::io::Write> {
+    summary: RunningSummary,
+    csv: Option<W>,
+    /// One step's rows (reused).
+    rows: String,
+}
+
+impl<W: std::io::Write> Recorder<W> {
+    fn new(ego: crate::game::AgentId, sim_dt: f64, mut csv: Option<W>) -> std::io::Result<Self> {
+        if let Some(w) = &mut csv {
+            w.write_all(episode_log::CSV_HEADER.as_bytes())?;
+        }
+        Ok(Self {
+            summary: RunningSummary::new(ego, sim_dt),
+            csv,
+            rows: String::new(),
+        })
+    }
+
+    fn record(&mut self, st: &StepRecord) -> std::io::Result<()> {
+        self.summary.push(st);
+        if let Some(w) = &mut self.csv {
+            self.rows.clear();
+            episode_log::csv_rows(&mut self.rows, st);
+            w.write_all(self.rows.as_bytes())?;
+        }
+        Ok(())
+    }
+
+    /// The summary, after flushing the log.
+    fn finish(mut self) -> std::io::Result<(Summary, Option<W>)> {
+        if let Some(w) = &mut self.csv {
+            w.flush()?;
+        }
+        Ok((self.summary.summary(), self.csv))
+    }
 }
 
 /// Lockstep with the command plant: publishes the states of this instant, then waits for
@@ -693,13 +746,13 @@ fn simulate(
     cfg: &TrafficConfig,
     pubs: &Pubs,
     commands: Option<mpsc::Receiver<Received>>,
-) -> anyhow::Result<Episode> {
+    mut recorder: Recorder<impl std::io::Write>,
+) -> anyhow::Result<Summary> {
     let dt = world.config().sim_dt;
     let n = (duration / dt).round() as u64;
     let every = ((1.0 / cfg.publish_rate) / dt).round().max(1.0) as u64;
     let control_every = ((1.0 / cfg.control_rate) / dt).round().max(1.0) as u64;
     let start = Instant::now();
-    let mut steps = Vec::with_capacity(n as usize);
     for k in 0..n {
         if !cfg.lockstep {
             let due = start + Duration::from_secs_f64(k as f64 * dt / cfg.speedup);
@@ -740,7 +793,7 @@ fn simulate(
                 vec![KeyValue::new("time", c.time)],
             );
         }
-        steps.push(rec);
+        recorder.record(&rec)?;
     }
     // Final states, so listeners see where the episode ended.
     pubs.publish_world(&world);
@@ -750,9 +803,81 @@ fn simulate(
         "episode end".into(),
         vec![KeyValue::new("time", world.time())],
     );
-    Ok(Episode {
-        ego: world.ego(),
-        sim_dt: dt,
-        steps,
-    })
+    Ok(recorder.finish()?.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Episode;
+
+    const HIGHWAY: &str = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/params/scenarios/highway_traffic.yaml"
+    );
+
+    fn world() -> World {
+        Scenario::load(HIGHWAY)
+            .expect("scenario")
+            .build_world(RunOptions {
+                solver: None,
+                seed: Some(7),
+            })
+            .expect("world")
+    }
+
+    /// The streamed summary and log equal what keeping every step gave (the scenario's own
+    /// players: decisions, lane changes of the MOBIL cars, the ego's game).
+    #[test]
+    fn the_streamed_summary_and_log_equal_the_kept_episodes() {
+        let mut w = world();
+        let mut rec = Recorder::new(w.ego(), w.config().sim_dt, Some(Vec::new())).expect("rec");
+        let mut steps = Vec::new();
+        for _ in 0..200 {
+            let st = w.step().expect("step");
+            rec.record(&st).expect("record");
+            steps.push(st);
+        }
+        let kept = Episode {
+            ego: w.ego(),
+            sim_dt: w.config().sim_dt,
+            steps,
+        };
+        let (summary, csv) = rec.finish().expect("finish");
+        let today = kept.summary();
+        assert!(today.ego_decisions > 0, "{today:?}");
+        assert_eq!(summary, today);
+        assert_eq!(
+            serde_json::to_string_pretty(&summary).expect("json"),
+            serde_json::to_string_pretty(&today).expect("json")
+        );
+        assert_eq!(
+            String::from_utf8(csv.expect("csv")).expect("utf8"),
+            kept.to_csv()
+        );
+    }
+
+    /// An hour of episode (the ego held to its lane as the node's ego is without commands,
+    /// the others the scenario's MOBIL and constant-speed cars): what the recorder keeps
+    /// does not grow with the steps.
+    #[test]
+    fn an_hours_episode_keeps_bounded_state() {
+        let mut w = world();
+        let ego = w.ego();
+        w.set_behaviour(ego, Behaviour::External).expect("ego");
+        let mut rec = Recorder::new(ego, w.config().sim_dt, Some(std::io::sink())).expect("rec");
+        let steps = (3600.0 / w.config().sim_dt).round() as usize;
+        for _ in 0..steps {
+            rec.record(&w.step().expect("step")).expect("record");
+        }
+        let kept = rec.summary.retained_events();
+        let (summary, _) = rec.finish().expect("finish");
+        assert_eq!(summary.duration, 3600.0);
+        assert_eq!(
+            kept,
+            summary.collisions.len() + summary.ego_lane_changes.len()
+        );
+        // Only the events the summary lists are kept (a handful), not the 72000 steps.
+        assert!(kept < 50, "{kept} events kept over {steps} steps");
+    }
 }

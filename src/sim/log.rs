@@ -240,45 +240,170 @@ impl Episode {
 
     /// The per-step, per-vehicle log as CSV (fixed 6-decimal formatting: reproducible).
     pub fn to_csv(&self) -> String {
-        let mut out = String::from(
-            "time,id,x,y,v,heading,beta,s,d,lane,accel,steer,lane_choice,off_road,decision\n",
-        );
+        let mut out = String::from(CSV_HEADER);
         for st in &self.steps {
-            for r in &st.vehicles {
-                let decided = st.decisions.iter().any(|d| d.id == r.id);
-                let lane = if r.lane >= 0 {
-                    (r.lane + 1).to_string()
-                } else {
-                    String::new()
-                };
-                let choice = match r.lane_choice {
-                    LaneChoice::Left => "left",
-                    LaneChoice::Keep => "keep",
-                    LaneChoice::Right => "right",
-                };
-                // Writing to a String cannot fail.
-                let _ = writeln!(
-                    out,
-                    "{:.3},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{:.6},{:.6},{},{},{}",
-                    st.time,
-                    r.id.0,
-                    r.x,
-                    r.y,
-                    r.v,
-                    r.heading,
-                    r.beta,
-                    r.s,
-                    r.d,
-                    lane,
-                    r.accel,
-                    r.steer,
-                    choice,
-                    u8::from(r.off_road),
-                    u8::from(decided)
-                );
-            }
+            csv_rows(&mut out, st);
         }
         out
+    }
+}
+
+/// First line of `log.csv` ([`Episode::to_csv`]).
+pub const CSV_HEADER: &str =
+    "time,id,x,y,v,heading,beta,s,d,lane,accel,steer,lane_choice,off_road,decision\n";
+
+/// Appends one step's rows of `log.csv` to `out` (what [`Episode::to_csv`] writes for it):
+/// a long episode can stream its log instead of keeping every step.
+pub fn csv_rows(out: &mut String, st: &StepRecord) {
+    for r in &st.vehicles {
+        let decided = st.decisions.iter().any(|d| d.id == r.id);
+        let lane = if r.lane >= 0 {
+            (r.lane + 1).to_string()
+        } else {
+            String::new()
+        };
+        let choice = match r.lane_choice {
+            LaneChoice::Left => "left",
+            LaneChoice::Keep => "keep",
+            LaneChoice::Right => "right",
+        };
+        // Writing to a String cannot fail.
+        let _ = writeln!(
+            out,
+            "{:.3},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{:.6},{:.6},{},{},{}",
+            st.time,
+            r.id.0,
+            r.x,
+            r.y,
+            r.v,
+            r.heading,
+            r.beta,
+            r.s,
+            r.d,
+            lane,
+            r.accel,
+            r.steer,
+            choice,
+            u8::from(r.off_road),
+            u8::from(decided)
+        );
+    }
+}
+
+/// [`Episode::summary`] built step by step, without keeping the steps: memory grows only
+/// with the events the summary lists (collisions, ego lane changes), not with time.
+#[derive(Debug, Clone)]
+pub struct RunningSummary {
+    ego: AgentId,
+    sim_dt: f64,
+    steps: usize,
+    collisions: Vec<CollisionSummary>,
+    ego_collisions: usize,
+    off_road_steps: usize,
+    ego_off_road_steps: usize,
+    ego_rows: usize,
+    ego_speed_sum: f64,
+    ego_min_speed: f64,
+    ego_final_speed: f64,
+    /// The ego's lane in its previous row.
+    ego_lane: Option<i64>,
+    ego_lane_changes: Vec<LaneChange>,
+    ego_decisions: usize,
+    max_ne_gap: Option<f64>,
+}
+
+impl RunningSummary {
+    pub fn new(ego: AgentId, sim_dt: f64) -> Self {
+        Self {
+            ego,
+            sim_dt,
+            steps: 0,
+            collisions: Vec::new(),
+            ego_collisions: 0,
+            off_road_steps: 0,
+            ego_off_road_steps: 0,
+            ego_rows: 0,
+            ego_speed_sum: 0.0,
+            ego_min_speed: f64::INFINITY,
+            ego_final_speed: 0.0,
+            ego_lane: None,
+            ego_lane_changes: Vec::new(),
+            ego_decisions: 0,
+            max_ne_gap: None,
+        }
+    }
+
+    /// Takes one step into account (in episode order).
+    pub fn push(&mut self, st: &StepRecord) {
+        self.steps += 1;
+        for c in &st.collisions {
+            if c.a == self.ego || c.b == self.ego {
+                self.ego_collisions += 1;
+            }
+            self.collisions.push(CollisionSummary::from(c));
+        }
+        self.off_road_steps += st.vehicles.iter().filter(|r| r.off_road).count();
+        if let Some(r) = st.vehicles.iter().find(|r| r.id == self.ego) {
+            self.ego_rows += 1;
+            self.ego_off_road_steps += usize::from(r.off_road);
+            self.ego_speed_sum += r.v;
+            self.ego_min_speed = self.ego_min_speed.min(r.v);
+            self.ego_final_speed = r.v;
+            if let Some(prev) = self.ego_lane {
+                if prev >= 0 && r.lane != prev {
+                    self.ego_lane_changes.push(LaneChange {
+                        time: round6(st.time),
+                        from_lane: prev + 1,
+                        to_lane: r.lane + 1,
+                    });
+                }
+            }
+            self.ego_lane = Some(r.lane);
+        }
+        for p in st
+            .decisions
+            .iter()
+            .filter(|d| d.id == self.ego)
+            .filter_map(|d| d.plan.as_ref())
+        {
+            self.ego_decisions += 1;
+            self.max_ne_gap = Some(
+                self.max_ne_gap
+                    .map_or(p.max_ne_gap, |m| m.max(p.max_ne_gap)),
+            );
+        }
+    }
+
+    /// Events kept so far (collisions and ego lane changes): all the summary stores that
+    /// grows during an episode.
+    pub fn retained_events(&self) -> usize {
+        self.collisions.len() + self.ego_lane_changes.len()
+    }
+
+    /// The summary of the steps pushed so far, equal to [`Episode::summary`] of them.
+    pub fn summary(&self) -> Summary {
+        Summary {
+            ego: self.ego.0,
+            duration: round6(self.steps as f64 * self.sim_dt),
+            collision_count: self.collisions.len(),
+            collisions: self.collisions.clone(),
+            ego_collisions: self.ego_collisions,
+            off_road_steps: self.off_road_steps,
+            ego_off_road_steps: self.ego_off_road_steps,
+            ego_mean_speed: if self.ego_rows == 0 {
+                0.0
+            } else {
+                self.ego_speed_sum / self.ego_rows as f64
+            },
+            ego_min_speed: self.ego_min_speed,
+            ego_final_speed: self.ego_final_speed,
+            ego_lane_changes: self.ego_lane_changes.clone(),
+            ego_final_lane: self.ego_lane.and_then(|l| (l >= 0).then_some(l + 1)),
+            ego_decisions: self.ego_decisions,
+            max_ne_gap: self.max_ne_gap,
+            decision_ms_median: None,
+            decision_ms_max: None,
+        }
     }
 }
 
