@@ -259,9 +259,7 @@ impl Pubs {
             };
             let lane = road
                 .as_ref()
-                .map(|r| r.lane_of(r.to_frenet(x, y).d))
-                .and_then(|l| i32::try_from(l).ok())
-                .unwrap_or(VehicleState::LANE_UNKNOWN);
+                .map_or(VehicleState::LANE_UNKNOWN, |r| lane_index(r, x, y));
             let (route, station) = match &v.motion {
                 Motion::Route { route, s, .. } => (route.name().to_string(), *s),
                 Motion::Highway { .. } => (String::new(), f64::NAN),
@@ -663,6 +661,17 @@ async fn run(ros: &mut RosNode, cfg: TrafficConfig) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// `VehicleState.lane` of a position: the lane it lies in, or `LANE_UNKNOWN` off the road
+/// (left or right of it: there is no lane index to give; the planner rejects indices beyond
+/// the road's lanes and derives what it needs from `y`).
+fn lane_index(road: &crate::road::Highway, x: f64, y: f64) -> i32 {
+    let lane = road.lane_of(road.to_frenet(x, y).d);
+    match usize::try_from(lane) {
+        Ok(l) if l < road.lanes() => i32::try_from(l).unwrap_or(VehicleState::LANE_UNKNOWN),
+        _ => VehicleState::LANE_UNKNOWN,
+    }
+}
+
 /// What the node keeps of an episode: the running summary, and `log.csv` written step by
 /// step when there is a summary directory (the same bytes [`crate::sim::Episode::to_csv`]
 /// gives), so its memory does not grow with the episode's length.
@@ -855,6 +864,15 @@ mod tests {
             String::from_utf8(csv.expect("csv")).expect("utf8"),
             kept.to_csv()
         );
+    }
+
+    #[test]
+    fn a_vehicle_off_the_road_has_no_lane_index() {
+        let road = crate::road::Highway::straight(3, 5.0, 1000.0).expect("road");
+        assert_eq!(lane_index(&road, 10.0, 2.5), 0);
+        assert_eq!(lane_index(&road, 10.0, 14.9), 2);
+        assert_eq!(lane_index(&road, 10.0, 15.5), VehicleState::LANE_UNKNOWN);
+        assert_eq!(lane_index(&road, 10.0, -0.5), VehicleState::LANE_UNKNOWN);
     }
 
     /// An hour of episode (the ego held to its lane as the node's ego is without commands,
