@@ -825,8 +825,13 @@ mod tests {
         "/params/scenarios/highway_traffic.yaml"
     );
 
-    fn world() -> World {
-        Scenario::load(HIGHWAY)
+    const LANE_CHANGE: &str = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/params/scenarios/lane_change_1.yaml"
+    );
+
+    fn world_of(file: &str) -> World {
+        Scenario::load(file)
             .expect("scenario")
             .build_world(RunOptions {
                 solver: None,
@@ -836,10 +841,10 @@ mod tests {
     }
 
     /// The streamed summary and log equal what keeping every step gave (the scenario's own
-    /// players: decisions, lane changes of the MOBIL cars, the ego's game).
+    /// players: the ego's game, its decisions and its lane change at 3.7 s).
     #[test]
     fn the_streamed_summary_and_log_equal_the_kept_episodes() {
-        let mut w = world();
+        let mut w = world_of(LANE_CHANGE);
         let mut rec = Recorder::new(w.ego(), w.config().sim_dt, Some(Vec::new())).expect("rec");
         let mut steps = Vec::new();
         for _ in 0..200 {
@@ -855,6 +860,7 @@ mod tests {
         let (summary, csv) = rec.finish().expect("finish");
         let today = kept.summary();
         assert!(today.ego_decisions > 0, "{today:?}");
+        assert_eq!(today.ego_lane_changes.len(), 1, "{today:?}");
         assert_eq!(summary, today);
         assert_eq!(
             serde_json::to_string_pretty(&summary).expect("json"),
@@ -880,7 +886,7 @@ mod tests {
     /// does not grow with the steps.
     #[test]
     fn an_hours_episode_keeps_bounded_state() {
-        let mut w = world();
+        let mut w = world_of(HIGHWAY);
         let ego = w.ego();
         w.set_behaviour(ego, Behaviour::External).expect("ego");
         let mut rec = Recorder::new(ego, w.config().sim_dt, Some(std::io::sink())).expect("rec");
