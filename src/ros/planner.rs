@@ -1039,21 +1039,35 @@ pub struct Planner {
     kind: SolverKind,
     /// Tracks and beliefs, fed by [`Planner::observe`] as states arrive and updated at each
     /// decision; shared with the planner a reconfiguration builds.
-    decider: Arc<Mutex<Decider>>,
+    decider: Arc<Tracking>,
     /// The ego's lane change in progress, from one decision to the next (shared with the
     /// planner a reconfiguration builds).
     manoeuvre: Arc<Mutex<LaneChangeHold>>,
 }
 
-/// The decider's state survives a panic elsewhere: a poisoned lock is still usable.
-fn lock_decider(m: &Mutex<Decider>) -> std::sync::MutexGuard<'_, Decider> {
+/// The decision core's state and the states that arrived since the last decision. Arrivals
+/// are queued, not fed to the tracks at once: the decider is locked for a whole solve, and
+/// the traffic reader must not wait for one. The queue is drained into the tracks at the
+/// start of each decision.
+struct Tracking {
+    decider: Mutex<Decider>,
+    arrivals: Mutex<std::collections::VecDeque<(f64, Observed)>>,
+}
+
+/// Arrivals kept between two decisions: 50 Hz x 0.5 s x 320 vehicles. Past it the oldest
+/// go first (the tracks only get sparser).
+const MAX_ARRIVALS: usize = 8000;
+
+/// Locks that survive a panic elsewhere: a poisoned lock's state is still usable.
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
-fn new_decider(intentions: bool) -> Arc<Mutex<Decider>> {
-    Arc::new(Mutex::new(Decider::new(
-        intentions.then(Intentions::default),
-    )))
+fn new_decider(intentions: bool) -> Arc<Tracking> {
+    Arc::new(Tracking {
+        decider: Mutex::new(Decider::new(intentions.then(Intentions::default))),
+        arrivals: Mutex::default(),
+    })
 }
 
 /// A scenario's per-vehicle settings that shape the game the way `pgame simulate` plays it.
@@ -1126,7 +1140,7 @@ impl Planner {
         mut sim_cfg: SimPlannerConfig,
         default_kind: SolverKind,
         scenario_vehicles: Arc<HashMap<u32, ScenarioVehicle>>,
-        decider: Arc<Mutex<Decider>>,
+        decider: Arc<Tracking>,
     ) -> Result<Planner, ArgsError> {
         let kind =
             solver_kind(&cfg.solver, default_kind).ok_or_else(|| ArgsError::BadParameter {
@@ -1193,25 +1207,31 @@ impl Planner {
         Ok(p)
     }
 
-    /// Records accepted states that arrived at `t` seconds (node clock) in the tracks (no-op
-    /// without intentions). A state that does not advance its vehicle's track is refused.
+    /// Queues accepted states that arrived at `t` seconds (node clock) for the tracks (no-op
+    /// without intentions); the next decision records them. A state that does not advance
+    /// its vehicle's track is refused there.
     pub fn observe(&self, vehicles: &[msgs::VehicleState], t: f64) {
-        let mut decider = lock_decider(&self.decider);
-        if !decider.has_intentions() || !t.is_finite() {
+        if !self.cfg.intentions || !t.is_finite() {
             return;
         }
-        for v in vehicles {
-            if let Ok(k) = self.locate(v) {
-                let o = self.observed(v, k, self.cfg.default_desired_speed);
-                let _ = decider.observe(t, &self.env, &o);
-            }
-        }
+        let seen: Vec<(f64, Observed)> = vehicles
+            .iter()
+            .filter_map(|v| {
+                let k = self.locate(v).ok()?;
+                Some((t, self.observed(v, k, self.cfg.default_desired_speed)))
+            })
+            .collect();
+        let mut queue = lock(&self.decider.arrivals);
+        queue.extend(seen);
+        let excess = queue.len().saturating_sub(MAX_ARRIVALS);
+        queue.drain(..excess);
     }
 
     /// Forgets what earlier decisions carry over, every track and belief and the lane change
     /// in progress (a new episode: the clock went backwards).
     pub fn reset_episode(&self) {
-        lock_decider(&self.decider).reset();
+        lock(&self.decider.arrivals).clear();
+        lock(&self.decider.decider).reset();
         *self.manoeuvre.lock().unwrap_or_else(|p| p.into_inner()) = LaneChangeHold::default();
     }
 
@@ -1450,7 +1470,13 @@ impl Planner {
         let me = AgentId(ego.id);
         let budget = deadline.map(|d| d.saturating_duration_since(Instant::now()));
         let solver = self.solver(budget);
-        let decided = lock_decider(&self.decider).decide(
+        let arrived = std::mem::take(&mut *lock(&self.decider.arrivals));
+        let mut decider = lock(&self.decider.decider);
+        for (t, o) in &arrived {
+            // A refused sample (time did not advance) leaves the track as it was.
+            let _ = decider.observe(*t, &self.env, o);
+        }
+        let decided = decider.decide(
             &self.env,
             &self.sim_cfg,
             now,
