@@ -225,3 +225,55 @@ fn bad_input_is_a_typed_error() {
         Err(GameError::DuplicateAgent { agent: 1 })
     ));
 }
+
+/// Crossing strategies: the first step holds the acceleration (what is executed), the
+/// vehicle keeps it until its footprint has left the box, then returns to its desired speed
+/// at the same magnitude and holds it; before the box nothing differs from the paper's.
+#[test]
+fn crossing_strategies_return_to_the_desired_speed_after_the_box() {
+    use pgame::road::Intersection;
+    let ix = Arc::new(Intersection::new((0.0, 0.0), 4.0, 40.0, 40.0, 3.0).unwrap());
+    let route = ix.route_by_name("south_straight").unwrap();
+    let exit = route.box_exit;
+    let agent = AgentSpec {
+        id: AgentId(1),
+        kinematics: Kinematics::Route {
+            route: route.clone(),
+            s: exit - 6.0,
+            v: 5.0,
+        },
+        desired_speed: 5.0,
+        weights: Weights::default(),
+        actions: ActionSpace::Interval { lo: -3.0, hi: 3.0 },
+        pair_term: PairTerm::None,
+        dims: BoxDims::default(),
+    };
+    let env = Environment::Intersection(ix.clone());
+    let crossing = GameConfig {
+        return_after_box: true,
+        ..GameConfig::default()
+    };
+    let g = Game::new(env.clone(), vec![agent.clone()], crossing).unwrap();
+    let paper = Game::new(env, vec![agent], GameConfig::default()).unwrap();
+    let go = Action::keep(2.0);
+    let (a, b) = (g.rollout(0, &go), paper.rollout(0, &go));
+    // 5 m/s + 2 m/s^2 from 6 m before the box exit: at the exit after two steps (the
+    // footprint half a car length, 2.25 m, still in), 3.75 m past it at 8 m/s after the
+    // third; released from the fourth step on, back to 5 m/s at 2 m/s^2.
+    assert_eq!(a[..3], b[..3]);
+    assert!((a[2].s - (exit + 3.75)).abs() < 1e-9);
+    let speeds: Vec<f64> = a.iter().map(|p| p.v).collect();
+    let want = [6.0, 7.0, 8.0, 7.0, 6.0, 5.0, 5.0, 5.0];
+    assert!(
+        speeds.iter().zip(want).all(|(v, w)| (v - w).abs() < 1e-9),
+        "{speeds:?}"
+    );
+    assert!(
+        b.last().unwrap().v > 12.9,
+        "the paper's strategy keeps accelerating"
+    );
+    assert_eq!(g.executed(0, &go), go);
+    // Braking before the box is the paper's strategy until the vehicle is past it.
+    let stop = Action::keep(-3.0);
+    assert_eq!(g.rollout(0, &stop), paper.rollout(0, &stop));
+}

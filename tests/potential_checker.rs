@@ -64,6 +64,32 @@ fn accepts_the_intersection_design() {
     assert!(r.is_potential, "worst violation {}", r.worst_violation);
 }
 
+/// Crossing strategies (hold the acceleration until past the box, then return to the desired
+/// speed) keep the intersection game an exact potential game, and change the trajectories.
+#[test]
+fn accepts_the_intersection_design_with_crossing_strategies() {
+    let mut gen = IntersectionTraffic::new(4);
+    gen.continuous = false;
+    let crossing = GameConfig {
+        return_after_box: true,
+        ..GameConfig::default()
+    };
+    let game = gen.game(4, 0, crossing).unwrap();
+    let paper = gen.game(4, 0, GameConfig::default()).unwrap();
+    let acts: Vec<Vec<Action>> = (0..4).map(|i| game.sample_actions(i, 0)).collect();
+    let differs = (0..4).any(|i| {
+        acts[i]
+            .iter()
+            .any(|a| game.rollout(i, a) != paper.rollout(i, a))
+    });
+    assert!(
+        differs,
+        "some strategy must reach past the box within the horizon"
+    );
+    let r = check_potential(&costs_of(&game, acts), 1e-9).unwrap();
+    assert!(r.is_potential, "worst violation {}", r.worst_violation);
+}
+
 #[test]
 fn rejects_non_potential_designs() {
     // A lopsided collision cost: only the rear vehicle pays (what the builder refuses as an

@@ -183,6 +183,15 @@ pub struct GameConfig {
     /// one fixed trajectory of its agent alone, so the finite game stays exact; it lives here,
     /// not in the strategy set, because the game's rollout and the safety envelope's must agree.
     pub saturate_at_desired: bool,
+    /// Crossing strategies (intersection): a route vehicle holds its acceleration `a` until
+    /// its footprint has left the intersection box, then returns to its desired speed at
+    /// `|a|` (and holds it there). The paper's strategy (off) holds `a` for the whole 4 s,
+    /// so "accelerate to clear the crossing first" is scored as if the vehicle kept
+    /// accelerating long after the crossing (+3 m/s^2 held from 5 m/s ends at 17 m/s), and a
+    /// game with a speed-tracking cost never chooses it. The first planning step always holds
+    /// `a` (what is executed, and what the safety envelope checks, is unchanged); each
+    /// strategy is still one fixed trajectory of its agent alone, so the game stays exact.
+    pub return_after_box: bool,
 }
 
 impl Default for GameConfig {
@@ -195,6 +204,7 @@ impl Default for GameConfig {
             tie_break: 1e-6,
             tie_break_seed: 0,
             saturate_at_desired: false,
+            return_after_box: false,
         }
     }
 }
@@ -398,9 +408,20 @@ impl Game {
                 }
             }
             (Kinematics::Route { route, s, v }, _) => {
+                let release = self
+                    .config
+                    .return_after_box
+                    .then_some(route.box_exit + 0.5 * agent.dims.length);
                 let (mut s, mut v) = (*s, *v);
-                for _ in 0..h.steps {
-                    (s, v) = advance_1d_capped(s, v, action.accel, cap, h.dt);
+                for k in 0..h.steps {
+                    (s, v) = match release {
+                        Some(r) if k > 0 && s >= r => {
+                            let rate = action.accel.abs();
+                            let a = ((agent.desired_speed - v) / h.dt).clamp(-rate, rate);
+                            advance_1d(s, v, a, h.dt)
+                        }
+                        _ => advance_1d_capped(s, v, action.accel, cap, h.dt),
+                    };
                     out.push(route_point(route, s, v, agent.dims));
                 }
             }

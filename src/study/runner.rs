@@ -14,6 +14,8 @@
 //!   paper's method with `SimVehicle.envelope` set ([`Study::set_envelope`]; default
 //!   [`EnvelopeParams::default`]): its own strategy set is restricted before each solve, and
 //!   NE traffic beside it plays that restricted game ([`Study::install_shared_restricted_game`]).
+//!   Its game's strategies are crossing strategies
+//!   ([`crate::game::GameConfig::return_after_box`]).
 //!
 //! Every ego decision is judged by the RSS blame standard ([`super::blame`]) so that each
 //! collision says whether the ego was at fault.
@@ -404,6 +406,12 @@ impl Study {
         sc.seed = behaviour_seed(seed, k);
         sc.solver = column.method.solver();
         sc.actions.kind = column.method.action_kind();
+        // The envelope egos play crossing strategies (return to the desired speed once past
+        // the box, `GameConfig::return_after_box`): with the paper's held accelerations the
+        // envelope's "clear before" option is scored as a 4 s acceleration and never chosen.
+        if column.method.uses_envelope() {
+            sc.game.return_after_box = true;
+        }
         // A baseline ego does not play the game: NE traffic cannot assume it plays the
         // equilibrium, and predicts it at its current speed instead.
         if matches!(column.method, Method::Pcca | Method::Dqn) {
