@@ -4,6 +4,7 @@
 
 pub mod args;
 pub mod clock;
+pub mod discovery;
 pub mod liveness;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;

@@ -424,6 +424,12 @@ impl RosNode {
 
     /// The running parameters, shared with the parameter services (writes through
     /// `set_parameters` land here; see [`ParamStore::generation`]).
+    /// The context's DDS participant (for DDS topics ros2-client does not expose, such as
+    /// `ros_discovery_info`).
+    pub fn domain_participant(&self) -> ros2_client::dds::rustdds::DomainParticipant {
+        self._context.domain_participant()
+    }
+
     pub fn param_store(&self) -> Arc<ParamStore> {
         Arc::clone(&self.store)
     }

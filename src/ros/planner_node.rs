@@ -337,6 +337,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         status: ros.publisher::<PlannerStatus>("/planner/status")?,
         diag: ros.publisher::<DiagnosticArray>("/diagnostics")?,
         path: ros.publisher::<Path>("/planner/path")?,
+        names: super::discovery::watch(&ros.domain_participant(), &ros.fully_qualified_name())?,
     };
     let clock = if use_sim_time {
         RosClock::Sim(ros.sim_clock()?)
@@ -515,6 +516,8 @@ struct Pubs {
     status: Publisher<PlannerStatus>,
     diag: Publisher<DiagnosticArray>,
     path: Publisher<Path>,
+    /// One name, one node: its status goes with every `/diagnostics`.
+    names: super::discovery::NameCheck,
 }
 
 /// Where a decision goes: the four topics (a recorder in the tests).
@@ -547,6 +550,8 @@ impl Sink for Pubs {
         if let Err(e) = self.path.publish(path) {
             log::warn!(target: "pgame::planner", "/planner/path publish failed: {e:?}");
         }
+        let mut diag = diag;
+        diag.status.push(self.names.status());
         if let Err(e) = self.diag.publish(diag) {
             log::warn!(target: "pgame::planner", "/diagnostics publish failed: {e:?}");
         }
