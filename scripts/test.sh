@@ -4,10 +4,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # DDS tests (tests/python): the independent peer is PyPI cyclonedds; each test runs in its
-# own network namespace (unshare/nsenter from util-linux, ip from iproute2).
+# own network namespace (unshare/nsenter from util-linux, ip from iproute2); the two-host
+# test (test_network.py) drops packets on its veth link with nftables (the kernel has no netem).
 python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1 pytest mcap==1.6.0
-if ! command -v ip >/dev/null || ! command -v unshare >/dev/null || ! command -v nsenter >/dev/null; then
-  apt-get update -qq && apt-get install -y -qq iproute2 util-linux
+if ! command -v ip >/dev/null || ! command -v unshare >/dev/null || ! command -v nsenter >/dev/null \
+  || ! command -v nft >/dev/null; then
+  apt-get update -qq && apt-get install -y -qq iproute2 util-linux nftables
 fi
 cargo fmt --check
 cargo clippy --all-targets --locked -- -D warnings

@@ -203,3 +203,60 @@ def start_planner(ns, bin_dir, *ros_args, env=None):
     if ros_args:
         argv += ["--ros-args", *ros_args]
     return ns.popen(argv, env=env, stdout=subprocess.DEVNULL)
+
+
+# --- Two hosts: two namespaces joined by a veth pair (tests/python/test_network.py)
+
+VETH = "pgveth"
+
+
+def link_namespaces(a, b, subnet="10.99.0"):
+    """Joins namespaces `a` and `b` with a veth pair, as two hosts on one link: `a` gets
+    SUBNET.1/24, `b` SUBNET.2/24 (interface `pgveth` in both), and multicast (DDS
+    discovery) is routed over the link instead of lo. The pair is created inside `a`, so
+    its names never clash with the host's or another test's."""
+    a.run(["ip", "link", "add", VETH, "type", "veth", "peer", "name", VETH, "netns", str(b.holder.pid)], 10)
+    a.link_addr, b.link_addr = f"{subnet}.1", f"{subnet}.2"
+    a.peer_addr, b.peer_addr = b.link_addr, a.link_addr
+    for ns in (a, b):
+        ns.run(["sh", "-c", f"ip addr add {ns.link_addr}/24 dev {VETH} && ip link set {VETH} multicast on up && "
+                f"ip route replace 224.0.0.0/4 dev {VETH}"], 10)
+
+
+def set_udp_loss(hosts, tenths):
+    """Drops `tenths`/10 of the UDP datagrams crossing the link between the two hosts
+    (nftables `numgen random mod 10 < N drop`; the kernel here has no netem): each host
+    drops on arrival what comes from the other's address, so each datagram, in either
+    direction, is lost once with that probability, and what a host sends to itself
+    (unicast over lo, or its own multicast looped back) is never touched. 10 drops all,
+    0 none."""
+    a, b = hosts
+    for ns in (a, b):
+        ns.run(["nft", "delete", "table", "inet", "pgame_loss"], 10, check=False)
+        if tenths <= 0:
+            continue
+        drop = "drop" if tenths >= 10 else f"numgen random mod 10 < {tenths} drop"
+        rules = (
+            "table inet pgame_loss {\n"
+            "  chain in { type filter hook input priority 0; policy accept;\n"
+            f"    iifname \"{VETH}\" ip saddr {ns.peer_addr} meta l4proto udp {drop}\n  }}\n"
+            "}\n"
+        )
+        ns.run(["sh", "-c", f"printf '%s' '{rules}' | nft -f -"], 10)
+
+
+@pytest.fixture
+def two_hosts(request):
+    """Two namespaces on one ROS domain, linked by a veth pair (see `link_namespaces`)."""
+    domain = next(_domains) % 200
+    a, b = NetNs(domain), NetNs(domain)
+    try:
+        link_namespaces(a, b)
+        yield a, b
+    finally:
+        for n in (a, b):
+            n.close()
+        rep = getattr(request.node, "rep_call", None)
+        if rep is not None and rep.failed:
+            print(a.logs())
+            print(b.logs())
