@@ -492,7 +492,10 @@ async fn run(ros: &mut RosNode, cfg: TrafficConfig) -> anyhow::Result<()> {
         tokio::spawn(async move {
             let s = status_sub.async_stream();
             futures::pin_mut!(s);
-            while let Some(Ok((m, _))) = s.next().await {
+            // An undecodable sample is skipped, not the end of the stream: `while let
+            // Some(Ok(..))` would stop reading statuses for good at the first bad one.
+            while let Some(m) = s.next().await {
+                let Ok((m, _)) = m else { continue };
                 let lane = match m.lane_change {
                     PredictedTrajectory::LANE_CHANGE_LEFT => LaneChoice::Left,
                     PredictedTrajectory::LANE_CHANGE_RIGHT => LaneChoice::Right,
