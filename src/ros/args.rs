@@ -3,6 +3,7 @@
 //! Supported, as `rcl` does: `--params-file FILE`, `-p|--param name:=value`,
 //! `-r|--remap __node:=NAME`, `__ns:=/NS`, `from:=to` (topic remapping, also
 //! `node:from:=to`), `--log-level LEVEL`, `--enable-rosout-logs`/`--disable-rosout-logs`,
+//! `-e|--enclave NAME` (the DDS Security enclave, applied by security.rs),
 //! and the `--` terminator. Parameter values from `-p` are YAML scalars or flow sequences,
 //! like `rcl` parses them. Files are ROS 2 parameter YAML: a node key (`/**`, `name`,
 //! `/name`, `/ns/name`, `/**/name`) holding `ros__parameters:`; nested maps become
@@ -170,6 +171,8 @@ pub enum ArgsError {
     BadNodeName(String),
     #[error("--ros-args: invalid namespace `{0}` (absolute, like /vehicle_1)")]
     BadNamespace(String),
+    #[error("--ros-args: invalid enclave name `{0}` (absolute, like /pgame_planner)")]
+    BadEnclave(String),
     #[error("cannot read parameter file {path}: {reason}")]
     ParamsFileRead { path: PathBuf, reason: String },
     #[error("parameter file {path}: {reason}")]
@@ -201,6 +204,8 @@ pub struct RosArgs {
     pub log_level: Option<String>,
     /// `--disable-rosout-logs` turns publishing to `/rosout` off.
     pub rosout: bool,
+    /// `-e|--enclave NAME`: the DDS Security enclave (see security.rs).
+    pub enclave: Option<String>,
     /// Arguments outside `--ros-args` (the node's own).
     pub other: Vec<String>,
 }
@@ -273,7 +278,12 @@ where
             | "--disable-stdout-logs"
             | "--enable-external-lib-logs"
             | "--disable-external-lib-logs" => {}
-            "-e" | "--enclave" | "--log-config-file" => {
+            "-e" | "--enclave" => {
+                let name = value_of(&arg)?;
+                validate_enclave_name(&name)?;
+                out.enclave = Some(name);
+            }
+            "--log-config-file" => {
                 value_of(&arg)?;
             }
             _ => return Err(ArgsError::UnknownArgument(arg)),
@@ -316,6 +326,24 @@ fn validate_base_name(name: &str) -> Result<(), ArgsError> {
         Ok(())
     } else {
         Err(ArgsError::BadNodeName(name.to_string()))
+    }
+}
+
+/// An enclave name as rcl accepts it (`rcl_validate_enclave_name`, namespace rules): `/`,
+/// or absolute `/`-separated tokens of letters, digits and `_`, none starting with a digit.
+fn validate_enclave_name(name: &str) -> Result<(), ArgsError> {
+    let ok = name == "/"
+        || name.strip_prefix('/').is_some_and(|rest| {
+            rest.split('/').all(|token| {
+                !token.is_empty()
+                    && !token.starts_with(|c: char| c.is_ascii_digit())
+                    && token.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            })
+        });
+    if ok {
+        Ok(())
+    } else {
+        Err(ArgsError::BadEnclave(name.to_string()))
     }
 }
 
@@ -863,6 +891,26 @@ mod tests {
                 ("/x".to_string(), "/y".to_string())
             ]
         );
+    }
+
+    #[test]
+    fn takes_the_enclave_as_rcl_does() {
+        for (flag, name) in [
+            ("--enclave", "/pgame_planner"),
+            ("-e", "/a/b_2"),
+            ("-e", "/"),
+        ] {
+            let a = parse_ros_args(["--ros-args", flag, name]).expect("valid");
+            assert_eq!(a.enclave.as_deref(), Some(name));
+        }
+        assert_eq!(parse_ros_args(["--ros-args"]).unwrap().enclave, None);
+        for bad in ["planner", "/a//b", "/a/", "/1a", "/a-b", ""] {
+            assert_eq!(
+                parse_ros_args(["--ros-args", "--enclave", bad]),
+                Err(ArgsError::BadEnclave(bad.into())),
+                "{bad}"
+            );
+        }
     }
 
     #[test]

@@ -13,6 +13,7 @@ pub mod node;
 pub mod params_srv;
 pub mod planner;
 pub mod planner_node;
+pub mod security;
 pub mod service;
 pub mod topic;
 pub mod traffic_node;

@@ -13,7 +13,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
 
 use futures::StreamExt;
-use ros2_client::dds::{Context, ContextOptions, Node, Publisher, ServiceMapping, Subscription};
+use ros2_client::dds::{Context, Node, Publisher, ServiceMapping, Subscription};
 use ros2_client::qos::{Durability, History, QosProfile, Reliability, WhenFull};
 use ros2_client::{MessageTypeName, Name, NodeName, NodeOptions};
 
@@ -45,6 +45,8 @@ pub enum NodeError {
     Dds(String),
     #[error("{0}")]
     Config(String),
+    #[error(transparent)]
+    Security(#[from] super::security::SecurityError),
 }
 
 /// QoS for our topics: the ROS 2 default (reliable, volatile, keep last 10).
@@ -361,8 +363,8 @@ impl RosNode {
         let domain = domain_id_from_env(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
         let mapping = service_mapping_from_env(std::env::var("RMW_IMPLEMENTATION").ok().as_deref());
 
-        let context = Context::with_options(ContextOptions::new().domain_id(domain))
-            .map_err(|e| NodeError::Dds(format!("cannot create DDS participant: {e}")))?;
+        // Secured (SROS2) when the environment says so, as rcl does.
+        let context = super::security::create_context(domain, ros_args.enclave.as_deref())?;
         let node_name = NodeName::new(&namespace, &name).map_err(|e| NodeError::BadName {
             name: format!("{namespace}/{name}"),
             reason: e.to_string(),
