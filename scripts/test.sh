@@ -9,8 +9,14 @@ python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1 py
 if ! command -v ip >/dev/null || ! command -v unshare >/dev/null || ! command -v nsenter >/dev/null; then
   apt-get update -qq && apt-get install -y -qq iproute2 util-linux
 fi
+# DDS Security (feature `security`, tests/python/test_security.py): RustDDS links the system
+# OpenSSL (libssl-dev, found by pkg-config); the keystore script needs the openssl tool.
+if ! command -v openssl >/dev/null || ! command -v pkg-config >/dev/null || ! pkg-config --exists openssl; then
+  apt-get update -qq && apt-get install -y -qq openssl libssl-dev pkg-config
+fi
 cargo fmt --check
 cargo clippy --all-targets --locked -- -D warnings
+cargo clippy --all-targets --locked --features security -- -D warnings
 cargo test --locked --all-targets
 # ROS 2 / DDS: both nodes as processes against a Cyclone DDS peer, in network namespaces.
 python3 -m pytest -q tests/python

@@ -401,7 +401,9 @@ mod tests {
     #[test]
     fn enforce_refuses_what_permissive_runs_unsecured() {
         let ks = keystore();
-        let cases: [(Option<&str>, &str, fn(&SecurityError) -> bool); 3] = [
+        // (enclave, what the permissive warning names, is the Enforce error the expected one)
+        type Case = (Option<&'static str>, &'static str, fn(&SecurityError) -> bool);
+        let cases: [Case; 3] = [
             (Some("/nowhere"), "/nowhere", |e| {
                 matches!(e, SecurityError::NoEnclave(_))
             }),
