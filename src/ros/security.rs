@@ -402,7 +402,11 @@ mod tests {
     fn enforce_refuses_what_permissive_runs_unsecured() {
         let ks = keystore();
         // (enclave, what the permissive warning names, is the Enforce error the expected one)
-        type Case = (Option<&'static str>, &'static str, fn(&SecurityError) -> bool);
+        type Case = (
+            Option<&'static str>,
+            &'static str,
+            fn(&SecurityError) -> bool,
+        );
         let cases: [Case; 3] = [
             (Some("/nowhere"), "/nowhere", |e| {
                 matches!(e, SecurityError::NoEnclave(_))
