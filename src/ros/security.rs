@@ -158,25 +158,40 @@ pub fn enclave_dir(keystore: &Path, enclave: &str) -> PathBuf {
 pub fn create_context(domain: u16, enclave_arg: Option<&str>) -> Result<Context, NodeError> {
     let options = ContextOptions::new().domain_id(domain);
     let env = SecurityEnv::from_process();
-    let plan = plan(&env, enclave_arg)?;
-    let options = match plan {
+    let options = match plan(&env, enclave_arg)? {
         SecurityPlan::Off => options,
         SecurityPlan::Unsecured { warning } => {
             log::warn!(target: "pgame::security", "{warning}");
             options
         }
-        SecurityPlan::Secure { enclave, dir } => {
-            let options = secured(options, &dir, env.strategy())?;
-            log::info!(target: "pgame::security", "DDS Security on: enclave {enclave} ({})", dir.display());
-            let context = Context::with_options(options).map_err(|e| SecurityError::Refused {
-                dir: dir.clone(),
-                reason: e.to_string(),
-            })?;
-            return Ok(context);
-        }
+        SecurityPlan::Secure { enclave, dir } => match secured(options, &dir, env.strategy())? {
+            Secured::Yes(options) => {
+                log::info!(
+                    target: "pgame::security",
+                    "DDS Security on: enclave {enclave} ({})",
+                    dir.display()
+                );
+                return Context::with_options(options).map_err(|e| {
+                    SecurityError::Refused {
+                        dir: dir.clone(),
+                        reason: e.to_string(),
+                    }
+                    .into()
+                });
+            }
+            Secured::No(options) => options,
+        },
     };
     Context::with_options(options)
         .map_err(|e| NodeError::Dds(format!("cannot create DDS participant: {e}")))
+}
+
+/// The context options with security, or without it (this build has none; warned).
+enum Secured {
+    #[cfg_attr(not(feature = "security"), allow(dead_code))]
+    Yes(ContextOptions),
+    #[cfg_attr(feature = "security", allow(dead_code))]
+    No(ContextOptions),
 }
 
 #[cfg(not(feature = "security"))]
@@ -184,7 +199,7 @@ fn secured(
     options: ContextOptions,
     _dir: &Path,
     strategy: Strategy,
-) -> Result<ContextOptions, SecurityError> {
+) -> Result<Secured, SecurityError> {
     if strategy == Strategy::Enforce {
         return Err(SecurityError::NotBuilt);
     }
@@ -193,7 +208,7 @@ fn secured(
         "ROS_SECURITY_ENABLE is true but this build has no DDS Security (build with \
          `--features security`); ROS_SECURITY_STRATEGY is not Enforce, so running unsecured"
     );
-    Ok(options)
+    Ok(Secured::No(options))
 }
 
 #[cfg(feature = "security")]
@@ -201,12 +216,12 @@ fn secured(
     options: ContextOptions,
     dir: &Path,
     _strategy: Strategy,
-) -> Result<ContextOptions, SecurityError> {
+) -> Result<Secured, SecurityError> {
     // Files that are there but do not verify stop the node under either strategy (the RMWs
     // do the same).
     files::check(dir)?;
     // SROS2 keys are not encrypted (RustDDS cannot decrypt a key file either).
-    Ok(options.enable_security(dir, String::new()))
+    Ok(Secured::Yes(options.enable_security(dir, String::new())))
 }
 
 /// What RustDDS will check when the participant is built, checked first file by file: its

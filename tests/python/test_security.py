@@ -17,6 +17,7 @@ uses prebuilt ones). The window is 10 s per attack (PGAME_SECURITY_WINDOW sets i
 issue asks for 30 s, which was run by hand, see the README).
 """
 
+import json
 import os
 import pathlib
 import re
@@ -129,8 +130,6 @@ def collect(lines, seconds):
     return got
 
 
-
-
 def run_attack(ns, bins, ks, start_intruder, secured=True, window=WINDOW):
     """Closed loop plus an intruder for `window` seconds; returns (commands seen by the
     observer, the vehicles the planner rejected so far, non-finite commands the traffic
@@ -160,7 +159,7 @@ def assert_loop_ran_and_nothing_got_through(commands, rejected, nan_cmds, window
 
 def cyclone_intruder(ns, seconds):
     p = ns.popen([sys.executable, HERE / "security_intruder.py", str(seconds)])
-    return lambda: __import__("json").loads(p.communicate(timeout=seconds + 30)[0].splitlines()[-1])
+    return lambda: json.loads(p.communicate(timeout=seconds + 30)[0].splitlines()[-1])
 
 
 def test_the_intruders_are_seen_without_security(ns, sec_bin, keystores):
