@@ -147,6 +147,17 @@ pub fn with_own_actions(game: &Game, me: AgentId, actions: ActionSpace) -> Resul
     Game::new(game.env().clone(), agents, *game.config())
 }
 
+/// `game` with player `me` starting from `state` (a highway vehicle; its strategy set,
+/// the others and the configuration unchanged): the stitched start of
+/// [`crate::planner::stitch`].
+pub fn with_own_start(game: &Game, me: AgentId, state: VehicleState) -> Result<Game, GameError> {
+    let mut agents = game.agents().to_vec();
+    if let Some(a) = agents.iter_mut().find(|a| a.id == me) {
+        a.kinematics = crate::game::Kinematics::Highway(state);
+    }
+    Game::new(game.env().clone(), agents, *game.config())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -19,6 +19,8 @@
 //!   command at control rate from the latest state, with the actuator model of a real plant.
 //! - [`manoeuvre`]: a lane change in progress, remembered from decision to decision until it
 //!   settles or is aborted, restricting the vehicle's own lane choices meanwhile.
+//! - [`stitch`]: trajectory stitching, the ego's game started from its previous plan while
+//!   the measured state is within a tolerance of it (safety still judged on the measurement).
 //!
 //! The simulator's `ne` behaviour with intentions and the ROS planner node both decide
 //! through [`decider::Decider`]; the game itself comes from
@@ -30,4 +32,5 @@ pub mod decider;
 pub mod envelope;
 pub mod intentions;
 pub mod manoeuvre;
+pub mod stitch;
 pub mod tracks;

@@ -32,6 +32,7 @@ use crate::planner::decider::{Decided, Decider};
 use crate::planner::envelope::{EnvelopeParams, Restriction};
 use crate::planner::intentions::Intentions;
 use crate::planner::manoeuvre::{self, LaneChangeHold};
+use crate::planner::stitch::Stitcher;
 use crate::road::{Highway, Route};
 use crate::sim::planner::{ActionKind, Observed, Plan, PlannerConfig as SimPlannerConfig};
 use crate::sim::scenario::{Scenario, SolverKind};
@@ -1043,6 +1044,9 @@ pub struct Planner {
     /// The ego's lane change in progress, from one decision to the next (shared with the
     /// planner a reconfiguration builds).
     manoeuvre: Arc<Mutex<LaneChangeHold>>,
+    /// The ego's last plan, where its next game starts while it follows it
+    /// ([`crate::planner::stitch`], as the simulator's ego; shared likewise).
+    ego_plan: Arc<Mutex<Stitcher>>,
 }
 
 /// The decision core's state and the states that arrived since the last decision. Arrivals
@@ -1164,6 +1168,7 @@ impl Planner {
             kind,
             decider,
             manoeuvre: Arc::default(),
+            ego_plan: Arc::default(),
         })
     }
 
@@ -1204,6 +1209,7 @@ impl Planner {
             decider,
         )?;
         p.manoeuvre = Arc::clone(&self.manoeuvre);
+        p.ego_plan = Arc::clone(&self.ego_plan);
         Ok(p)
     }
 
@@ -1233,6 +1239,7 @@ impl Planner {
         lock(&self.decider.arrivals).clear();
         lock(&self.decider.decider).reset();
         *self.manoeuvre.lock().unwrap_or_else(|p| p.into_inner()) = LaneChangeHold::default();
+        lock(&self.ego_plan).clear();
     }
 
     /// Name of the solver in use (`pfo`, `brd`).
@@ -1476,6 +1483,9 @@ impl Planner {
             // A refused sample (time did not advance) leaves the track as it was.
             let _ = decider.observe(*t, &self.env, o);
         }
+        // The game starts from the ego's last plan while it follows it (trajectory
+        // stitching); the envelope, inside the decision core, judges the measured `ego`.
+        let (start, stitched) = self.ego_start(ego, now);
         let decided = decider.decide(
             &self.env,
             &self.sim_cfg,
@@ -1484,26 +1494,69 @@ impl Planner {
             &observed,
             // An announced desired speed is kept; the others' are estimated from the tracks.
             &|id| announced.contains(&id),
-            &|game| self.hold_manoeuvre(game, me, ego),
+            &|game| {
+                let game = if stitched {
+                    manoeuvre::with_own_start(&game, me, model_state(&start))
+                        .map_err(|source| crate::sim::SimError::Game { id: me.0, source })?
+                } else {
+                    game
+                };
+                self.hold_manoeuvre(game, me, &start)
+            },
             solver.as_ref(),
         )?;
-        self.remember_manoeuvre(ego, &decided.plan.action);
-        let mut d = self.decision_from(&decided.game, &decided.plan, ego, &ego_kin);
+        self.remember_manoeuvre(&start, &decided.plan.action);
+        let mut d = self.decision_from(&decided.game, &decided.plan, ego, &start, &ego_kin);
+        if let Some(road) = self.road() {
+            // The plan the next decision stitches to: the lane driver from where this one
+            // started, at the control step, for two decision periods.
+            let step = 1.0 / self.cfg.control_rate;
+            let period = self.cfg.decision_period;
+            let state = model_state(&start);
+            let action = &decided.plan.action;
+            let game = &self.sim_cfg.game;
+            lock(&self.ego_plan).record(road, game, now, &state, action, step, 2.0 * period);
+        }
         d.status.reference_speed = reference_speed;
         d.status.beliefs = belief_messages(&decided);
         Ok(d)
     }
 
+    /// The ego's state its game starts from at `now` (s, node clock), and whether it is
+    /// stitched: on a highway its last plan's state while `ego` (measured) is within the
+    /// tolerance of it ([`Stitcher::start`]), `ego` otherwise.
+    fn ego_start(&self, ego: &msgs::VehicleState, now: f64) -> (msgs::VehicleState, bool) {
+        let Some(road) = self.road() else {
+            return (ego.clone(), false);
+        };
+        let start = lock(&self.ego_plan).start(road, now, &model_state(ego));
+        if !start.stitched {
+            return (ego.clone(), false);
+        }
+        let s = start.state;
+        let stitched = msgs::VehicleState {
+            x: s.x,
+            y: s.y,
+            speed: s.v,
+            phi: s.phi,
+            ..ego.clone()
+        };
+        (stitched, true)
+    }
+
+    /// The decision's messages and plan: `ego` as measured (the command's steering tracks
+    /// the plan from it), `start` as the game started (the plan and the target lane).
     fn decision_from(
         &self,
         game: &Game,
         plan: &Plan,
         ego: &msgs::VehicleState,
+        start: &msgs::VehicleState,
         ego_kin: &Kinematics,
     ) -> Decision {
         let sol = &plan.solution;
-        let (command, ego_plan) = self.plan_for(ego, ego_kin, &plan.action);
-        let (target_lane, route) = self.target_of(ego, ego_kin, &plan.action);
+        let (command, ego_plan) = self.plan_for(ego, start, ego_kin, &plan.action);
+        let (target_lane, route) = self.target_of(start, ego_kin, &plan.action);
         let envelope = plan.envelope.as_ref();
         let dt = self.sim_cfg.game.horizon.dt;
         let mut predictions: Vec<PredictedTrajectory> = game
@@ -1646,14 +1699,16 @@ impl Planner {
     }
 
     /// The command of a decision and the plan the control loop then tracks.
+    /// `ego` as measured, `start` where the decision started (the path starts there).
     fn plan_for(
         &self,
         ego: &msgs::VehicleState,
+        start: &msgs::VehicleState,
         kinematics: &Kinematics,
         action: &Action,
     ) -> (Command, EgoPlan) {
         let mut command = self.command_for(ego, kinematics, action);
-        let path = self.path_for(ego, kinematics, action);
+        let path = self.path_for(start, kinematics, action);
         let plan = EgoPlan {
             path,
             acceleration: command.acceleration,
@@ -1787,12 +1842,14 @@ impl Planner {
     /// or route (straight ahead if the ego state is unknown or unusable).
     pub fn fallback(&self, ego: Option<&msgs::VehicleState>, reason: &str) -> Decision {
         let action = Action::keep(-self.cfg.fallback_deceleration);
+        // The ego no longer follows the last plan: the next decision starts afresh.
+        lock(&self.ego_plan).clear();
         let located = ego.and_then(|e| {
             validate_vehicle(e, &self.cfg).ok()?;
             self.locate(e).ok().map(|k| (e, k))
         });
         let (command, plan) = match located {
-            Some((e, k)) => self.plan_for(e, &k, &action),
+            Some((e, k)) => self.plan_for(e, e, &k, &action),
             None => {
                 let accel = action.accel.max(self.accel_bounds().0);
                 (

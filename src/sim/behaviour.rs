@@ -205,9 +205,10 @@ impl Behaviour {
                 };
                 let (mut game, _restriction) =
                     build_restricted_game(world.env(), v.id, &observed, cfg)?;
-                // A command-driven ego holds its lane change in progress: its own set.
-                if let Some(held) = world.hold_manoeuvre(v.id, &game)? {
-                    key = format!("{key}/manoeuvre of {}", v.id.0);
+                // The ego starts from its stitched state, and a command-driven ego holds its
+                // lane change in progress: its own game.
+                if let Some(held) = world.shape_ego_game(v.id, &game)? {
+                    key = format!("{key}/own start and set of {}", v.id.0);
                     game = held;
                 }
                 let players: Vec<AgentId> = game.agents().iter().map(|a| a.id).collect();
@@ -264,8 +265,9 @@ impl Behaviour {
                     v.id,
                     &observed,
                     &|_| true,
-                    // A command-driven ego holds its lane change in progress: its own set.
-                    &|g| Ok(world.hold_manoeuvre(v.id, &g)?.unwrap_or(g)),
+                    // The ego starts from its stitched state, and a command-driven ego holds
+                    // its lane change in progress.
+                    &|g| Ok(world.shape_ego_game(v.id, &g)?.unwrap_or(g)),
                     solver.as_ref(),
                 )?;
                 let mut plan = PlanInfo::of(decided.plan.solution, decided.plan.players);

@@ -8,6 +8,7 @@ use super::SimError;
 use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, Weights};
 use crate::planner::control::{self, Actuator, PathPoint, PurePursuitParams};
 use crate::planner::manoeuvre::{self, LaneChangeHold};
+use crate::planner::stitch::{Start, StitchTolerance, Stitcher};
 use crate::road::Route;
 use crate::solve::Status;
 use crate::vehicle::{BicycleParams, LaneChoice, LaneDriver, VehicleState};
@@ -325,6 +326,9 @@ pub struct World {
     cache: SolveCache,
     /// The ego's plant when it is command-driven (`None`: the lane driver).
     plant: Option<CommandPlant>,
+    /// The ego's last plan, its next game's start while it follows it
+    /// ([`crate::planner::stitch`]; `None`: every decision from the measured state).
+    ego_plan: Option<Stitcher>,
 }
 
 impl std::fmt::Debug for World {
@@ -373,6 +377,7 @@ impl World {
             contacts: vec![false; n * n],
             cache: SolveCache::default(),
             plant: None,
+            ego_plan: Some(Stitcher::default()),
         })
     }
 
@@ -447,33 +452,63 @@ impl World {
         self.plant.as_ref()
     }
 
-    /// `game` (vehicle `id`'s) with `id`'s own strategy set restricted by the lane change it
-    /// has in progress ([`LaneChangeHold::restrict`]), when `id` is the ego with a command
-    /// plant the simulator tracks for (the planner side then remembers the change from
-    /// decision to decision, as the ROS planner node does). `None`: nothing restricted.
-    pub fn hold_manoeuvre(&self, id: AgentId, game: &Game) -> Result<Option<Game>, SimError> {
-        let (Some(tr), Environment::Highway(road), true) = (
-            self.plant.as_ref().and_then(|p| p.tracker.as_ref()),
-            &self.env,
-            id == self.ego,
-        ) else {
+    /// Trajectory stitching for the ego's decisions ([`crate::planner::stitch`]): on by
+    /// default with `tolerance`; `None` decides every time from the measured state.
+    pub fn set_ego_stitching(&mut self, tolerance: Option<StitchTolerance>) {
+        self.ego_plan = tolerance.map(Stitcher::new);
+    }
+
+    /// Where the ego's game now starts, when the ego is a highway vehicle: with stitching
+    /// on, its last plan's state while it follows that plan within the tolerance; its
+    /// measured state otherwise.
+    pub fn ego_start(&self) -> Option<Start> {
+        let Environment::Highway(road) = &self.env else {
+            return None;
+        };
+        let i = self.index_of(self.ego)?;
+        let Motion::Highway { state, .. } = &self.vehicles[i].motion else {
+            return None;
+        };
+        Some(match &self.ego_plan {
+            Some(stitcher) => stitcher.start(road, self.time(), state),
+            None => Start {
+                state: *state,
+                stitched: false,
+            },
+        })
+    }
+
+    /// `game` (vehicle `id`'s) as the ego's decision sees itself, when `id` is the ego:
+    /// started from its stitched state ([`crate::planner::stitch`]; the game was built,
+    /// and its safety envelope applied, from the measured state), and, with a command plant
+    /// the simulator tracks for, its own strategy set restricted by the lane change it has
+    /// in progress ([`LaneChangeHold::restrict`], the planner side remembering the change
+    /// from decision to decision as the ROS planner node does). `None`: nothing changed.
+    pub fn shape_ego_game(&self, id: AgentId, game: &Game) -> Result<Option<Game>, SimError> {
+        let (Environment::Highway(road), true, Some(start)) =
+            (&self.env, id == self.ego, self.ego_start())
+        else {
             return Ok(None);
         };
-        let (Some(v), Some(k)) = (
-            self.index_of(id).map(|i| &self.vehicles[i]),
-            game.index_of(id),
-        ) else {
-            return Ok(None);
-        };
-        let Motion::Highway { state, .. } = &v.motion else {
-            return Ok(None);
-        };
-        let Some(held) = tr.hold.restrict(road, state, &game.agents()[k].actions) else {
-            return Ok(None);
-        };
-        manoeuvre::with_own_actions(game, id, held)
-            .map(Some)
-            .map_err(|source| SimError::Game { id: id.0, source })
+        let err = |source| SimError::Game { id: id.0, source };
+        let mut shaped = None;
+        if start.stitched {
+            shaped = Some(manoeuvre::with_own_start(game, id, start.state).map_err(err)?);
+        }
+        // Stitched, the game starts where its own lane-change law has the ego, as it does
+        // for the lane driver, and decides as freely; from a measurement the plant may be
+        // anywhere in a change the law would have finished or not begun: held.
+        let tracker = self.plant.as_ref().and_then(|p| p.tracker.as_ref());
+        if let (Some(tr), Some(k), false) = (tracker, game.index_of(id), start.stitched) {
+            let current = shaped.as_ref().unwrap_or(game);
+            if let Some(held) = tr
+                .hold
+                .restrict(road, &start.state, &current.agents()[k].actions)
+            {
+                shaped = Some(manoeuvre::with_own_actions(current, id, held).map_err(err)?);
+            }
+        }
+        Ok(shaped)
     }
 
     /// A command for the command-driven ego, stamped `stamp` (s of simulated time): takes
@@ -526,9 +561,50 @@ impl World {
             self.behaviours = behaviours;
             self.cache = cache;
             result?;
+            // The state the ego's decision started from (as in its game), before its plan
+            // is replaced.
+            let ego_start = self.ego_start();
             for (v, Decision { action, plan }) in self.vehicles.iter_mut().zip(out) {
                 v.action = action;
-                if let (
+                // Only a decision of a game (it has a plan) is stitched to.
+                let start = ego_start.filter(|_| v.id == self.ego && plan.is_some());
+                if let (Environment::Highway(road), Motion::Highway { state, driver }) =
+                    (&self.env, &mut v.motion)
+                {
+                    let d = road.to_frenet(state.x, state.y).d;
+                    *driver = match start {
+                        // The lane choice counts from the lane the game started in.
+                        Some(st) => {
+                            let d0 = road.to_frenet(st.state.x, st.state.y).d;
+                            let origin = road.lane_of(d0).clamp(0, road.lanes() as i64 - 1);
+                            control::lane_driver_from(road, origin, d, &action)
+                        }
+                        None => LaneDriver::start(road, d, action.lane),
+                    };
+                }
+                if let (Some(st), Environment::Highway(road)) = (start, &self.env) {
+                    // The plan the next decision stitches to: the game's lane driver from
+                    // where this decision started, at the integration step (a lane-driver
+                    // ego is exactly on it).
+                    let (game, dt) = (&self.config.planner.game, self.config.sim_dt);
+                    let period = self.config.decision_period();
+                    if let Some(stitcher) = &mut self.ego_plan {
+                        stitcher.record(road, game, time, &st.state, &action, dt, 2.0 * period);
+                    }
+                    if let Some(plant) = &mut self.plant {
+                        if let Some(tr) = &mut plant.tracker {
+                            // The path to track, from where the decision started (the
+                            // tracking law brings the plant onto it), with the plant's
+                            // geometry as the node's vehicle.* give it.
+                            let game = crate::game::GameConfig {
+                                bicycle: plant.bicycle,
+                                ..*game
+                            };
+                            tr.path = control::highway_path(road, &game, &st.state, &action, None);
+                            tr.hold.record(road, &st.state, &action);
+                        }
+                    }
+                } else if let (
                     Some(CommandPlant {
                         bicycle,
                         tracker: Some(tr),
@@ -545,12 +621,6 @@ impl World {
                     };
                     tr.path = control::highway_path(road, &game, state, &action, None);
                     tr.hold.record(road, state, &action);
-                }
-                if let (Environment::Highway(road), Motion::Highway { state, driver }) =
-                    (&self.env, &mut v.motion)
-                {
-                    let f = road.to_frenet(state.x, state.y);
-                    *driver = LaneDriver::start(road, f.d, action.lane);
                 }
                 decisions.push(DecisionRecord {
                     time,

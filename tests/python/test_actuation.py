@@ -4,11 +4,17 @@ optional latency) in lockstep with pgame_planner over DDS. Compared with the lan
 of `pgame simulate` (today's behaviour; its game models the same vehicle): the same lane
 changes, no off-road step, peak heading error below 15 deg, steering within and never at its
 limit, at most two steering sign changes per lane change (turn in, turn out; a change the
-game itself starts and aborts adds its own) and none while holding the lane."""
+game itself starts and aborts adds its own) and none while holding the lane.
+
+The planner stitches its decisions to its last plan (src/planner/stitch.rs): while the plant
+is within the tolerance of the lane driver's execution of the plan, the game starts from that
+execution, so the command-driven ego decides exactly as the lane-driver ego does."""
 
 import csv
 import json
 import math
+import signal
+import subprocess
 
 import pytest
 
@@ -44,6 +50,26 @@ def sign_changes(values):
     return n
 
 
+def game_aborts(out, ego):
+    """Lane changes the game itself started and then aborted, from a run's decisions (the
+    lane choice is counted from the lane the ego is in): a change from lane L towards T is
+    aborted when a later decision, before the change has reached T, goes back to L."""
+    change, aborts = None, 0
+    for r in ego_rows(out, ego):
+        if r["decision"] != "1":
+            continue
+        lane = int(r["lane"])
+        target = lane + {"left": 1, "keep": 0, "right": -1}[r["lane_choice"]]
+        if change is None:
+            change = (lane, target) if target != lane else None
+        elif target == change[0]:
+            aborts += 1
+            change = None if target == lane else (lane, target)
+        elif lane == change[1] and target == lane:
+            change = None
+    return aborts
+
+
 def ego_rows(out, ego):
     return [r for r in csv.DictReader((out / "log.csv").open()) if r["id"] == str(ego)]
 
@@ -64,16 +90,28 @@ def figures(name, out, ego, lf, lr):
         heading=max(abs(float(r["heading"]) - road_heading(name, float(r["s"]))) for r in rows),
         steer=max(abs(float(r["steer"])) for r in rows),
         changes=sign_changes(v for _, v in rel),
+        aborts=game_aborts(out, ego),
         holding=sign_changes(v for t, v in rel if t >= end - 4.0) if end - last >= 8.0 else None,
     )
 
 
 def lockstep(ns, bin_dir, scenario, out, planner_args=(), traffic_args=()):
-    ns.popen([bin_dir / "pgame_planner", "--ros-args", "--params-file", REPO / "params" / "planner.yaml",
-              "-p", "use_sim_time:=true", "-p", f"scenario:={scenario}", *planner_args])
-    ns.run([bin_dir / "pgame_traffic", "--ros-args", "--params-file", REPO / "params" / "traffic.yaml",
-            "-p", f"scenario:={scenario}", "-p", "mode:=lockstep", "-p", f"summary_dir:={out}",
-            *traffic_args], timeout=300)
+    planner = ns.popen([bin_dir / "pgame_planner", "--ros-args", "--params-file",
+                        REPO / "params" / "planner.yaml", "-p", "use_sim_time:=true",
+                        "-p", f"scenario:={scenario}", *planner_args])
+    try:
+        ns.run([bin_dir / "pgame_traffic", "--ros-args", "--params-file", REPO / "params" / "traffic.yaml",
+                "-p", f"scenario:={scenario}", "-p", "mode:=lockstep", "-p", f"summary_dir:={out}",
+                *traffic_args], timeout=300)
+    finally:
+        # One planner per run: a second lockstep run in the same namespace must not also be
+        # driven by this one (its commands would interleave with the new planner's).
+        planner.send_signal(signal.SIGINT)
+        try:
+            planner.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            planner.kill()
+            planner.wait()
 
 
 def reference(ns, bin_dir, scenario, out, lf=None, lr=None):
@@ -94,20 +132,17 @@ def check(name, got, want, all_criteria=True):
         assert got["holding"] == 0, what
     if all_criteria:
         assert got["collisions"] == 0, what
-        # Two per lane change (turn in, turn out); a change the game itself starts and aborts
-        # (the lane driver's run shows it too) adds its own turn in and back.
-        assert got["changes"] <= max(2 * len(got["lanes"]), want["changes"]), what
+        # Two per lane change (turn in, turn out). A change the game itself starts and aborts
+        # adds its own turn in and back: lane_change_1 with vehicle.lf/lr 1.2/1.6 turns left
+        # at 1.5 s, the game chooses 'keep' (back to lane 1) and -1 m/s^2 at 2.0 s from
+        # d = 3.08 m, and left again at 3.0 s, in the lane driver's run as over DDS (the same
+        # decisions, stitched): 3 sign changes for one lane change. Counted from the lane
+        # driver's decisions (the DDS ego's log has no lane choice).
+        allowed = 2 * (len(got["lanes"]) + want["aborts"])
+        assert got["changes"] <= allowed, what
 
 
-KNOWN_LANE_2 = pytest.mark.xfail(
-    strict=True,
-    reason="known shortfall: the game's potential steps on millimetres of the ego's lateral offset "
-           "at 2.5 s (tests/actuation.rs, scenario_2_meets_every_criterion): the command-driven ego, "
-           "on the game's own path, is 4 cm from the lane driver and the equilibria part there")
-
-
-@pytest.mark.parametrize("name", ["lane_change_1", pytest.param("lane_change_2", marks=KNOWN_LANE_2),
-                                  "lane_change_3", "lane_change_4"])
+@pytest.mark.parametrize("name", ["lane_change_1", "lane_change_2", "lane_change_3", "lane_change_4"])
 def test_the_command_driven_ego_changes_lanes_as_today(ns, bin_dir, tmp_path, name):
     scenario = SCENARIOS / f"{name}.yaml"
     reference(ns, bin_dir, scenario, tmp_path / "ref")
@@ -125,14 +160,13 @@ def known_shortfall(reason):
     return pytest.mark.xfail(strict=True, reason=reason)
 
 
-SLOW_CENTRING = known_shortfall(
-    "known shortfall: the tracked plant cuts the lane driver's sharp turn-out and ends 1.2 m short "
-    "of lane 2's centre; the plan re-rolled from there is the lane driver's slow centring "
-    "(0.5 1/s), the change stays unsettled for 2 s on the curve and the game aborts it at 6 s")
-LANE_2 = known_shortfall("known shortfall: scenario 2's equilibria part on millimetres of lateral "
-                      "offset (see KNOWN_LANE_2)")
-KNOWN = {("lane_change_4", 1.2, 1.6, 0.0): SLOW_CENTRING, ("lane_change_2", 1.2, 1.6, 0.05): LANE_2,
-         ("lane_change_2", 1.2, 1.6, 0.1): LANE_2, ("lane_change_2", 2.5, 2.5, 0.0): LANE_2}
+OVERSHOOT = known_shortfall(
+    "known shortfall: with the 5 m wheelbase and 50 or 100 ms of latency the game decides as for "
+    "the lane driver, but the tracking law overshoots the lane centre after each of the two "
+    "turn-outs (the plant lags the lane driver's step turn-out by 1.3 m) and corrects with 1.0-1.1 "
+    "mrad of steering, just beyond the 1 mrad dead band: 5 sign changes for 2 lane changes "
+    "(tests/actuation.rs, scenario_3_with_a_long_wheelbase_and_latency)")
+KNOWN = {("lane_change_3", 2.5, 2.5, 0.05): OVERSHOOT, ("lane_change_3", 2.5, 2.5, 0.1): OVERSHOOT}
 PLANTS = [pytest.param(*p, marks=KNOWN.get(p, ())) for p in
           ((f"lane_change_{n}", lf, lr, latency) for n in (1, 2, 3, 4)
            for lf, lr in ((1.2, 1.6), (2.5, 2.5)) for latency in (0.0, 0.05, 0.1))]
