@@ -171,12 +171,14 @@ fn scenario_3_with_a_command_driven_ego() {
     check(&scenario("lane_change_3"), &PLANTS[..5], 2.0);
 }
 
-/// Known shortfall: with the 5 m wheelbase and 50 or 100 ms of latency, scenario 3 gives 5
-/// steering sign changes for its 2 lane changes. The game decides as for the lane driver
-/// (the same changes at the same times); the extra ones are the tracking law's correction of
-/// its overshoot after each turn-out (the plant lags the lane driver's step turn-out by
-/// 1.3 m, then overshoots the lane centre by about 0.3 m): steering of 1.0-1.1 mrad against
-/// the 1 mrad dead band, at 4.85-5.15 s and 10.35-10.65 s.
+/// Known shortfall: with the 5 m wheelbase and 50 or 100 ms of latency behind a game that
+/// models the 3 m one (the simulator's default vehicle; over DDS, with `vehicle.lf/lr` set to
+/// the plant, these plants pass), scenario 3 gives 5 steering sign changes for its 2 lane
+/// changes. The game decides as for the lane driver (the same changes at the same times); the
+/// extra ones are the tracking law's correction of its overshoot after each turn-out (the
+/// plant lags the lane driver's step turn-out by 1.3 m, then overshoots the lane centre by
+/// about 0.3 m): steering of 1.0-1.1 mrad against the 1 mrad dead band, at 4.85-5.15 s and
+/// 10.35-10.65 s.
 #[test]
 #[ignore = "known shortfall, see the doc comment"]
 fn scenario_3_with_a_long_wheelbase_and_latency() {

@@ -1494,14 +1494,16 @@ impl Planner {
             &observed,
             // An announced desired speed is kept; the others' are estimated from the tracks.
             &|id| announced.contains(&id),
+            // Stitched, the game starts where its own lane-change law has the ego and decides
+            // as freely as for the lane driver; re-planned from a measurement, the change in
+            // progress is held (as the simulator's ego does, `World::shape_ego_game`).
             &|game| {
-                let game = if stitched {
+                if stitched {
                     manoeuvre::with_own_start(&game, me, model_state(&start))
-                        .map_err(|source| crate::sim::SimError::Game { id: me.0, source })?
+                        .map_err(|source| crate::sim::SimError::Game { id: me.0, source })
                 } else {
-                    game
-                };
-                self.hold_manoeuvre(game, me, &start)
+                    self.hold_manoeuvre(game, me, &start)
+                }
             },
             solver.as_ref(),
         )?;
@@ -2394,6 +2396,31 @@ mod tests {
             "{}",
             h.status.target_lane
         );
+    }
+
+    #[test]
+    fn a_decision_starts_from_the_last_plan_while_the_ego_follows_it() {
+        let p = Planner::new(cfg_with(&["-p", "envelope.enabled:=false"])).expect("planner");
+        let others = [car(1, 25.0, 0, 15.0)];
+        let d = p
+            .decide(&car(0, 0.0, 0, 25.0), &others, 0.0, None)
+            .expect("decision");
+        assert_eq!(d.status.lane_change, 1, "{}", d.status.manoeuvre);
+        // Half a second on, 0.3 m to the right of where the plan has it: the game starts
+        // from the plan (the lane driver at the control step, within centimetres of the
+        // path at 0.5 s), the command steers the measured state onto the new path.
+        let q = d.plan.path[5];
+        let mut off = car(0, q.x, 0, q.v);
+        (off.y, off.phi) = (q.y - 0.3, q.heading);
+        let s = p.decide(&off, &others, 0.5, None).expect("decision");
+        let start = s.plan.path[0];
+        assert!((start.y - q.y).abs() < 0.05, "{start:?} vs {q:?}");
+        assert!(s.command.steering_angle > 0.0, "back onto the path");
+        // 2 m off: re-planned from the measurement.
+        let mut far = off.clone();
+        (far.x, far.y) = (q.x + 12.5, q.y - 2.0);
+        let r = p.decide(&far, &others, 1.0, None).expect("decision");
+        assert_eq!((r.plan.path[0].x, r.plan.path[0].y), (far.x, far.y));
     }
 
     #[test]

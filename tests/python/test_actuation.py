@@ -156,20 +156,8 @@ def test_the_command_driven_ego_changes_lanes_as_today(ns, bin_dir, tmp_path, na
 # Every plant and latency the issue names, on every lane-change scenario (a lockstep run
 # takes about a second): the planner's vehicle.* say what the plant is, as a user would set
 # them, and the reference's game models the same vehicle.
-def known_shortfall(reason):
-    return pytest.mark.xfail(strict=True, reason=reason)
-
-
-OVERSHOOT = known_shortfall(
-    "known shortfall: with the 5 m wheelbase and 50 or 100 ms of latency the game decides as for "
-    "the lane driver, but the tracking law overshoots the lane centre after each of the two "
-    "turn-outs (the plant lags the lane driver's step turn-out by 1.3 m) and corrects with 1.0-1.1 "
-    "mrad of steering, just beyond the 1 mrad dead band: 5 sign changes for 2 lane changes "
-    "(tests/actuation.rs, scenario_3_with_a_long_wheelbase_and_latency)")
-KNOWN = {("lane_change_3", 2.5, 2.5, 0.05): OVERSHOOT, ("lane_change_3", 2.5, 2.5, 0.1): OVERSHOOT}
-PLANTS = [pytest.param(*p, marks=KNOWN.get(p, ())) for p in
-          ((f"lane_change_{n}", lf, lr, latency) for n in (1, 2, 3, 4)
-           for lf, lr in ((1.2, 1.6), (2.5, 2.5)) for latency in (0.0, 0.05, 0.1))]
+PLANTS = [(f"lane_change_{n}", lf, lr, latency) for n in (1, 2, 3, 4)
+          for lf, lr in ((1.2, 1.6), (2.5, 2.5)) for latency in (0.0, 0.05, 0.1)]
 
 
 @pytest.mark.parametrize("name,lf,lr,latency", PLANTS)
