@@ -15,7 +15,7 @@
 //! measurement.
 //!
 //! The plan stitched to is the decision's action executed by the game's own lane driver and
-//! bicycle at the control step (the tracked path, [`control::highway_path`], is the game's
+//! bicycle at the control step (the tracked path, [`super::control::highway_path`], is the game's
 //! rollout of the same action at the game's sub-step). The simulator's lane driver is that
 //! computation at its integration step, so a lane-driver ego is always exactly on its plan
 //! and decides exactly as without stitching (the paper's runs are unchanged), and a
@@ -34,7 +34,6 @@
 //! keep one [`Stitcher`] each, with the same tolerance, so `pgame simulate` and the runs over
 //! DDS decide from the same plan chain.
 
-use super::control;
 use crate::game::{Action, GameConfig};
 use crate::road::Highway;
 use crate::vehicle::VehicleState;
@@ -113,8 +112,7 @@ impl Stitcher {
             return;
         }
         let d = road.to_frenet(start.x, start.y).d;
-        let origin = road.lane_of(d).clamp(0, road.lanes() as i64 - 1);
-        let mut driver = control::lane_driver_from(road, origin, d, action);
+        let mut driver = crate::vehicle::LaneDriver::start(road, d, action.lane);
         let n = (duration / step).ceil() as usize;
         let mut s = *start;
         let mut states = Vec::with_capacity(n + 1);

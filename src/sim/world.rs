@@ -572,14 +572,13 @@ impl World {
                     (&self.env, &mut v.motion)
                 {
                     let d = road.to_frenet(state.x, state.y).d;
-                    *driver = match start {
-                        // The lane choice counts from the lane the game started in.
-                        Some(st) => {
-                            let d0 = road.to_frenet(st.state.x, st.state.y).d;
-                            let origin = road.lane_of(d0).clamp(0, road.lanes() as i64 - 1);
-                            control::lane_driver_from(road, origin, d, &action)
-                        }
-                        None => LaneDriver::start(road, d, action.lane),
+                    // The lane choice counts from the lane the game started in (a stitched
+                    // start may lie across a lane line from the measurement).
+                    let lane = |d: f64| road.lane_of(d).clamp(0, road.lanes() as i64 - 1);
+                    let origin = start.map(|st| lane(road.to_frenet(st.state.x, st.state.y).d));
+                    *driver = match origin {
+                        Some(o) if o != lane(d) => control::lane_driver_from(road, o, d, &action),
+                        _ => LaneDriver::start(road, d, action.lane),
                     };
                 }
                 if let (Some(st), Environment::Highway(road)) = (start, &self.env) {
