@@ -171,18 +171,20 @@ fn scenario_3_with_a_command_driven_ego() {
     check(&scenario("lane_change_3"), &PLANTS[..5], 2.0);
 }
 
-/// Known shortfall: with the 5 m wheelbase and 50 or 100 ms of latency behind a game that
-/// models the 3 m one (the simulator's default vehicle; over DDS, with `vehicle.lf/lr` set to
-/// the plant, these plants pass), scenario 3 gives 5 steering sign changes for its 2 lane
-/// changes. The game decides as for the lane driver (the same changes at the same times); the
-/// extra ones are the tracking law's correction of its overshoot after each turn-out (the
-/// plant lags the lane driver's step turn-out by 1.3 m, then overshoots the lane centre by
-/// about 0.3 m): steering of 1.0-1.1 mrad against the 1 mrad dead band, at 4.85-5.15 s and
-/// 10.35-10.65 s.
+/// The 5 m wheelbase with 50 and 100 ms of latency, the game modelling the plant as the
+/// issue's `vehicle.lf/lr` make it (and as `pgame simulate --vehicle-lf/--vehicle-lr` do for
+/// the lane-driver reference), as over DDS. Behind a game that models the default 3 m
+/// vehicle instead, scenario 3 gives 5 steering sign changes for its 2 lane changes: the
+/// same decisions at the same times, plus the tracking law's correction of its overshoot
+/// after each turn-out (1.0-1.1 mrad against the 1 mrad dead band at 4.85-5.15 s and
+/// 10.35-10.65 s): a planner told the wrong vehicle is outside the criteria and is
+/// a known limit (README).
 #[test]
-#[ignore = "known shortfall, see the doc comment"]
-fn scenario_3_with_a_long_wheelbase_and_latency() {
-    check(&scenario("lane_change_3"), &PLANTS[5..], 2.0);
+fn scenario_3_with_a_long_wheelbase_the_game_models_and_latency() {
+    let mut sc = scenario("lane_change_3");
+    sc.game.bicycle.lf = 2.5;
+    sc.game.bicycle.lr = 2.5;
+    check(&sc, &PLANTS[5..], 2.0);
 }
 
 #[test]

@@ -246,7 +246,15 @@ pub fn build_restricted_game(
         })
         .collect();
     agents.sort_by_key(|a| a.id);
-    let game = Game::new(env.clone(), agents, cfg.game)
+    // An envelope ego at an intersection plays crossing strategies: its envelope lets it
+    // clear a crossing first by accelerating, which the paper's 4 s held accelerations
+    // score as accelerating far beyond the crossing ([`GameConfig::return_after_box`]). The
+    // study's envelope egos, `pgame simulate` and the node decide alike through here.
+    let mut game_cfg = cfg.game;
+    if cfg.envelope.is_some() && matches!(env, Environment::Intersection(_)) {
+        game_cfg.return_after_box = true;
+    }
+    let game = Game::new(env.clone(), agents, game_cfg)
         .map_err(|source| SimError::Game { id: me.0, source })?;
     Ok((game, restriction))
 }
