@@ -862,13 +862,7 @@ fn publish_clock_silence(
             (inp.scenes_kept, inp.undecodable),
         )
     };
-    let frame = if cfg.frame_id.is_empty() {
-        ego.as_ref()
-            .map(|e| e.header.frame_id.clone())
-            .unwrap_or_default()
-    } else {
-        cfg.frame_id.clone()
-    };
+    let frame = output_frame(cfg, ego.as_ref());
     let reason = format!(
         "/clock silent for {:.2} s (ROS time stuck at {:.3} s)",
         silent.as_secs_f64(),
@@ -1263,13 +1257,7 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                 (inp.scenes_kept, inp.undecodable),
             )
         };
-        let frame = if cfg.frame_id.is_empty() {
-            ego.as_ref()
-                .map(|e| e.header.frame_id.clone())
-                .unwrap_or_default()
-        } else {
-            cfg.frame_id.clone()
-        };
+        let frame = output_frame(&cfg, ego.as_ref());
 
         // --- decide within the budget, on this thread; the watchdog covers an overrun
         let mut solve_time = 0.0;
@@ -1363,6 +1351,15 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
     };
     stats.wake_late = wake_late;
     (stats, cfg)
+}
+
+/// The frame of everything the planner publishes: `frame_id` when set, else the ego state's.
+fn output_frame(cfg: &PlannerConfig, ego: Option<&VehicleState>) -> String {
+    if cfg.frame_id.is_empty() {
+        ego.map(|e| e.header.frame_id.clone()).unwrap_or_default()
+    } else {
+        cfg.frame_id.clone()
+    }
 }
 
 fn finish(cfg: &PlannerConfig, stats: &Stats) -> anyhow::Result<()> {
