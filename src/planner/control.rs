@@ -77,13 +77,16 @@ pub fn lane_driver_from(road: &Highway, origin: i64, d: f64, action: &Action) ->
 /// The ego's planned path on a highway: the game's rollout of `action` from `state` (lane
 /// driver and bicycle at the game's sub-step), every sub-step, the start included. Its
 /// points at the ends of the planning steps are [`crate::game::Game::rollout`]'s when
-/// `origin` is `None` (the lane the ego is in).
+/// `origin` is `None` (the lane the ego is in) and `cap` is the rollout's speed cap
+/// ([`crate::game::Game::speed_cap`]: the desired speed with
+/// [`GameConfig::saturate_at_desired`], else `None`).
 pub fn highway_path(
     road: &Highway,
     game: &GameConfig,
     state: &VehicleState,
     action: &Action,
     origin: Option<i64>,
+    cap: Option<f64>,
 ) -> Vec<PathPoint> {
     let h = game.horizon;
     let sub = h.dt / h.substeps as f64;
@@ -97,7 +100,8 @@ pub fn highway_path(
     out.push(PathPoint::of(&s, 0.0));
     for k in 0..h.steps * h.substeps {
         let steer = driver.steer(road, &game.bicycle, &game.steering, &s);
-        s = game.bicycle.step(&s, action.accel, steer, sub);
+        let accel = crate::game::capped_accel(s.v, action.accel, cap, sub);
+        s = game.bicycle.step(&s, accel, steer, sub);
         out.push(PathPoint::of(&s, (k + 1) as f64 * sub));
     }
     out
@@ -456,7 +460,7 @@ mod tests {
                     accel: 0.0,
                     lane: choice,
                 };
-                path = highway_path(road, &game, &s, &action, None);
+                path = highway_path(road, &game, &s, &action, None, None);
             }
             if k % 5 == 0 {
                 let steer = pure_pursuit(&path, &s, &bike, &pp).expect("path");
@@ -577,14 +581,14 @@ mod tests {
         )
         .expect("game");
         let rollout = game.rollout(0, &action);
-        let path = highway_path(&road, &cfg, &state, &action, None);
+        let path = highway_path(&road, &cfg, &state, &action, None, None);
         assert_eq!(path.len(), 41);
         for (k, p) in rollout.iter().enumerate() {
             let q = path[(k + 1) * cfg.horizon.substeps];
             assert_eq!((q.x, q.y, q.v), (p.x, p.y, p.v));
         }
         // Counted from lane 1 (a change to it in progress), Keep continues to lane 1.
-        let from_target = highway_path(&road, &cfg, &state, &Action::keep(1.0), Some(1));
+        let from_target = highway_path(&road, &cfg, &state, &Action::keep(1.0), Some(1), None);
         let end = from_target.last().expect("points");
         assert!((end.y - 7.5).abs() < 0.5, "{end:?}");
     }

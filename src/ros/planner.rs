@@ -26,7 +26,9 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::game::BoxDims;
-use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, Weights};
+use crate::game::{
+    advance_1d, advance_1d_capped, Action, AgentId, Environment, Game, Kinematics, TanhBox, Weights,
+};
 use crate::planner::control::{self, PathPoint, PurePursuitParams};
 use crate::planner::decider::{Decided, Decider};
 use crate::planner::envelope::{EnvelopeParams, Restriction};
@@ -956,6 +958,29 @@ pub struct EgoPlan {
     /// [m/s^2] within the action bounds.
     pub acceleration: f64,
     pub lane_change: i8,
+    /// [m/s] where positive accelerations stop (the ego's desired speed when the game's
+    /// strategies saturate there, `GameConfig::saturate_at_desired`), so the commands between
+    /// decisions do what the game predicted: accelerate to the desired speed, then hold it.
+    pub speed_cap: Option<f64>,
+}
+
+impl EgoPlan {
+    /// The acceleration to command at measured speed `v` for the next `dt` seconds: the
+    /// plan's, a positive one reduced so the speed stops at [`EgoPlan::speed_cap`] (as the
+    /// game's rollout does at each sub-step).
+    pub fn acceleration_at(&self, v: f64, dt: f64) -> f64 {
+        if v.is_finite() && dt > 0.0 {
+            crate::game::capped_accel(v, self.acceleration, self.speed_cap, dt)
+        } else {
+            self.acceleration
+        }
+    }
+
+    /// [m/s] the speed expected `dt` seconds from now at measured speed `v`, holding the
+    /// plan's acceleration up to the cap (`Command.speed`).
+    pub fn speed_after(&self, v: f64, dt: f64) -> f64 {
+        advance_1d_capped(0.0, v.max(0.0), self.acceleration, self.speed_cap, dt).1
+    }
 }
 
 fn lane_code(l: LaneChoice) -> i8 {
@@ -1153,6 +1178,19 @@ impl Planner {
             })?;
         if cfg.scenario.is_empty() {
             sim_cfg.game.horizon.steps = cfg.horizon_steps;
+            // Without a scenario the node is our highway planner (the study's `pfo`,
+            // `SimPlannerConfig::highway_safe`) whenever its envelope is on: real footprints
+            // checked between samples, and accelerations that stop at the desired speed. With
+            // `envelope.enabled: false` it is the paper's method (the fixed box at the
+            // samples), as a scenario without `envelope:` is. Decided here, not in `new`, so a
+            // live `envelope.enabled` write switches both together.
+            let ours = cfg.envelope.is_some();
+            sim_cfg.game.saturate_at_desired = ours;
+            sim_cfg.tanh_box = if ours {
+                TanhBox::footprints()
+            } else {
+                TanhBox::default()
+            };
         }
         // The game's bicycle is the ego's (`vehicle.*`; the model is common to all agents).
         sim_cfg.game.bicycle = cfg.bicycle;
@@ -1409,6 +1447,15 @@ impl Planner {
 
     /// The game's view of a vehicle: the `weights.*` parameters, except the speed and
     /// off-road weights a scenario gives this vehicle id (the pair weight is common).
+    /// The ego's speed cap in its own rollouts: its desired speed (as the game assumes it)
+    /// when the strategies saturate there, else none.
+    fn ego_speed_cap(&self, ego: &msgs::VehicleState) -> Option<f64> {
+        self.sim_cfg.game.saturate_at_desired.then(|| {
+            ego.known_desired_speed()
+                .unwrap_or(self.cfg.ego_desired_speed)
+        })
+    }
+
     fn observed(&self, v: &msgs::VehicleState, kinematics: Kinematics, desired: f64) -> Observed {
         let mut weights = self.cfg.weights;
         if let Some(sv) = self.scenario_vehicles.get(&v.id) {
@@ -1675,7 +1722,14 @@ impl Planner {
     ) -> Vec<PathPoint> {
         let game = &self.sim_cfg.game;
         match (self.road(), kinematics) {
-            (Some(road), _) => control::highway_path(road, game, &model_state(ego), action, None),
+            (Some(road), _) => control::highway_path(
+                road,
+                game,
+                &model_state(ego),
+                action,
+                None,
+                self.ego_speed_cap(ego),
+            ),
             (None, Kinematics::Route { route, s, v }) => {
                 let h = game.horizon;
                 let sub = h.dt / h.substeps as f64;
@@ -1715,7 +1769,10 @@ impl Planner {
             path,
             acceleration: command.acceleration,
             lane_change: command.lane_change,
+            speed_cap: self.ego_speed_cap(ego),
         };
+        command.acceleration = plan.acceleration_at(ego.speed, 1.0 / self.cfg.control_rate);
+        command.speed = plan.speed_after(ego.speed, self.sim_cfg.game.horizon.dt);
         if self.road().is_some() {
             if let Some(steer) = self.track(&plan, ego) {
                 command.steering_angle = steer;
@@ -1757,16 +1814,10 @@ impl Planner {
         let steer = self.track(plan, ego)?;
         let step = self.cfg.max_steer_rate * dt;
         let steer = previous_steer + (steer - previous_steer).clamp(-step, step);
-        let (_, speed) = advance_1d(
-            0.0,
-            ego.speed.max(0.0),
-            plan.acceleration,
-            self.sim_cfg.game.horizon.dt,
-        );
         Some(Command {
-            acceleration: plan.acceleration,
+            acceleration: plan.acceleration_at(ego.speed, dt),
             steering_angle: steer,
-            speed,
+            speed: plan.speed_after(ego.speed, self.sim_cfg.game.horizon.dt),
             lane_change: plan.lane_change,
         })
     }
@@ -1865,6 +1916,7 @@ impl Planner {
                         path: Vec::new(),
                         acceleration: accel,
                         lane_change: 0,
+                        speed_cap: None,
                     },
                 )
             }
@@ -2098,6 +2150,57 @@ mod tests {
         assert_eq!(cfg_with(&["-p", &scenario]).envelope, None);
         let on = cfg_with(&["-p", &scenario, "-p", "envelope.enabled:=true"]);
         assert_eq!(on.envelope, Some(EnvelopeParams::default()));
+    }
+
+    #[test]
+    fn without_a_scenario_the_node_plays_the_highway_planner_while_its_envelope_is_on() {
+        // An ego 2 m/s below its desired speed on an empty road: the highway planner's
+        // strategies accelerate to the desired speed and hold it; the paper's hold one
+        // acceleration for the whole horizon, so no predicted trajectory ends on it.
+        let ego = car(0, 0.0, 1, 25.0);
+        let desired = 27.0;
+        let setting = format!("ego_desired_speed:={desired}");
+        let ego_speeds = |p: &Planner| {
+            let d = p.decide(&ego, &[], 0.0, None).expect("decision");
+            d.status.predictions[0].speed.clone()
+        };
+        let ours = Planner::new(cfg_with(&["-p", &setting])).expect("planner");
+        assert_eq!(ours.sim_cfg.tanh_box, TanhBox::footprints());
+        let v = ego_speeds(&ours);
+        assert!(v.iter().all(|&s| s <= desired + 1e-9), "{v:?}");
+        assert!((v.last().unwrap() - desired).abs() < 1e-9, "{v:?}");
+        // Its commands do the same: once the ego is at its desired speed the 20 Hz commands
+        // stop accelerating, and its path's poses at the steps are the prediction's.
+        let d = ours.decide(&ego, &[], 0.0, None).expect("decision");
+        assert!(d.plan.acceleration > 0.0, "{}", d.plan.acceleration);
+        assert_eq!(d.command.acceleration, d.plan.acceleration);
+        let pred = &d.status.predictions[0];
+        for (k, (x, y)) in pred.x.iter().zip(&pred.y).enumerate() {
+            let q = d.plan.path[(k + 1) * 5];
+            assert_eq!((q.x, q.y), (*x, *y), "step {k}");
+        }
+        let mut there = ego.clone();
+        there.speed = desired;
+        let c = ours
+            .control_command(&d.plan, &there, 0.0, 0.05)
+            .expect("command");
+        assert_eq!((c.acceleration, c.speed), (0.0, desired));
+        there.speed = desired - 0.01;
+        let c = ours
+            .control_command(&d.plan, &there, 0.0, 0.05)
+            .expect("command");
+        assert!((c.acceleration - 0.2).abs() < 1e-9, "{}", c.acceleration);
+        // Switched off live: the paper's method, as a scenario without `envelope:` plays.
+        let off = cfg_with(&["-p", &setting, "-p", "envelope.enabled:=false"]);
+        let paper = ours.reconfigure(off).expect("reconfigure");
+        assert_eq!(paper.sim_cfg.tanh_box, TanhBox::default());
+        let v = ego_speeds(&paper);
+        assert!((v.last().unwrap() - desired).abs() > 0.4, "{v:?}");
+        // And on again.
+        let again = paper
+            .reconfigure(cfg_with(&["-p", &setting]))
+            .expect("reconfigure");
+        assert!(again.sim_cfg.game.saturate_at_desired);
     }
 
     #[test]

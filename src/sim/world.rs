@@ -599,7 +599,8 @@ impl World {
                                 bicycle: plant.bicycle,
                                 ..*game
                             };
-                            tr.path = control::highway_path(road, &game, &st.state, &action, None);
+                            tr.path =
+                                control::highway_path(road, &game, &st.state, &action, None, None);
                             tr.hold.record(road, &st.state, &action);
                         }
                     }
@@ -618,7 +619,7 @@ impl World {
                         bicycle: *bicycle,
                         ..self.config.planner.game
                     };
-                    tr.path = control::highway_path(road, &game, state, &action, None);
+                    tr.path = control::highway_path(road, &game, state, &action, None, None);
                     tr.hold.record(road, state, &action);
                 }
                 decisions.push(DecisionRecord {
