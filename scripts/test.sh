@@ -19,6 +19,10 @@ fi
 cargo fmt --check
 cargo clippy --all-targets --locked -- -D warnings
 cargo clippy --all-targets --locked --features security -- -D warnings
+# `cargo test` also builds the binaries (the integration tests run them), with the test
+# profile (opt-level 2, debug assertions and overflow checks on): the DDS tests use those, so
+# the suite compiles the dependencies once for the tests instead of once more for a release
+# build (the same code at another optimisation level; IEEE results do not depend on it).
 cargo test --locked --all-targets
 # ROS 2 / DDS: both nodes as processes against a Cyclone DDS peer, in network namespaces.
-python3 -m pytest -q tests/python
+PGAME_CARGO_PROFILE=test python3 -m pytest -q tests/python

@@ -3,8 +3,9 @@ namespace (loopback only, multicast routed to lo) with its own ROS_DOMAIN_ID, an
 for data with timeouts, never fixed sleeps.
 
 Needs root (unshare/nsenter), iproute2, util-linux and the PyPI `cyclonedds` package.
-Binaries are built once per session (`cargo build --release --bins`); set
-PGAME_BIN_DIR to use prebuilt ones.
+Binaries are built once per session (`cargo build --profile $PGAME_CARGO_PROFILE --bins`,
+`release` unless set; scripts/test.sh sets `test`, so the binaries are those `cargo test`
+has just built); set PGAME_BIN_DIR to use prebuilt ones.
 """
 
 import itertools
@@ -24,19 +25,29 @@ sys.path.insert(0, str(REPO / "launch_scripts"))
 _domains = itertools.count(10 + os.getpid() % 50)
 
 
+def cargo_profile() -> str:
+    return os.environ.get("PGAME_CARGO_PROFILE", "release")
+
+
+def cargo_build(*args: str) -> None:
+    """`cargo build --profile $PGAME_CARGO_PROFILE --locked --bins ARGS`."""
+    subprocess.run(["cargo", "build", "--profile", cargo_profile(), "--locked", "--bins", *args],
+                   cwd=REPO, check=True)
+
+
 def _bin_dir() -> pathlib.Path:
     if os.environ.get("PGAME_BIN_DIR"):
         return pathlib.Path(os.environ["PGAME_BIN_DIR"])
     target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
-    return target / "release"
+    # Cargo's output directory of a profile: `dev` and `test` build into debug/.
+    profile = cargo_profile()
+    return target / ("debug" if profile in ("dev", "test") else profile)
 
 
 @pytest.fixture(scope="session")
 def bin_dir() -> pathlib.Path:
     if not os.environ.get("PGAME_BIN_DIR"):
-        subprocess.run(
-            ["cargo", "build", "--release", "--locked", "--bins"], cwd=REPO, check=True
-        )
+        cargo_build()
     d = _bin_dir()
     assert (d / "pgame").exists(), f"no binaries in {d}"
     return d

@@ -27,7 +27,7 @@ import sys
 
 import pytest
 
-from conftest import HERE, REPO, Lines
+from conftest import HERE, REPO, Lines, cargo_build
 
 WINDOW = float(os.environ.get("PGAME_SECURITY_WINDOW", "10"))
 SCENARIO = REPO / "params" / "scenarios" / "lane_change_1.yaml"
@@ -40,16 +40,15 @@ CREATE = REPO / "launch_scripts" / "create_keystore.sh"
 @pytest.fixture(scope="session")
 def sec_bin(bin_dir, tmp_path_factory):
     """pgame, pgame_planner and pgame_traffic built with `--features security`, copied
-    aside; the default binaries are put back in target/release for the other tests."""
+    aside; the default binaries are put back in the bin dir for the other tests."""
     if os.environ.get("PGAME_SECURE_BIN_DIR"):
         return pathlib.Path(os.environ["PGAME_SECURE_BIN_DIR"])
     out = tmp_path_factory.mktemp("secure-bin")
-    subprocess.run(["cargo", "build", "--release", "--locked", "--features", "security", "--bins"],
-                   cwd=REPO, check=True)
+    cargo_build("--features", "security")
     for b in ("pgame", "pgame_planner", "pgame_traffic"):
         shutil.copy2(bin_dir / b, out / b)
     if not os.environ.get("PGAME_BIN_DIR"):
-        subprocess.run(["cargo", "build", "--release", "--locked", "--bins"], cwd=REPO, check=True)
+        cargo_build()
     return out
 
 
