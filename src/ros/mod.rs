@@ -18,3 +18,4 @@ pub mod security;
 pub mod service;
 pub mod topic;
 pub mod traffic_node;
+pub mod type_description;

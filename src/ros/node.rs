@@ -567,6 +567,8 @@ impl RosNode {
             self.mapping,
             &self.name,
         )?;
+        // `~/get_type_description` (REP 2016), as rclcpp nodes serve it.
+        super::type_description::serve(&mut self.node, &participant, self.mapping)?;
         // The spinner is created, not run: creating it announces the node on the ROS graph
         // (`ros_discovery_info`), and running it would add what we do not use (ros2-client's
         // own parameter services are off, we track no graph) plus its simulated-clock

@@ -1,0 +1,9 @@
+# Copy of the upstream ROS 2 definition (rcl_interfaces/msg/ParameterDescriptor, Jazzy), comments left out.
+string name
+uint8 type
+string description
+string additional_constraints
+bool read_only false
+bool dynamic_typing false
+FloatingPointRange[<=1] floating_point_range
+IntegerRange[<=1] integer_range
