@@ -6,6 +6,7 @@ pub mod args;
 pub mod clock;
 pub mod discovery;
 pub mod liveness;
+pub mod markers;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;
 pub mod memlimit;

@@ -404,6 +404,120 @@ pub struct Path {
 }
 ros_message!(Path, "nav_msgs", "Path");
 
+// ---------------------------------------------------------------------------------------
+// visualization_msgs (and the types its Marker uses), the Jazzy layout
+
+/// `builtin_interfaces/msg/Duration`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Duration {
+    pub sec: i32,
+    pub nanosec: u32,
+}
+ros_message!(Duration, "builtin_interfaces", "Duration");
+
+/// `geometry_msgs/msg/Vector3`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Vector3 {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+ros_message!(Vector3, "geometry_msgs", "Vector3");
+
+/// `std_msgs/msg/ColorRGBA` (each in [0, 1]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ColorRGBA {
+    pub r: f32,
+    pub g: f32,
+    pub b: f32,
+    pub a: f32,
+}
+ros_message!(ColorRGBA, "std_msgs", "ColorRGBA");
+
+/// `sensor_msgs/msg/CompressedImage`: only inside [`Marker::texture`] here (left empty).
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CompressedImage {
+    pub header: Header,
+    pub format: String,
+    pub data: Vec<u8>,
+}
+ros_message!(CompressedImage, "sensor_msgs", "CompressedImage");
+
+/// `visualization_msgs/msg/UVCoordinate`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct UVCoordinate {
+    pub u: f32,
+    pub v: f32,
+}
+ros_message!(UVCoordinate, "visualization_msgs", "UVCoordinate");
+
+/// `visualization_msgs/msg/MeshFile`.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct MeshFile {
+    pub filename: String,
+    pub data: Vec<u8>,
+}
+ros_message!(MeshFile, "visualization_msgs", "MeshFile");
+
+/// `visualization_msgs/msg/Marker` as Jazzy defines it: the texture and mesh fields
+/// (added after Foxy) sit between `colors` and `text` and before `mesh_use_embedded_materials`;
+/// a reader with the older layout would misread everything from `texture_resource` on.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Marker {
+    pub header: Header,
+    pub ns: String,
+    pub id: i32,
+    /// `ARROW` .. `ARROW_STRIP`.
+    #[serde(rename = "type")]
+    pub marker_type: i32,
+    /// `ADD`, `DELETE`, `DELETEALL`.
+    pub action: i32,
+    pub pose: Pose,
+    pub scale: Vector3,
+    pub color: ColorRGBA,
+    /// 0 = until replaced or deleted.
+    pub lifetime: Duration,
+    pub frame_locked: bool,
+    pub points: Vec<Point>,
+    pub colors: Vec<ColorRGBA>,
+    pub texture_resource: String,
+    pub texture: CompressedImage,
+    pub uv_coordinates: Vec<UVCoordinate>,
+    pub text: String,
+    pub mesh_resource: String,
+    pub mesh_file: MeshFile,
+    pub mesh_use_embedded_materials: bool,
+}
+ros_message!(Marker, "visualization_msgs", "Marker");
+
+impl Marker {
+    pub const ARROW: i32 = 0;
+    pub const CUBE: i32 = 1;
+    pub const SPHERE: i32 = 2;
+    pub const CYLINDER: i32 = 3;
+    pub const LINE_STRIP: i32 = 4;
+    pub const LINE_LIST: i32 = 5;
+    pub const CUBE_LIST: i32 = 6;
+    pub const SPHERE_LIST: i32 = 7;
+    pub const POINTS: i32 = 8;
+    pub const TEXT_VIEW_FACING: i32 = 9;
+    pub const MESH_RESOURCE: i32 = 10;
+    pub const TRIANGLE_LIST: i32 = 11;
+    pub const ARROW_STRIP: i32 = 12;
+
+    pub const ADD: i32 = 0;
+    pub const MODIFY: i32 = 0;
+    pub const DELETE: i32 = 2;
+    pub const DELETEALL: i32 = 3;
+}
+
+/// `visualization_msgs/msg/MarkerArray`, published on `/planner/markers`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MarkerArray {
+    pub markers: Vec<Marker>,
+}
+ros_message!(MarkerArray, "visualization_msgs", "MarkerArray");
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -448,5 +562,39 @@ mod tests {
         assert_eq!(v.known_desired_speed(), None);
         v.desired_speed = 25.0;
         assert_eq!(v.known_desired_speed(), Some(25.0));
+    }
+    #[test]
+    fn marker_cdr_follows_the_jazzy_field_order() {
+        use ros2_client::dds::rustdds::{serialization, RepresentationIdentifier};
+        let m = Marker {
+            header: Header::new(Time { sec: 1, nanosec: 2 }, "r"),
+            ns: "n".into(),
+            id: 7,
+            marker_type: Marker::CUBE,
+            action: Marker::ADD,
+            text: "t".into(),
+            mesh_use_embedded_materials: true,
+            ..Default::default()
+        };
+        let mut b = Vec::new();
+        serialization::to_writer_with_rep_id(&mut b, &m, RepresentationIdentifier::CDR_LE)
+            .expect("cdr");
+        let u32_at = |o: usize| u32::from_le_bytes(b[o..o + 4].try_into().expect("4 bytes"));
+        // header: stamp (8), frame_id "r" (len 4 + 2 bytes, padded to 16); ns "n" at 16..22.
+        assert_eq!((u32_at(0), u32_at(4), u32_at(8)), (1, 2, 2));
+        assert_eq!((u32_at(16), b[20]), (2, b'n'));
+        // id, type, action at 24, 28, 32; pose (7 f64) from 40 (8-aligned), scale 96..120,
+        // color 120..136, lifetime 136..144, frame_locked at 144, points length at 148.
+        assert_eq!((u32_at(24), u32_at(28), u32_at(32)), (7, 1, 0));
+        assert_eq!(f64::from_le_bytes(b[88..96].try_into().expect("8")), 0.0);
+        assert_eq!((b[144], u32_at(148), u32_at(152)), (0, 0, 0));
+        // texture_resource "" at 156; texture: stamp 164..172, frame_id "" 172..177,
+        // format "" 180..185, data [] 188..192; uv_coordinates [] 192; text "t" 196..202.
+        assert_eq!((u32_at(156), u32_at(188), u32_at(192)), (1, 0, 0));
+        assert_eq!((u32_at(196), b[200]), (2, b't'));
+        // mesh_resource "" 204..209; mesh_file: filename "" 212..217, data [] 220..224;
+        // mesh_use_embedded_materials last.
+        assert_eq!((u32_at(204), u32_at(212), u32_at(220)), (1, 1, 0));
+        assert_eq!((b.len(), b[224]), (225, 1));
     }
 }

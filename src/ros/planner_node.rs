@@ -337,6 +337,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         status: ros.publisher::<PlannerStatus>("/planner/status")?,
         diag: ros.publisher::<DiagnosticArray>("/diagnostics")?,
         path: ros.publisher::<Path>("/planner/path")?,
+        markers: ros.publisher::<MarkerArray>("/planner/markers")?,
         names: super::discovery::watch(&ros.domain_participant(), &ros.fully_qualified_name())?,
     };
     let clock = if use_sim_time {
@@ -516,6 +517,7 @@ struct Pubs {
     status: Publisher<PlannerStatus>,
     diag: Publisher<DiagnosticArray>,
     path: Publisher<Path>,
+    markers: Publisher<MarkerArray>,
     /// One name, one node: its status goes with every `/diagnostics`.
     names: super::discovery::NameCheck,
 }
@@ -532,6 +534,8 @@ trait Sink: Send {
     ) -> Instant;
     /// Publishes a command between decisions; returns when it went out.
     fn send_command(&self, cmd: AckermannDriveStamped) -> Instant;
+    /// Publishes the decision's `/planner/markers` (after the four).
+    fn send_markers(&self, _markers: MarkerArray) {}
 }
 
 impl Sink for Pubs {
@@ -563,6 +567,12 @@ impl Sink for Pubs {
             log::warn!(target: "pgame::planner", "/ego/command publish failed: {e:?}");
         }
         Instant::now()
+    }
+
+    fn send_markers(&self, markers: MarkerArray) {
+        if let Err(e) = self.markers.publish(markers) {
+            log::warn!(target: "pgame::planner", "/planner/markers publish failed: {e:?}");
+        }
     }
 }
 
@@ -630,6 +640,8 @@ struct Meta {
     clock: ClockCounts,
     /// (scenes kept, undecodable samples) so far.
     kept_undecodable: (u64, u64),
+    /// What `/planner/markers` draws besides the status.
+    scene: super::markers::Scene,
 }
 
 /// The publishing end, shared by the decision thread and the watchdog: each decision
@@ -723,6 +735,7 @@ impl Outbox {
         d.status.deadline_overruns = self.overruns;
         let cmd = command_message(header.clone(), &d.command);
         let path = path_message(&header, &d.plan);
+        let markers = super::markers::marker_array(&header, &m.scene, &d.status);
         self.active = Some(ActivePlan {
             t_ns: m.t_ns,
             frame: m.frame.clone(),
@@ -734,6 +747,7 @@ impl Outbox {
         let reason = d.status.fallback_reason.clone();
         let diag = diagnostics(header, &d.status, &m, self.overruns);
         let published = self.sink.send(cmd, d.status, diag, path);
+        self.sink.send_markers(markers);
         self.command_sent(published);
 
         // --- log transitions, keep statistics
@@ -831,6 +845,11 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             trigger: None,
             clock: ClockCounts::default(),
             kept_undecodable,
+            scene: super::markers::Scene {
+                ego,
+                ego_dims: a.planner.cfg.ego_dims,
+                others: Vec::new(),
+            },
         };
         lock(&outbox).publish(d, m);
         // Still solving: cover the next instant too, at the same point of its period.
@@ -881,6 +900,11 @@ fn publish_clock_silence(
         trigger: None,
         clock: clock.counts(),
         kept_undecodable,
+        scene: super::markers::Scene {
+            ego,
+            ego_dims: cfg.ego_dims,
+            others: Vec::new(),
+        },
     };
     lock(outbox).publish_regardless(d, m);
 }
@@ -1313,6 +1337,11 @@ fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
                 RosClock::System => ClockCounts::default(),
             },
             kept_undecodable,
+            scene: super::markers::Scene {
+                ego,
+                ego_dims: cfg.ego_dims,
+                others: traffic,
+            },
         };
         let mut out = lock(&outbox);
         if !out.publish(d, meta) {
@@ -1496,6 +1525,7 @@ mod tests {
             trigger: Some(Instant::now()),
             clock: ClockCounts::default(),
             kept_undecodable: (0, 0),
+            scene: Default::default(),
         }
     }
 

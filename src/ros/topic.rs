@@ -89,6 +89,8 @@ pub const KNOWN_TYPES: &[&str] = &[
     "geometry_msgs/msg/Pose",
     "geometry_msgs/msg/PoseStamped",
     "nav_msgs/msg/Path",
+    "visualization_msgs/msg/MarkerArray",
+    "visualization_msgs/msg/Marker",
 ];
 
 /// The type of our well-known topics.
@@ -99,6 +101,7 @@ pub fn default_type_of(topic: &str) -> Option<&'static str> {
         "/ego/command" => "ackermann_msgs/msg/AckermannDriveStamped",
         "/planner/status" => "pgame_msgs/msg/PlannerStatus",
         "/planner/path" => "nav_msgs/msg/Path",
+        "/planner/markers" => "visualization_msgs/msg/MarkerArray",
         "/diagnostics" => "diagnostic_msgs/msg/DiagnosticArray",
         "/clock" => "rosgraph_msgs/msg/Clock",
         _ => return None,
@@ -263,6 +266,8 @@ macro_rules! by_type {
             "geometry_msgs/msg/Pose" => $f::<Pose>($($arg),*).await,
             "geometry_msgs/msg/PoseStamped" => $f::<PoseStamped>($($arg),*).await,
             "nav_msgs/msg/Path" => $f::<Path>($($arg),*).await,
+            "visualization_msgs/msg/MarkerArray" => $f::<MarkerArray>($($arg),*).await,
+            "visualization_msgs/msg/Marker" => $f::<Marker>($($arg),*).await,
             other => bail!("cannot decode type `{other}`; known types: {}", KNOWN_TYPES.join(", ")),
         }
     };
@@ -392,6 +397,7 @@ mod tests {
             "/traffic/vehicles",
             "/ego/command",
             "/planner/status",
+            "/planner/markers",
             "/diagnostics",
             "/clock",
         ] {
