@@ -822,10 +822,14 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             continue;
         }
         let Some(a) = g.as_mut() else { continue };
-        let (ego, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
+        let (ego, others, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
             let inp = lock(&shared.inputs);
             (
                 inp.ego.as_ref().map(|(e, _)| e.clone()),
+                inp.traffic
+                    .as_ref()
+                    .map(|(t, _, _)| t.clone())
+                    .unwrap_or_default(),
                 inp.total_rejected(),
                 inp.rejected,
                 inp.last_rejection.clone(),
@@ -848,7 +852,7 @@ fn watchdog(watch: Arc<Watch>, outbox: Arc<Mutex<Outbox>>, shared: Arc<Shared>, 
             scene: super::markers::Scene {
                 ego,
                 ego_dims: a.planner.cfg.ego_dims,
-                others: Vec::new(),
+                others,
             },
         };
         lock(&outbox).publish(d, m);
@@ -871,10 +875,14 @@ fn publish_clock_silence(
     let Some(stuck) = clock.now().map(Time::to_nanos) else {
         return;
     };
-    let (ego, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
+    let (ego, others, rejected_total, rejected_by, last_rejection, kept_undecodable) = {
         let inp = lock(&shared.inputs);
         (
             inp.ego.as_ref().map(|(e, _)| e.clone()),
+            inp.traffic
+                .as_ref()
+                .map(|(t, _, _)| t.clone())
+                .unwrap_or_default(),
             inp.total_rejected(),
             inp.rejected,
             inp.last_rejection.clone(),
@@ -903,7 +911,7 @@ fn publish_clock_silence(
         scene: super::markers::Scene {
             ego,
             ego_dims: cfg.ego_dims,
-            others: Vec::new(),
+            others,
         },
     };
     lock(outbox).publish_regardless(d, m);
