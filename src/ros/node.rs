@@ -593,6 +593,7 @@ impl RosNode {
         if self.watch_liveness {
             self.watch_dds_liveness();
         }
+        watch_participants(participant);
         Ok(())
     }
 
@@ -611,6 +612,53 @@ impl RosNode {
         }
         super::liveness::spawn_watchdog(self.fully_qualified_name());
     }
+}
+
+/// Logs each remote participant the DDS library drops because its lease expired, with its
+/// vendor: RustDDS 0.15.1 renews a lease only on SPDP announcements and re-discovers a
+/// dropped participant only from an announcement with a new sequence number, which Cyclone
+/// DDS never sends, so a Cyclone peer dropped after lost announcements stays dropped for
+/// minutes (README "Known limits", "Loss on the link"). Nothing else reads the participant's
+/// status events (ros2-client's spinner would, but it is not run, see [`RosNode::start`]).
+fn watch_participants(participant: ros2_client::dds::rustdds::DomainParticipant) {
+    use ros2_client::dds::rustdds::{
+        DomainParticipantStatusEvent as Event, LostReason, StatusEvented,
+    };
+    let Ok(rt) = tokio::runtime::Handle::try_current() else {
+        return; // not on a runtime (a one-shot tool): nothing to report to
+    };
+    rt.spawn(async move {
+        let listener = participant.status_listener();
+        let mut events = listener.as_async_status_stream();
+        let mut vendors = std::collections::HashMap::new();
+        while let Some(event) = events.next().await {
+            match event {
+                Event::ParticipantDiscovered { dpd } => {
+                    vendors.insert(dpd.guid.prefix, dpd.vendor_id);
+                }
+                Event::ParticipantLost {
+                    id,
+                    reason: LostReason::Timeout { lease, elapsed },
+                } => {
+                    let vendor = vendors
+                        .remove(&id)
+                        .map_or_else(|| "unknown vendor".to_string(), |v| format!("{v:?}"));
+                    log::warn!(
+                        target: "pgame::ros",
+                        "DDS participant {id:?} ({vendor}) dropped: no announcement for {:.1} s, \
+                         lease {:.1} s; RustDDS re-discovers it only from a new announcement \
+                         (a Cyclone DDS peer may stay unmatched for minutes)",
+                        elapsed.to_std().as_secs_f64(),
+                        lease.to_std().as_secs_f64(),
+                    );
+                }
+                Event::ParticipantLost { id, .. } => {
+                    vendors.remove(&id);
+                }
+                _ => {}
+            }
+        }
+    });
 }
 
 impl Drop for RosNode {

@@ -8,15 +8,23 @@ What is measured, and where: a Cyclone peer on each side (reliability_peer.py wa
   the control rate) and `/planner/status` (one per decision, every decision_period =
   0.5 s). The decision period is measured on `/planner/status` at B: the median time
   between arrivals of consecutive decisions (status stamps), and the command stream by
-  its median and largest gap at B.
+  its rate and largest gap at B.
 - The planner's side (host A) sees the planner's reaction when the link dies (100 % loss):
   its fallback (status `fallback`) must come within state_timeout + one decision period
   of the link's loss, and normal decisions must reach B again within 3 s of its return.
-Asserted: 10 % (commands keep coming at B, median decision period within 5 % of 0.5 s),
-100 % (the planner's fallback). 20 % and 30 %, and the return (at A and at B), are
-measured: where commands did not keep coming at B (at random, in about
-half of the runs here: delivery to the far host stalls for seconds, see the xfail reason),
-the test is an expected failure with the figures, not a pass.
+Asserted: at 10 %, 20 % and 30 % loss the commands keep coming at B (>= 15 of the 20 per
+second, no gap beyond MAX_GAP), at 10 % the median decision period within 5 % of 0.5 s;
+100 % (the planner's fallback); the return (normal decisions at A and at B within 3 s).
+
+The measuring peers announce a 60 s participant lease, re-announced every second
+(WATCH_URI), instead of Cyclone's default 10 s lease re-announced every 8 s: RustDDS
+0.15.1 (the planner) expires a remote participant one lease after the last SPDP sample it
+received, and re-discovers it only from an SPDP sample with a new sequence number, which
+Cyclone never sends (its periodic SPDP is the same sample, sequence number 1). With the
+default lease, one lost announcement makes the planner drop the measuring peer for minutes,
+so the measurement would be of that (README "Known limits", "Loss on the link"; reproduced
+by `test_outage_longer_than_a_cyclone_lease`). Our two nodes are both RustDDS (50 s lease,
+a new SPDP sample every 10 s) and do not meet it.
 """
 
 import queue
@@ -32,10 +40,17 @@ SCENARIO = REPO / "params" / "scenarios" / "lane_change_1.yaml"
 PERIOD = 0.5          # decision_period (params/planner.yaml)
 STATE_TIMEOUT = 1.0   # state_timeout (params/planner.yaml)
 WINDOW = 12.0         # seconds of traffic per loss rate
+MAX_GAP = 1.5         # s: the largest command gap at B allowed under loss (see keeps_coming)
+# The measuring peers' participant lease (see the module docstring): long, re-announced often.
+WATCH_URI = ("<CycloneDDS><Domain><Discovery><LeaseDuration>60s</LeaseDuration>"
+             "<SPDPInterval>1s</SPDPInterval></Discovery></Domain></CycloneDDS>")
 
 
-def watch(ns):
-    p = ns.popen([sys.executable, HERE / "reliability_peer.py", "watch"])
+def watch(ns, uri=WATCH_URI):
+    """A Cyclone peer in `ns` printing what it receives; `uri` its CYCLONEDDS_URI (None: the
+    Cyclone defaults, 10 s lease)."""
+    p = ns.popen([sys.executable, HERE / "reliability_peer.py", "watch"],
+                 env={"CYCLONEDDS_URI": uri} if uri else None)
     lines = Lines(p)
     assert lines.wait_for(lambda d: d.get("ready"), 20), ns.logs()
     return lines
@@ -115,15 +130,20 @@ def test_planner_and_traffic_node_on_two_hosts_over_a_lossy_link(two_hosts, bin_
         print(f"{tenths * 10} % loss: " + ", ".join(f"{k} {v:.3f}" for k, v in f.items() if v is not None))
         return f
 
-    def keeps_coming(f):
-        return f["commands_per_s"] >= 15.0 and (f["command_max_gap"] or 99.0) < STATE_TIMEOUT
+    def keeps_coming(f, max_gap):
+        """At least 15 of the 20 commands a second reach B, none later than `max_gap` after
+        the one before. A lost reliable sample is repaired only after the planner's next
+        heartbeat, and one older than the writer's keep-last-10 history (0.5 s of commands)
+        never is: the reader then waits for that heartbeat to skip it, hence more than one
+        0.05 s period under heavy loss (up to 1.15 s seen at 30 %)."""
+        return f["commands_per_s"] >= 15.0 and (f["command_max_gap"] or 99.0) <= max_gap
 
     f10 = measure(1)
-    assert keeps_coming(f10), f"10 % loss: {f10}"
+    assert keeps_coming(f10, STATE_TIMEOUT), f"10 % loss: {f10}"
     assert abs(f10["decision_median"] - PERIOD) <= 0.05 * PERIOD, f"10 % loss: {f10}"
-    # 20 % and 30 %: measured before the outage (after one the far host fares worse still);
-    # judged at the end, so that the outage and the return are tested either way.
-    heavy = {10 * t: measure(t) for t in (2, 3)}
+    for tenths in (2, 3):
+        f = measure(tenths)
+        assert keeps_coming(f, MAX_GAP), f"{tenths * 10} % loss: {f}"
 
     # The link dies: the planner (host A) falls back within state_timeout + one period.
     drain(at_a)
@@ -149,18 +169,50 @@ def test_planner_and_traffic_node_on_two_hosts_over_a_lossy_link(two_hosts, bin_
     print(f"link back: normal decisions at the planner's host after {returned_a} s, "
           f"at the traffic node's host after {returned} s")
 
-    # Where commands did not keep coming at 20 % or 30 %, it is the known limit below.
-    failing = {loss: f for loss, f in heavy.items() if not keeps_coming(f)}
-    late = returned is None or returned > 3.0 or returned_a is None or returned_a > 3.0
-    if failing or late:
-        pytest.xfail(
-            "known limit: under 20-30 % loss (and after an outage) the planner keeps publishing "
-            "20 commands/s (measured at A), but for seconds at a time nothing of a writer reaches B, "
-            "for a best-effort reader there as well (in some runs the 2 Hz statuses still arrive "
-            "while the 20 Hz commands do not): delivery to the far participant stops (rustdds 0.15.1; "
-            "not isolated further): "
-            + (f"normal decisions at A {returned_a} s and at B {returned} s after the link returned "
-               "(bound 3 s); " if late else "")
-            + "; ".join(f"{loss} %: {f['commands_per_s']:.1f} commands/s at B, largest gap "
-                        f"{f['command_max_gap'] or float('nan'):.2f} s, planner published {f['published_commands_per_s']:.1f}/s "
-                        for loss, f in failing.items()))
+    assert returned is not None and returned <= 3.0, f"normal decisions at B {returned} s after the link returned"
+    assert returned_a is not None and returned_a <= 3.0, f"normal decisions at A {returned_a} s after the link returned"
+
+
+OUTAGE = 16.0  # s: longer than Cyclone's default 10 s participant lease (+ RustDDS's 2 s check)
+KNOWN_LIMIT = (
+    "known limit (RustDDS 0.15.1): after a link outage longer than a Cyclone peer's lease "
+    "(10 s by default) the planner's participant drops it and does not re-discover it: Cyclone "
+    "re-announces its participant with the same SPDP sample (sequence number 1), which RustDDS's "
+    "cache discards as a duplicate (README \"Known limits\", \"Loss on the link\")")
+
+
+def test_outage_longer_than_a_cyclone_lease(two_hosts, bin_dir):
+    """The upstream reproduction: a Cyclone DDS peer with its default configuration (what
+    rmw_cyclonedds_cpp nodes use) publishes the ego state and the traffic on host B; the
+    planner on host A plans with them. The link dies for OUTAGE seconds and returns.
+    Asserted: the planner warns that it dropped the peer (its lease expired). Then, if the
+    planner plans normally again within 3 s (as it does with our traffic node, a RustDDS
+    participant, in the test above), the limit is gone and this test fails so that the
+    README is updated; while it stays in its fallback, an expected failure."""
+    a, b = two_hosts
+    planner = start_planner(a, bin_dir, "--params-file", REPO / "params" / "planner.yaml",
+                            "-p", f"scenario:={SCENARIO}")
+    driver = b.popen([sys.executable, HERE / "reliability_peer.py", "drive"])  # Cyclone defaults
+    at_b = Lines(driver)
+    assert at_b.wait_for(lambda d: d.get("ready"), 20), b.logs()
+    at_a = watch(a)
+    assert at_a.wait_for(lambda d: d.get("topic") == "status" and not d["fallback"], 30), a.logs() + b.logs()
+
+    set_udp_loss((a, b), 10)
+    assert at_a.wait_for(lambda d: d.get("topic") == "status" and d["fallback"], 5.0), "no fallback in the outage"
+    time.sleep(OUTAGE)
+    drain(at_a)
+    set_udp_loss((a, b), 0)
+    back = time.monotonic()
+    normal = at_a.wait_for(lambda d: d.get("topic") == "status" and not d["fallback"] and d["t"] > back, 15.0)
+    took = normal["t"] - back if normal else None
+    print(f"after a {OUTAGE:.0f} s outage: normal decisions at the planner's host after {took} s (waited 15 s)")
+
+    planner.err_file.seek(0)
+    warned = [l for l in planner.err_file.read().splitlines() if "Eclipse Cyclone DDS" in l and "dropped" in l]
+    assert warned, "the planner did not warn that it dropped the Cyclone peer\n" + a.logs()
+    print(warned[0])
+    if took is None or took > 3.0:
+        pytest.xfail(KNOWN_LIMIT + f"; normal decisions {took} s after the link returned")
+    pytest.fail(f"normal decisions {took:.2f} s after the link returned: the known limit is gone, "
+                "update README \"Loss on the link\" and this test")
