@@ -132,10 +132,9 @@ def test_planner_and_traffic_node_on_two_hosts_over_a_lossy_link(two_hosts, bin_
 
     def keeps_coming(f, max_gap):
         """At least 15 of the 20 commands a second reach B, none later than `max_gap` after
-        the one before. A lost reliable sample is repaired only after the planner's next
-        heartbeat, and one older than the writer's keep-last-10 history (0.5 s of commands)
-        never is: the reader then waits for that heartbeat to skip it, hence more than one
-        0.05 s period under heavy loss (up to 1.15 s seen at 30 %)."""
+        the one before. Under heavy loss a gap exceeds the 0.05 s period: a lost reliable
+        sample comes only when repaired (a heartbeat, a NACK and the resend, each lossy
+        too), and the reader delivers in order. Up to 1.15 s seen at 30 % (60 s run)."""
         return f["commands_per_s"] >= 15.0 and (f["command_max_gap"] or 99.0) <= max_gap
 
     f10 = measure(1)
