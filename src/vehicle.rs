@@ -7,6 +7,7 @@
 //! of the current steering, `beta = atan(l_r/(l_f+l_r) tan delta_f)`, and integrate
 //! position, heading and speed by forward Euler as the paper does.
 
+use crate::road::geometry::{heading_vector, Isometry2, Point2, UnitComplex, Vector2};
 use crate::road::Highway;
 use serde::{Deserialize, Serialize};
 
@@ -35,6 +36,30 @@ impl VehicleState {
         ]
         .into_iter()
         .find(|(_, v)| !v.is_finite())
+    }
+
+    /// Centre-of-mass position, m.
+    #[inline]
+    pub fn position(&self) -> Point2<f64> {
+        Point2::new(self.x, self.y)
+    }
+
+    /// Body heading as a rotation (body frame to world frame).
+    #[inline]
+    pub fn heading_rotation(&self) -> UnitComplex<f64> {
+        UnitComplex::new(self.phi)
+    }
+
+    /// The body frame: centre of mass and heading.
+    #[inline]
+    pub fn pose(&self) -> Isometry2<f64> {
+        Isometry2::from_parts(self.position().coords.into(), self.heading_rotation())
+    }
+
+    /// Velocity, m/s: the speed along the course (heading plus slip).
+    #[inline]
+    pub fn velocity(&self) -> Vector2<f64> {
+        heading_vector(self.phi + self.beta) * self.v
     }
 }
 
@@ -79,10 +104,10 @@ impl BicycleParams {
     pub fn step(&self, s: &VehicleState, accel: f64, steer: f64, dt: f64) -> VehicleState {
         let delta = steer.clamp(-self.max_steer, self.max_steer);
         let beta = self.slip_of_steer(delta);
-        let (sn, cs) = (s.phi + beta).sin_cos();
+        let p = s.position() + heading_vector(s.phi + beta) * s.v * dt;
         VehicleState {
-            x: s.x + s.v * cs * dt,
-            y: s.y + s.v * sn * dt,
+            x: p.x,
+            y: p.y,
             v: (s.v + accel * dt).max(0.0),
             phi: s.phi + s.v / self.lr * beta.sin() * dt,
             beta,

@@ -3,6 +3,7 @@
 //! symmetric functions of two agents' predicted points at the same time step, which is what
 //! makes the game an exact potential game (Theorems 3 and 6).
 
+use crate::road::geometry::{heading_vector, Point2, Vector2};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::Arc;
@@ -33,13 +34,26 @@ pub struct TrajPoint {
 impl TrajPoint {
     /// This point with heading `phi` (and its cosine and sine).
     pub fn with_heading(self, phi: f64) -> Self {
-        let (sin_phi, cos_phi) = phi.sin_cos();
+        let dir = heading_vector(phi);
+        let (cos_phi, sin_phi) = (dir.x, dir.y);
         Self {
             phi,
             cos_phi,
             sin_phi,
             ..self
         }
+    }
+
+    /// Global position, m.
+    #[inline]
+    pub fn position(&self) -> Point2<f64> {
+        Point2::new(self.x, self.y)
+    }
+
+    /// Unit vector of the heading (from the stored cosine and sine).
+    #[inline]
+    pub fn direction(&self) -> Vector2<f64> {
+        Vector2::new(self.cos_phi, self.sin_phi)
     }
 }
 
@@ -301,10 +315,7 @@ impl InverseDistance {
     #[inline]
     pub fn eval(&self, a: &TrajPoint, b: &TrajPoint) -> f64 {
         let d2 = match &self.body {
-            None => {
-                let (dx, dy) = (a.x - b.x, a.y - b.y);
-                dx * dx + dy * dy
-            }
+            None => (a.position() - b.position()).norm_squared(),
             Some(f) => {
                 let c = body_clearance(a, b, f);
                 c * c
@@ -335,13 +346,12 @@ fn body_clearance(a: &TrajPoint, b: &TrajPoint, f: &BoxDims) -> f64 {
     };
     let step = f.length / 3.0;
     let l2 = step * step;
-    let (ax, ay) = (step * a.cos_phi, step * a.sin_phi);
-    let (bx, by) = (step * b.cos_phi, step * b.sin_phi);
-    let (cx, cy) = (a.x - b.x, a.y - b.y);
-    let cc = cx * cx + cy * cy;
-    let ca = cx * ax + cy * ay;
-    let cb = cx * bx + cy * by;
-    let ab = ax * bx + ay * by;
+    let (da, db) = (a.direction() * step, b.direction() * step);
+    let c = a.position() - b.position();
+    let cc = c.norm_squared();
+    let ca = c.dot(&da);
+    let cb = c.dot(&db);
+    let ab = da.dot(&db);
     let best = |w2: f64, wa: f64| w2 + (l2 - 2.0 * wa.abs()).min(0.0);
     let mid = best(cc, ca);
     let plus = best(cc - 2.0 * cb + l2, ca - ab);

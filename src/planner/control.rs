@@ -27,6 +27,7 @@
 use std::collections::VecDeque;
 
 use crate::game::{Action, ActionSpace, GameConfig};
+use crate::road::geometry::{heading_vector, length, Point2};
 use crate::road::Highway;
 use crate::vehicle::{BicycleParams, LaneDriver, VehicleState};
 use serde::{Deserialize, Serialize};
@@ -43,6 +44,12 @@ pub struct PathPoint {
 }
 
 impl PathPoint {
+    /// Centre-of-mass position, m.
+    #[inline]
+    pub fn position(&self) -> Point2<f64> {
+        Point2::new(self.x, self.y)
+    }
+
     fn of(s: &VehicleState, t: f64) -> Self {
         Self {
             x: s.x,
@@ -170,8 +177,8 @@ impl PurePursuitParams {
 }
 
 /// Rear-axle position of a centre-of-mass point with body heading `heading`.
-fn rear_axle(x: f64, y: f64, heading: f64, lr: f64) -> (f64, f64) {
-    (x - lr * heading.cos(), y - lr * heading.sin())
+fn rear_axle(centre: Point2<f64>, heading: f64, lr: f64) -> Point2<f64> {
+    centre - heading_vector(heading) * lr
 }
 
 /// Pure-pursuit front steering (rad, within the steering limit) that brings the vehicle in
@@ -188,24 +195,23 @@ pub fn pure_pursuit(
         return None;
     }
     let lr = bike.lr;
-    let pts: Vec<(f64, f64)> = path
+    let pts: Vec<Point2<f64>> = path
         .iter()
-        .map(|p| rear_axle(p.x, p.y, p.heading, lr))
+        .map(|p| rear_axle(p.position(), p.heading, lr))
         .collect();
-    let (rx, ry) = rear_axle(state.x, state.y, state.phi, lr);
+    let rear = rear_axle(state.position(), state.phi, lr);
     // Nearest point on the polyline: segment index and fraction.
     let mut best = (f64::INFINITY, 0usize, 0.0);
     for (i, w) in pts.windows(2).enumerate() {
-        let (ax, ay) = w[0];
-        let (dx, dy) = (w[1].0 - ax, w[1].1 - ay);
-        let len2 = dx * dx + dy * dy;
+        let a = w[0];
+        let d = w[1] - a;
+        let len2 = d.norm_squared();
         let u = if len2 > 0.0 {
-            (((rx - ax) * dx + (ry - ay) * dy) / len2).clamp(0.0, 1.0)
+            ((rear - a).dot(&d) / len2).clamp(0.0, 1.0)
         } else {
             0.0
         };
-        let (px, py) = (ax + u * dx, ay + u * dy);
-        let dist2 = (px - rx).powi(2) + (py - ry).powi(2);
+        let dist2 = (a + d * u - rear).norm_squared();
         if dist2 < best.0 {
             best = (dist2, i, u);
         }
@@ -215,7 +221,7 @@ pub fn pure_pursuit(
     let (_, mut i, u) = best;
     let seg = |i: usize| {
         let (a, b) = (pts[i], pts[i + 1]);
-        ((b.0 - a.0).hypot(b.1 - a.1), a, b)
+        (length(&(b - a)), a, b)
     };
     let (len, a, b) = seg(i);
     let mut left = lookahead + u * len;
@@ -223,8 +229,7 @@ pub fn pure_pursuit(
     let (mut a, mut b, mut len) = (a, b, len);
     loop {
         if left <= len && len > 0.0 {
-            let f = left / len;
-            goal = Some((a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)));
+            goal = Some(a + (b - a) * (left / len));
             break;
         }
         left -= len;
@@ -234,21 +239,17 @@ pub fn pure_pursuit(
         i += 1;
         (len, a, b) = seg(i);
     }
-    let (gx, gy) = goal.unwrap_or_else(|| {
+    let goal = goal.unwrap_or_else(|| {
         let last = path[path.len() - 1];
-        let (ex, ey) = pts[pts.len() - 1];
-        (
-            ex + left * last.heading.cos(),
-            ey + left * last.heading.sin(),
-        )
+        pts[pts.len() - 1] + heading_vector(last.heading) * left
     });
-    let (dx, dy) = (gx - rx, gy - ry);
-    let (sn, cs) = state.phi.sin_cos();
-    let lateral = -sn * dx + cs * dy;
-    let dist2 = dx * dx + dy * dy;
-    if dist2.is_nan() || dist2 <= 1e-9 {
-        return Some(0.0);
-    }
+    // The arc through the goal: its lateral coordinate in the body frame and its distance.
+    let to_goal = goal - rear;
+    let lateral = state
+        .heading_rotation()
+        .inverse_transform_vector(&to_goal)
+        .y;
+    let dist2 = to_goal.norm_squared();
     let curvature = 2.0 * lateral / dist2;
     let delta = ((bike.lf + bike.lr) * curvature).atan();
     Some(if delta.is_finite() {

@@ -111,7 +111,7 @@ impl Stitcher {
             self.plan = None;
             return;
         }
-        let d = road.to_frenet(start.x, start.y).d;
+        let d = road.to_frenet_point(&start.position()).d;
         let mut driver = crate::vehicle::LaneDriver::start(road, d, action.lane);
         let n = (duration / step).ceil() as usize;
         let mut s = *start;
@@ -146,9 +146,12 @@ impl Stitcher {
         }
         let i = k.floor() as usize;
         let (a, b, w) = (states[i], states[i + 1], k - k.floor());
+        // Not `Point2::lerp` (`a (1 - w) + b w`), which rounds differently from the plan's
+        // own formula.
+        let at = a.position() + (b.position() - a.position()) * w;
         Some(VehicleState {
-            x: a.x + w * (b.x - a.x),
-            y: a.y + w * (b.y - a.y),
+            x: at.x,
+            y: at.y,
             v: a.v + w * (b.v - a.v),
             phi: a.phi + w * crate::vehicle::wrap_angle(b.phi - a.phi),
             beta: a.beta + w * (b.beta - a.beta),
@@ -167,8 +170,8 @@ impl Stitcher {
             return replan;
         };
         let (m, q) = (
-            road.to_frenet(measured.x, measured.y),
-            road.to_frenet(p.x, p.y),
+            road.to_frenet_point(&measured.position()),
+            road.to_frenet_point(&p.position()),
         );
         let within = (m.d - q.d).abs() <= self.tolerance.lateral
             && (m.s - q.s).abs() <= self.tolerance.longitudinal;

@@ -6,6 +6,7 @@
 //! `d` is measured along the normal, so the paper's longitudinal/lateral distances become
 //! station/offset differences.
 
+use super::geometry::{left_normal, Point2};
 use super::path::{Path, Piece};
 use crate::error::GeometryError;
 use serde::{Deserialize, Serialize};
@@ -42,7 +43,7 @@ pub struct Highway {
     lane_width: f64,
     edge: Path,
     /// Origin of the edge when it is one straight line along +x (fast projection).
-    straight: Option<(f64, f64)>,
+    straight: Option<Point2<f64>>,
 }
 
 impl Highway {
@@ -120,7 +121,7 @@ impl Highway {
                 });
             }
         }
-        let edge = Path::new((x, y), h, pieces);
+        let edge = Path::new(Point2::new(x, y), h, pieces);
         Ok(Self {
             lanes,
             lane_width,
@@ -168,10 +169,10 @@ impl Highway {
     pub fn to_frenet(&self, x: f64, y: f64) -> FrenetPose {
         // Straight roads along +x (the lane-change study's): the projection is a subtraction,
         // bit-identical to the general projection, and rollouts call this every sub-step.
-        if let Some((x0, y0)) = self.straight {
+        if let Some(o) = self.straight {
             return FrenetPose {
-                s: x - x0,
-                d: y - y0,
+                s: x - o.x,
+                d: y - o.y,
                 road_heading: 0.0,
                 curvature: 0.0,
             };
@@ -185,11 +186,22 @@ impl Highway {
         }
     }
 
+    /// Road frame of a global point: see [`Highway::to_frenet`].
+    pub fn to_frenet_point(&self, p: &Point2<f64>) -> FrenetPose {
+        self.to_frenet(p.x, p.y)
+    }
+
     /// Global position and road heading of the road-frame point `(s, d)`.
     pub fn to_global(&self, s: f64, d: f64) -> (f64, f64, f64) {
-        let p = self.edge.pose(s);
-        let (sn, cs) = p.heading.sin_cos();
-        (p.x - d * sn, p.y + d * cs, p.heading)
+        let (p, heading) = self.to_global_point(s, d);
+        (p.x, p.y, heading)
+    }
+
+    /// [`Highway::to_global`] as a point: the edge point at `s` moved `d` along the road's
+    /// left normal there.
+    pub fn to_global_point(&self, s: f64, d: f64) -> (Point2<f64>, f64) {
+        let (p, dir) = self.edge.pose_and_direction(s);
+        (p.position() + left_normal(&dir) * d, p.heading)
     }
 
     /// Curvature of the path at offset `d` from the edge, where the edge has curvature `k`:

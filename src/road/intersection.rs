@@ -5,6 +5,7 @@
 //! closer than `conflict_distance`; the conflict zone is the station interval on each route
 //! where that happens (shared approach lanes count: a follower can run into its leader).
 
+use super::geometry::{Isometry2, Point2, Vector2};
 use super::path::{Path, Piece};
 use crate::error::GeometryError;
 use serde::{Deserialize, Serialize};
@@ -117,7 +118,7 @@ impl ConflictZone {
 /// Intersection geometry and its routes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Intersection {
-    center: (f64, f64),
+    center: Point2<f64>,
     lane_width: f64,
     approach_length: f64,
     exit_length: f64,
@@ -168,9 +169,9 @@ impl Intersection {
             for turn in Turn::ALL {
                 // Built for the south approach (driving north), then rotated.
                 let rot = approach.heading_in() - FRAC_PI_2;
-                let (sx, sy) = (w / 2.0, -w - approach_length);
-                let (sn, cs) = rot.sin_cos();
-                let start = (center.0 + sx * cs - sy * sn, center.1 + sx * sn + sy * cs);
+                let south_start = Point2::new(w / 2.0, -w - approach_length);
+                let frame = Isometry2::new(Vector2::new(center.0, center.1), rot);
+                let start = frame * south_start;
                 let (pieces, box_len) = match turn {
                     Turn::Straight => (
                         vec![Piece::Line {
@@ -242,7 +243,7 @@ impl Intersection {
             }
         }
         Ok(Self {
-            center,
+            center: Point2::new(center.0, center.1),
             lane_width,
             approach_length,
             exit_length,
@@ -253,7 +254,7 @@ impl Intersection {
     }
 
     pub fn center(&self) -> (f64, f64) {
-        self.center
+        (self.center.x, self.center.y)
     }
     pub fn lane_width(&self) -> f64 {
         self.lane_width
@@ -300,22 +301,27 @@ impl Intersection {
         }
     }
 
+    /// Centre of the central box, m.
+    pub fn center_point(&self) -> Point2<f64> {
+        self.center
+    }
+
     /// True when `(x, y)` lies inside the central box.
     pub fn in_box(&self, x: f64, y: f64) -> bool {
-        (x - self.center.0).abs() <= self.lane_width && (y - self.center.1).abs() <= self.lane_width
+        let off = Point2::new(x, y) - self.center;
+        off.x.abs() <= self.lane_width && off.y.abs() <= self.lane_width
     }
 }
 
 /// Station intervals where two paths come within `dist` of each other.
 fn zone(a: &Path, b: &Path, dist: f64) -> Option<ConflictZone> {
     const STEP: f64 = 0.25;
-    let sample = |p: &Path| -> Vec<(f64, f64, f64)> {
+    let sample = |p: &Path| -> Vec<(f64, Point2<f64>)> {
         let n = (p.length() / STEP).ceil() as usize;
         (0..=n)
             .map(|k| {
                 let s = (k as f64 * STEP).min(p.length());
-                let q = p.pose(s);
-                (s, q.x, q.y)
+                (s, p.pose(s).position())
             })
             .collect()
     };
@@ -323,10 +329,9 @@ fn zone(a: &Path, b: &Path, dist: f64) -> Option<ConflictZone> {
     let mut za = (f64::INFINITY, f64::NEG_INFINITY);
     let mut zb = (f64::INFINITY, f64::NEG_INFINITY);
     let d2 = dist * dist;
-    for &(s1, x1, y1) in &sa {
-        for &(s2, x2, y2) in &sb {
-            let (dx, dy) = (x1 - x2, y1 - y2);
-            if dx * dx + dy * dy < d2 {
+    for &(s1, p1) in &sa {
+        for &(s2, p2) in &sb {
+            if (p1 - p2).norm_squared() < d2 {
                 za = (za.0.min(s1), za.1.max(s1));
                 zb = (zb.0.min(s2), zb.1.max(s2));
             }

@@ -1,6 +1,7 @@
 //! Road and route geometry: multi-lane highways (straight and constant-curvature
 //! segments) and a 4-way intersection whose vehicles follow fixed routes as 1-D paths.
 
+pub mod geometry;
 mod highway;
 mod intersection;
 mod path;

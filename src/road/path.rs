@@ -3,6 +3,9 @@
 //! Used for the highway's right edge and for intersection routes. Beyond either end a path
 //! continues straight along its end tangent, so every station has a pose.
 
+use super::geometry::{
+    heading_vector, left_normal, length as length_of, Point2, UnitComplex, Vector2,
+};
 use std::f64::consts::PI;
 
 /// One piece of a path.
@@ -38,17 +41,34 @@ pub struct PathPose {
     pub offset: f64,
 }
 
+impl PathPose {
+    /// The point on the path, m.
+    #[inline]
+    pub fn position(&self) -> Point2<f64> {
+        Point2::new(self.x, self.y)
+    }
+
+    fn at(s: f64, p: Point2<f64>, heading: f64, curvature: f64) -> Self {
+        Self {
+            s,
+            x: p.x,
+            y: p.y,
+            heading,
+            curvature,
+            offset: 0.0,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 struct Placed {
     piece: Piece,
     s0: f64,
-    x0: f64,
-    y0: f64,
+    start: Point2<f64>,
     h0: f64,
-    /// `h0.cos()`, `h0.sin()`: poses are evaluated for every predicted point of every
+    /// Unit vector of `h0`: poses are evaluated for every predicted point of every
     /// candidate action, so the start direction is computed once.
-    cos_h0: f64,
-    sin_h0: f64,
+    dir0: Vector2<f64>,
 }
 
 /// A tangent-continuous chain of pieces.
@@ -66,68 +86,57 @@ fn wrap(a: f64) -> f64 {
     a - PI
 }
 
+/// Station along and left offset from the line through `origin` with unit direction `dir`.
+#[inline]
+fn along_and_left(origin: &Point2<f64>, dir: &Vector2<f64>, p: &Point2<f64>) -> (f64, f64) {
+    // The frame change into the line's frame: rotate the displacement by -heading.
+    let local =
+        UnitComplex::from_cos_sin_unchecked(dir.x, dir.y).inverse_transform_vector(&(p - origin));
+    (local.x, local.y)
+}
+
 impl Placed {
     fn pose_at(&self, t: f64) -> PathPose {
         self.pose_dir_at(t).0
     }
 
-    /// Pose at `t` along this piece and the heading's `(cos, sin)`.
-    fn pose_dir_at(&self, t: f64) -> (PathPose, (f64, f64)) {
-        let (x0, y0, h0) = (self.x0, self.y0, self.h0);
-        let (cs0, sn0) = (self.cos_h0, self.sin_h0);
+    /// Pose at `t` along this piece and the heading's unit vector.
+    fn pose_dir_at(&self, t: f64) -> (PathPose, Vector2<f64>) {
         match self.piece {
             Piece::Line { .. } => (
-                PathPose {
-                    s: self.s0 + t,
-                    x: x0 + t * cs0,
-                    y: y0 + t * sn0,
-                    heading: h0,
-                    curvature: 0.0,
-                    offset: 0.0,
-                },
-                (cs0, sn0),
+                PathPose::at(self.s0 + t, self.start + self.dir0 * t, self.h0, 0.0),
+                self.dir0,
             ),
             Piece::Arc { curvature: k, .. } => {
-                let h = h0 + k * t;
-                let (sn, cs) = h.sin_cos();
-                (
-                    PathPose {
-                        s: self.s0 + t,
-                        x: x0 + (sn - sn0) / k,
-                        y: y0 - (cs - cs0) / k,
-                        heading: h,
-                        curvature: k,
-                        offset: 0.0,
-                    },
-                    (cs, sn),
-                )
+                let h = self.h0 + k * t;
+                let dir = heading_vector(h);
+                // The chord of a circular arc: the turn of the direction, a quarter turn
+                // right, over the curvature.
+                let turn = dir - self.dir0;
+                let chord = Vector2::new(turn.y, -turn.x) / k;
+                (PathPose::at(self.s0 + t, self.start + chord, h, k), dir)
             }
         }
     }
 
     /// Local station and left offset of a point relative to this piece (unclamped).
-    fn local(&self, x: f64, y: f64) -> (f64, f64) {
+    fn local(&self, p: &Point2<f64>) -> (f64, f64) {
         match self.piece {
-            Piece::Line { .. } => {
-                let (sn, cs) = self.h0.sin_cos();
-                let (dx, dy) = (x - self.x0, y - self.y0);
-                (dx * cs + dy * sn, -dx * sn + dy * cs)
-            }
+            Piece::Line { .. } => along_and_left(&self.start, &self.dir0, p),
             Piece::Arc {
                 length,
                 curvature: k,
             } => {
-                let (cx, cy) = (self.x0 - self.h0.sin() / k, self.y0 + self.h0.cos() / k);
-                let (rx, ry) = (x - cx, y - cy);
-                let r = rx.hypot(ry);
+                let centre = self.start + left_normal(&self.dir0) / k;
+                let r = p - centre;
                 let h = if k > 0.0 {
-                    rx.atan2(-ry)
+                    r.x.atan2(-r.y)
                 } else {
-                    (-rx).atan2(ry)
+                    (-r.x).atan2(r.y)
                 };
                 let mid = k * length / 2.0;
                 let dh = wrap(h - self.h0 - mid) + mid;
-                (dh / k, 1.0 / k - k.signum() * r)
+                (dh / k, 1.0 / k - k.signum() * length_of(&r))
             }
         }
     }
@@ -135,26 +144,22 @@ impl Placed {
 
 impl Path {
     /// A path starting at `start` with heading `heading` (rad) made of `pieces` in order.
-    pub fn new(start: (f64, f64), heading: f64, pieces: Vec<Piece>) -> Self {
+    pub fn new(start: Point2<f64>, heading: f64, pieces: Vec<Piece>) -> Self {
         let mut placed = Vec::with_capacity(pieces.len());
-        let (mut x, mut y, mut h, mut s) = (start.0, start.1, heading, 0.0);
+        let (mut p, mut h, mut s) = (start, heading, 0.0);
         for piece in pieces {
-            let (sin_h0, cos_h0) = h.sin_cos();
-            let p = Placed {
+            let pl = Placed {
                 piece,
                 s0: s,
-                x0: x,
-                y0: y,
+                start: p,
                 h0: h,
-                cos_h0,
-                sin_h0,
+                dir0: heading_vector(h),
             };
-            let end = p.pose_at(piece.length());
-            x = end.x;
-            y = end.y;
+            let end = pl.pose_at(piece.length());
+            p = end.position();
             h = end.heading;
             s += piece.length();
-            placed.push(p);
+            placed.push(pl);
         }
         Self { placed, length: s }
     }
@@ -171,28 +176,30 @@ impl Path {
     }
 
     /// Start point of a path that [`is_straight_x`](Self::is_straight_x), else None. On such a
-    /// path the projection of `(x, y)` is exactly `(x - x0, y - y0)` (heading and curvature 0),
-    /// which callers in hot loops use instead of [`project`](Self::project).
-    pub fn straight_x_origin(&self) -> Option<(f64, f64)> {
-        self.is_straight_x()
-            .then(|| (self.placed[0].x0, self.placed[0].y0))
+    /// path the projection of `p` is exactly `p - start` (heading and curvature 0), which
+    /// callers in hot loops use instead of [`project`](Self::project).
+    pub fn straight_x_origin(&self) -> Option<Point2<f64>> {
+        self.is_straight_x().then(|| self.placed[0].start)
     }
 
     /// Pose at station `s` (extended straight beyond both ends).
     pub fn pose(&self, s: f64) -> PathPose {
-        self.pose_with_direction(s).0
+        self.pose_and_direction(s).0
     }
 
     /// [`Path::pose`] and the heading's `(cos, sin)`, which it computes anyway.
     pub fn pose_with_direction(&self, s: f64) -> (PathPose, (f64, f64)) {
+        let (p, dir) = self.pose_and_direction(s);
+        (p, (dir.x, dir.y))
+    }
+
+    /// [`Path::pose`] and the heading's unit vector, which it computes anyway.
+    pub fn pose_and_direction(&self, s: f64) -> (PathPose, Vector2<f64>) {
         let first = &self.placed[0];
         if s <= 0.0 {
-            let (mut p, (cs, sn)) = first.pose_dir_at(0.0);
-            p.x += s * cs;
-            p.y += s * sn;
-            p.s = s;
-            p.curvature = 0.0;
-            return (p, (cs, sn));
+            let (p, dir) = first.pose_dir_at(0.0);
+            let at = p.position() + dir * s;
+            return (PathPose::at(s, at, p.heading, 0.0), dir);
         }
         for pl in &self.placed {
             let t = s - pl.s0;
@@ -201,21 +208,22 @@ impl Path {
             }
         }
         let last = &self.placed[self.placed.len() - 1];
-        let (mut p, (cs, sn)) = last.pose_dir_at(last.piece.length());
-        let extra = s - self.length;
-        p.x += extra * cs;
-        p.y += extra * sn;
-        p.s = s;
-        p.curvature = 0.0;
-        (p, (cs, sn))
+        let (p, dir) = last.pose_dir_at(last.piece.length());
+        let at = p.position() + dir * (s - self.length);
+        (PathPose::at(s, at, p.heading, 0.0), dir)
+    }
+
+    /// Nearest-piece projection of the point `(x, y)`: see [`Path::project_point`].
+    pub fn project(&self, x: f64, y: f64) -> PathPose {
+        self.project_point(&Point2::new(x, y))
     }
 
     /// Nearest-piece projection of a point: station, left offset, heading and curvature there.
-    pub fn project(&self, x: f64, y: f64) -> PathPose {
+    pub fn project_point(&self, q: &Point2<f64>) -> PathPose {
         let n = self.placed.len();
         let mut best: Option<(f64, PathPose)> = None;
         for (idx, pl) in self.placed.iter().enumerate() {
-            let (t, d) = pl.local(x, y);
+            let (t, d) = pl.local(q);
             let len = pl.piece.length();
             let before_start = t < 0.0 && idx > 0;
             let after_end = t > len && idx + 1 < n;
@@ -226,13 +234,10 @@ impl Path {
             } else if t > len && matches!(pl.piece, Piece::Arc { .. }) {
                 // Past the end of a final arc: continue along the end tangent.
                 let end = pl.pose_at(len);
-                let (sn, cs) = end.heading.sin_cos();
-                let (dx, dy) = (x - end.x, y - end.y);
-                (len + dx * cs + dy * sn, -dx * sn + dy * cs)
+                let (t, d) = along_and_left(&end.position(), &heading_vector(end.heading), q);
+                (len + t, d)
             } else if t < 0.0 && matches!(pl.piece, Piece::Arc { .. }) {
-                let (sn, cs) = pl.h0.sin_cos();
-                let (dx, dy) = (x - pl.x0, y - pl.y0);
-                (dx * cs + dy * sn, -dx * sn + dy * cs)
+                along_and_left(&pl.start, &pl.dir0, q)
             } else {
                 (t, d)
             };
@@ -255,15 +260,14 @@ impl Path {
                 let mut p = self.pose(0.0);
                 let mut best_d = f64::INFINITY;
                 for pl in &self.placed {
-                    let q = pl.pose_at(0.0);
-                    let dist = (x - q.x).hypot(y - q.y);
+                    let j = pl.pose_at(0.0);
+                    let dist = length_of(&(q - j.position()));
                     if dist < best_d {
                         best_d = dist;
-                        p = q;
+                        p = j;
                     }
                 }
-                let (sn, cs) = p.heading.sin_cos();
-                p.offset = -(x - p.x) * sn + (y - p.y) * cs;
+                p.offset = along_and_left(&p.position(), &heading_vector(p.heading), q).1;
                 p
             }
         }
@@ -278,7 +282,7 @@ mod tests {
     fn arc_geometry_closes_a_circle() {
         let r = 10.0;
         let p = Path::new(
-            (0.0, 0.0),
+            Point2::origin(),
             0.0,
             vec![Piece::Arc {
                 length: PI * r / 2.0,
@@ -295,7 +299,7 @@ mod tests {
     #[test]
     fn projection_inverts_pose_on_mixed_path() {
         let p = Path::new(
-            (5.0, -3.0),
+            Point2::new(5.0, -3.0),
             0.3,
             vec![
                 Piece::Line { length: 20.0 },

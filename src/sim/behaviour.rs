@@ -12,6 +12,7 @@ use super::SimError;
 use crate::game::{Action, AgentId, Environment};
 use crate::planner::decider::Decider;
 use crate::planner::intentions::Intentions;
+use crate::road::geometry::length;
 use crate::solve::{Solution, Solver};
 use crate::vehicle::LaneChoice;
 use rand::rngs::StdRng;
@@ -401,7 +402,7 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
                 continue;
             }
             let (pa, pb) = (ego.pose(), o.pose());
-            if (pa.x - pb.x).hypot(pa.y - pb.y) > p.threat_distance {
+            if length(&(pa.position() - pb.position())) > p.threat_distance {
                 continue;
             }
             let ttc_me = (z.a.0 - s).max(0.0) / v.max(0.1);

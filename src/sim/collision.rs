@@ -1,6 +1,7 @@
 //! Collision detection between oriented vehicle boxes (separating-axis test).
 
 pub use crate::game::BoxDims;
+use crate::road::geometry::{heading_vector, left_normal, Isometry2, Point2};
 
 /// An oriented box in the plane: centre (m), heading of the length axis (rad) and dimensions.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -12,25 +13,41 @@ pub struct OrientedBox {
 }
 
 impl OrientedBox {
+    /// Centre, m.
+    #[inline]
+    pub fn centre(&self) -> Point2<f64> {
+        Point2::new(self.x, self.y)
+    }
+
+    /// The box's frame: centre and the rotation of its length axis.
+    #[inline]
+    pub fn frame(&self) -> Isometry2<f64> {
+        Isometry2::new(self.centre().coords, self.heading)
+    }
+
     /// The four corners, counter-clockwise from front-left.
     pub fn corners(&self) -> [(f64, f64); 4] {
-        let (sn, cs) = self.heading.sin_cos();
+        self.corner_points().map(|p| (p.x, p.y))
+    }
+
+    /// [`OrientedBox::corners`] as points.
+    pub fn corner_points(&self) -> [Point2<f64>; 4] {
+        let frame = self.frame();
         let (hl, hw) = (self.dims.length / 2.0, self.dims.width / 2.0);
-        [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
-            .map(|(a, b)| (self.x + a * cs - b * sn, self.y + a * sn + b * cs))
+        [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)].map(|(a, b)| frame * Point2::new(a, b))
     }
 
     /// True when the two boxes overlap (touching counts as overlap).
     pub fn overlaps(&self, other: &OrientedBox) -> bool {
-        let (ca, cb) = (self.corners(), other.corners());
+        let (ca, cb) = (self.corner_points(), other.corner_points());
         for heading in [self.heading, other.heading] {
-            let (sn, cs) = heading.sin_cos();
+            let along = heading_vector(heading);
             // The two edge normals of this box.
-            for axis in [(cs, sn), (-sn, cs)] {
-                let proj = |c: &[(f64, f64); 4]| {
+            for axis in [along, left_normal(&along)] {
+                let proj = |c: &[Point2<f64>; 4]| {
                     c.iter()
                         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                            let d = p.0 * axis.0 + p.1 * axis.1;
+                            let d = p.coords.dot(&axis);
                             (lo.min(d), hi.max(d))
                         })
                 };

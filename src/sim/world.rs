@@ -9,6 +9,7 @@ use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, We
 use crate::planner::control::{self, Actuator, PathPoint, PurePursuitParams};
 use crate::planner::manoeuvre::{self, LaneChangeHold};
 use crate::planner::stitch::{Start, StitchTolerance, Stitcher};
+use crate::road::geometry::{self, Point2, Vector2};
 use crate::road::Route;
 use crate::solve::Status;
 use crate::vehicle::{BicycleParams, LaneChoice, LaneDriver, VehicleState};
@@ -125,6 +126,14 @@ pub struct Pose {
     pub heading: f64,
 }
 
+impl Pose {
+    /// Centre, m.
+    #[inline]
+    pub fn position(&self) -> Point2<f64> {
+        Point2::new(self.x, self.y)
+    }
+}
+
 impl SimVehicle {
     pub fn speed(&self) -> f64 {
         match &self.motion {
@@ -152,12 +161,11 @@ impl SimVehicle {
     }
 
     /// Velocity vector, m/s (direction of travel: heading plus slip on highways).
-    pub fn velocity(&self) -> (f64, f64) {
-        let (v, dir) = match &self.motion {
-            Motion::Highway { state, .. } => (state.v, state.phi + state.beta),
-            Motion::Route { route, s, v } => (*v, route.path.pose(*s).heading),
-        };
-        (v * dir.cos(), v * dir.sin())
+    pub fn velocity(&self) -> Vector2<f64> {
+        match &self.motion {
+            Motion::Highway { state, .. } => state.velocity(),
+            Motion::Route { route, s, v } => route.path.pose_and_direction(*s).1 * *v,
+        }
     }
 
     pub fn footprint(&self) -> OrientedBox {
@@ -740,7 +748,7 @@ impl World {
                         time: self.time(),
                         a: a.id,
                         b: b.id,
-                        relative_speed: (va.0 - vb.0).hypot(va.1 - vb.1),
+                        relative_speed: geometry::length(&(va - vb)),
                         speed_a: a.speed(),
                         speed_b: b.speed(),
                         ego_speed,

@@ -68,6 +68,7 @@ use crate::game::{
     advance_1d_capped, highway_point, highway_step, Action, ActionSpace, AgentId, BoxDims,
     GameConfig, Kinematics,
 };
+use crate::road::geometry::heading_vector;
 use crate::road::Highway;
 use crate::sim::planner::Observed;
 use crate::vehicle::{LaneChoice, LaneDriver, VehicleState};
@@ -183,9 +184,10 @@ fn other(road: &Highway, ego: &Ego, o: &Observed, p: &EnvelopeParams) -> Option<
     let Kinematics::Highway(s) = o.kinematics else {
         return None;
     };
-    let f = road.to_frenet(s.x, s.y);
-    let course = s.phi + s.beta - f.road_heading;
-    let (v_long, v_lat) = (s.v * course.cos(), s.v * course.sin());
+    let f = road.to_frenet_point(&s.position());
+    // The velocity in the road frame (along, left), from the course relative to the road.
+    let v_road = heading_vector(s.phi + s.beta - f.road_heading) * s.v;
+    let (v_long, v_lat) = (v_road.x, v_road.y);
     let half_w = 0.5 * o.dims.width + p.lateral_margin;
     let mut lat = (f.d - half_w, f.d + half_w);
     if v_lat > p.lateral_motion {

@@ -57,6 +57,7 @@
 
 use super::{Binding, EnvelopeParams, Restriction, Rule};
 use crate::game::{Action, ActionSpace, GameConfig, Kinematics};
+use crate::road::geometry::length;
 use crate::road::{Intersection, Route};
 use crate::sim::collision::{BoxDims, OrientedBox};
 use crate::sim::planner::Observed;
@@ -310,8 +311,7 @@ pub fn crossing_zone(
     for sa in samples(wa.0, wa.1) {
         let ba = footprint(ego, sa, da);
         for (sb, bb) in &pb {
-            let (dx, dy) = (ba.x - bb.x, ba.y - bb.y);
-            if dx * dx + dy * dy <= r2 && ba.overlaps(bb) {
+            if (ba.centre() - bb.centre()).norm_squared() <= r2 && ba.overlaps(bb) {
                 ze = (ze.0.min(sa), ze.1.max(sa));
                 zo = (zo.0.min(*sb), zo.1.max(*sb));
             }
@@ -658,8 +658,7 @@ pub fn restrict(
         .map(|(k, c)| {
             let o = others[*k];
             let d = route_state(o).map_or(f64::INFINITY, |(r, s, _)| {
-                let q = r.path.pose(s);
-                (q.x - p0.x).hypot(q.y - p0.y)
+                length(&(r.path.pose(s).position() - p0.position()))
             });
             let rule = match c {
                 Constraint::Crossing { .. } => Rule::Crossing,
