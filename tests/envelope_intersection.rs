@@ -2,7 +2,7 @@
 //! study's intersection (lane width 4 m, 40 m approaches, conflict distance 3 m).
 
 use pgame::game::{Action, ActionSpace, AgentId, BoxDims, GameConfig, Kinematics, Weights};
-use pgame::planner::envelope::intersection::{arrival_interval, restrict};
+use pgame::planner::envelope::intersection::{arrival_interval, proper_response, restrict};
 use pgame::planner::envelope::{EnvelopeParams, Rule};
 use pgame::road::{Intersection, Route};
 use pgame::sim::{Observed, OrientedBox};
@@ -110,7 +110,7 @@ fn independently_safe_capped(
             let me_box = boxed(route, se, me.dims);
             for (so, vo, boxes) in &tracks {
                 let near = pgame::game::advance_1d(*so, *vo, -p.others_max_brake, t).0;
-                let far = so + vo * t + 0.5 * p.others_max_accel * t * t;
+                let far = reach(*so, *vo, p, t);
                 let (k0, k1) = ((near / 0.2).floor() as usize, (far / 0.2).ceil() as usize);
                 for ob in boxes.iter().take(k1 + 1).skip(k0) {
                     if (ob.x - me_box.x).hypot(ob.y - me_box.y) < 6.0 && me_box.overlaps(ob) {
@@ -121,6 +121,125 @@ fn independently_safe_capped(
         }
         true
     })
+}
+
+/// The farthest station another vehicle at `(s, v)` reaches after `t` s: accelerating at
+/// `others_max_accel` for `others_accel_time`, then holding that speed.
+fn reach(s: f64, v: f64, p: &EnvelopeParams, t: f64) -> f64 {
+    let (a, ta) = (p.others_max_accel, p.others_accel_time.min(t));
+    s + v * ta + 0.5 * a * ta * ta + (v + a * ta) * (t - ta)
+}
+
+/// Does the ego, accelerating at `a` from `me`, touch `other` holding its speed, within 10 s?
+fn contact_at_constant_speed(me: &Observed, other: &Observed, a: f64) -> bool {
+    let (
+        Kinematics::Route { route, s, v },
+        Kinematics::Route {
+            route: ro,
+            s: so,
+            v: vo,
+        },
+    ) = (&me.kinematics, &other.kinematics)
+    else {
+        unreachable!()
+    };
+    let boxed = |r: &Route, s: f64, dims: BoxDims| {
+        let q = r.path.pose(s);
+        OrientedBox {
+            x: q.x,
+            y: q.y,
+            heading: q.heading,
+            dims,
+        }
+    };
+    let (mut se, mut ve) = (*s, *v);
+    (1..=200).any(|k| {
+        (se, ve) = pgame::game::advance_1d(se, ve, a, 0.05);
+        let t = k as f64 * 0.05;
+        se < route.path.length()
+            && so + vo * t < ro.path.length()
+            && boxed(route, se, me.dims).overlaps(&boxed(ro, so + vo * t, other.dims))
+    })
+}
+
+/// With `others_accel_time` at the response time, a crosser is assumed to stop gaining speed
+/// after 0.5 s (RSS's reasonable other, which need not brake). Over a sweep of crosser
+/// positions, the ego 12 m before its box then keeps every action the unbounded worst case
+/// (3 m/s^2 for as long as it takes) keeps, and for some positions also going first at full
+/// acceleration, which the worst case forbids. What is kept is safe by the independent check
+/// with the same assumption.
+#[test]
+fn a_crosser_that_stops_gaining_speed_after_its_response_time_lets_the_ego_go_first() {
+    let ix = ix();
+    let me = car(&ix, 1, "south_straight", 28.0, 5.0);
+    let unbounded = EnvelopeParams::default();
+    let reasonable = EnvelopeParams {
+        others_accel_time: 0.5,
+        ..EnvelopeParams::default()
+    };
+    let mut first_only_if_reasonable = 0;
+    for k in 0..=80 {
+        let other = car(&ix, 3, "west_straight", 0.5 * k as f64, 5.0);
+        let game = GameConfig::default();
+        let strict = accels(&restrict(&ix, &me, &[&other], &finite(), &game, &unbounded).actions);
+        let r = restrict(&ix, &me, &[&other], &finite(), &game, &reasonable);
+        let left = accels(&r.actions);
+        assert!(
+            strict.iter().all(|a| left.contains(a)),
+            "{strict:?} {left:?}"
+        );
+        if left.contains(&3.0) && !strict.contains(&3.0) {
+            first_only_if_reasonable += 1;
+        }
+        if r.minimal_risk {
+            continue;
+        }
+        for a in left {
+            assert!(
+                independently_safe(&me, std::slice::from_ref(&other), a, &reasonable),
+                "{a} with the crosser at {}",
+                0.5 * k as f64
+            );
+        }
+    }
+    assert!(first_only_if_reasonable > 0);
+}
+
+/// An ego that can no longer stop before a crossing zone (its strongest braking ends inside
+/// it) and for which nothing is safe evacuates the zone at full acceleration when that clears
+/// it before the crosser, holding its speed, arrives; braking would leave it standing in the
+/// crosser's path. When full acceleration cannot clear first it brakes. Over a sweep of
+/// crosser positions both happen, and every evacuation avoids the crosser at constant speed
+/// (simulated independently with the true footprints) while braking does not.
+#[test]
+fn an_ego_past_the_point_of_no_return_evacuates_the_zone_when_that_clears_it() {
+    let ix = ix();
+    let p = EnvelopeParams::default();
+    let me = car(&ix, 1, "south_straight", 36.0, 6.0);
+    let (mut evacuated, mut braked) = (0, 0);
+    for k in 0..=80 {
+        let other = car(&ix, 3, "west_straight", 0.5 * k as f64, 6.0);
+        for space in [finite(), ActionSpace::paper_interval()] {
+            let r = restrict(&ix, &me, &[&other], &space, &GameConfig::default(), &p);
+            if !r.minimal_risk {
+                continue;
+            }
+            let a = accels(&r.actions)[0];
+            // RSS blame takes the same view: the evacuation is a proper response, full
+            // acceleration is not when braking is the minimal-risk action.
+            let proper = proper_response(&ix, &me, &other, 3.0, &space, &GameConfig::default(), &p);
+            assert_eq!(proper, a == 3.0, "{r:?}");
+            if a == 3.0 {
+                evacuated += 1;
+                assert!(!contact_at_constant_speed(&me, &other, 3.0), "{other:?}");
+                assert!(contact_at_constant_speed(&me, &other, -3.0), "{other:?}");
+            } else {
+                assert_eq!(a, -3.0, "{r:?}");
+                braked += 1;
+            }
+        }
+    }
+    assert!(evacuated > 0 && braked > 0, "{evacuated} {braked}");
 }
 
 #[test]
@@ -343,6 +462,7 @@ proptest! {
         others in proptest::collection::vec((0usize..5, 0.0f64..45.0, 0.0f64..9.0), 1..4),
         continuous in any::<bool>(),
         saturating in any::<bool>(),
+        reasonable in any::<bool>(),
     ) {
         let ix = ix();
         let me = car(&ix, 1, "south_straight", s, v);
@@ -364,7 +484,12 @@ proptest! {
             }
             cars.push(c);
         }
-        let p = EnvelopeParams::default();
+        // Half the scenes assume crossers stop gaining speed after 0.5 s; the independent
+        // check then reaches as far as that assumption lets them.
+        let p = EnvelopeParams {
+            others_accel_time: if reasonable { 0.5 } else { EnvelopeParams::default().others_accel_time },
+            ..EnvelopeParams::default()
+        };
         let space = if continuous { ActionSpace::paper_interval() } else { finite() };
         let refs: Vec<&Observed> = cars.iter().collect();
         let game = GameConfig { saturate_at_desired: saturating, ..GameConfig::default() };

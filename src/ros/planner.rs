@@ -442,6 +442,14 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
         read_only: false,
     },
     ParamDecl {
+        name: "envelope.others_accel_time",
+        default: ParamValue::Double(crate::planner::envelope::UNBOUNDED_ACCEL_TIME),
+        description: "[s] envelope (intersection): how long another vehicle may go on accelerating towards a crossing; 60 = no bound",
+        range: Range::closed(0.0, crate::planner::envelope::UNBOUNDED_ACCEL_TIME),
+        check: checks::non_negative,
+        read_only: false,
+    },
+    ParamDecl {
         name: "envelope.others_max_brake",
         default: ParamValue::Double(6.0),
         description: "[m/s^2] envelope: strongest braking of any other vehicle",
@@ -492,6 +500,7 @@ fn envelope_params(p: &Params) -> Result<EnvelopeParams, ArgsError> {
     e.ego_brake = p.f64("envelope.ego_brake")?;
     e.ego_max_accel = p.f64("envelope.ego_max_accel")?;
     e.others_max_accel = p.f64("envelope.others_max_accel")?;
+    e.others_accel_time = p.f64("envelope.others_accel_time")?;
     e.others_max_brake = p.f64("envelope.others_max_brake")?;
     e.others_min_brake = p.f64("envelope.others_min_brake")?;
     e.margin = p.f64("envelope.margin")?;
@@ -685,6 +694,7 @@ pub fn apply_scenario_defaults(p: &mut Params) -> Result<Vec<(String, ParamValue
             ("envelope.ego_brake", e.ego_brake),
             ("envelope.ego_max_accel", e.ego_max_accel),
             ("envelope.others_max_accel", e.others_max_accel),
+            ("envelope.others_accel_time", e.others_accel_time),
             ("envelope.others_max_brake", e.others_max_brake),
             ("envelope.others_min_brake", e.others_min_brake),
             ("envelope.margin", e.margin),

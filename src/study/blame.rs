@@ -23,7 +23,7 @@
 //! [`EnvelopeParams`] (the study's), whether or not its ego uses the envelope.
 
 use crate::game::{ActionSpace, AgentId, GameConfig};
-use crate::planner::envelope::intersection::{relation, safe_with_respect_to, Relation};
+use crate::planner::envelope::intersection::{proper_response, relation, Relation};
 use crate::planner::envelope::EnvelopeParams;
 use crate::road::Intersection;
 use crate::sim::planner::Observed;
@@ -74,7 +74,7 @@ impl Judge<'_> {
             if log.violations.iter().any(|(id, _)| *id == other.id) {
                 continue;
             }
-            let ok = safe_with_respect_to(
+            let ok = proper_response(
                 self.ix,
                 me,
                 other,

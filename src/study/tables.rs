@@ -2,7 +2,7 @@
 //!
 //! `table.md` has the paper's layout with the paper's value beside ours in every cell
 //! (`ours (paper)`), `table.csv` and `table.json` one record per column, `collisions.csv` one
-//! row per ego collision.
+//! row per ego collision, `episodes.csv` one row per situation and column.
 
 use super::metrics::AvgMax;
 use super::runner::{Column, Method, Surrounding, TableId, TableResult};
@@ -309,6 +309,28 @@ pub fn collisions_csv(r: &TableResult) -> String {
                     replay_name(c.column, k.situation),
                 );
             }
+        }
+    }
+    s
+}
+
+/// `episodes.csv`: one row per situation and column (the ego's time-averaged speed, its
+/// collision if any), so two columns can be compared situation by situation.
+pub fn episodes_csv(r: &TableResult) -> String {
+    let mut s =
+        String::from("method,surrounding,situation,ego_mean_speed,collision,ego_at_fault\n");
+    for c in &r.columns {
+        for o in &c.outcomes {
+            let _ = writeln!(
+                s,
+                "{},{},{},{:.6},{},{}",
+                c.column.method.name(),
+                c.column.surrounding.name(),
+                o.situation,
+                o.ego_mean_speed,
+                o.collision.is_some(),
+                o.collision.as_ref().is_some_and(|k| k.ego_at_fault),
+            );
         }
     }
     s

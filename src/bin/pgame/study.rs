@@ -86,6 +86,10 @@ pub struct StudyArgs {
     /// `pgame::study::avoidable`). Writes DIR/avoidability.csv.
     #[arg(long, value_name = "DIR")]
     pub check_avoidable: Option<PathBuf>,
+    /// Write a replay scenario for every situation of every column, not only for collisions
+    /// (to look at an episode in `pgame simulate`, e.g. one `episodes.csv` shows slow)
+    #[arg(long)]
+    pub replay_all: bool,
 }
 
 /// Creates `dir` and proves it is writable before any work is done.
@@ -279,14 +283,16 @@ pub fn run(args: StudyArgs) -> Result<()> {
     write("table.csv", &tables::csv(&result))?;
     write("table.json", &tables::json(&result)?)?;
     write("collisions.csv", &tables::collisions_csv(&result))?;
-    // A scenario file per collision, for `pgame simulate --scenario`.
+    write("episodes.csv", &tables::episodes_csv(&result))?;
+    // A scenario file per collision (per situation with --replay-all), for `pgame simulate
+    // --scenario`.
     let mut replays = 0;
     for c in &result.columns {
         for o in &c.outcomes {
-            if let Some(k) = &o.collision {
-                let (sc, _) = study.scenario(c.column, args.seed, k.situation)?;
+            if o.collision.is_some() || args.replay_all {
+                let (sc, _) = study.scenario(c.column, args.seed, o.situation)?;
                 let text = serde_saphyr::to_string(&sc).context("serialising a replay scenario")?;
-                let path = out.join(tables::replay_name(c.column, k.situation));
+                let path = out.join(tables::replay_name(c.column, o.situation));
                 if let Some(parent) = path.parent() {
                     std::fs::create_dir_all(parent)?;
                 }
@@ -313,7 +319,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
     }
     print!("{}", tables::markdown(&result));
     println!(
-        "\n{} columns x {} situations in {:.1} s ({} threads); {} collision replays; outputs in {}",
+        "\n{} columns x {} situations in {:.1} s ({} threads); {} replays; outputs in {}",
         columns.len(),
         args.episodes,
         elapsed,

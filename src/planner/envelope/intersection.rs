@@ -11,8 +11,14 @@
 //!   [`Observed::dims`], padded by [`FOOTPRINT_PAD`]) can overlap for some position of the
 //!   other on its route ([`crossing_zone`]). The other's *reachable arrival interval* at its
 //!   zone entry is `[t_early, t_late]`: `t_early` accelerating at `others_max_accel` from its
-//!   current speed (no maximum speed is assumed: the acceleration bound alone limits the
-//!   reach, so the guarantee holds for any behaviour within the acceleration bounds), `t_late`
+//!   current speed for `others_accel_time`, then holding the speed reached (no maximum speed
+//!   is assumed). With `others_accel_time` at its default (60 s, beyond any crossing) the
+//!   acceleration bound alone limits the reach, so the guarantee holds for any behaviour
+//!   within the acceleration bounds; a value near the response time is RSS's "reasonable"
+//!   other (it may do anything within its limits over its response time, then respond),
+//!   weaker than RSS's, which brakes: here it only stops gaining speed, so a driver who never
+//!   reacts and holds its speed stays covered (README, "Safety among traffic that does not
+//!   play the game", gives the speeds and collisions of both), `t_late`
 //!   infinite when it can still stop before the zone at `others_max_brake`, and it may stop
 //!   inside the zone, so nothing can be assumed about when it leaves. An ego action is safe
 //!   iff, holding it over the response time, the ego can still either (a) stop before its
@@ -52,8 +58,10 @@
 //! The safe set is a finite union of intervals. A finite set keeps its safe actions; for an
 //! interval the predicate is evaluated on a 0.05 m/s^2 grid and each run of safe points is
 //! widened by bisection towards its unsafe neighbours (every end is itself safe), and one
-//! piece is kept ([`choose_piece`]). With no safe action the set is the strongest braking
-//! (`minimal_risk`).
+//! piece is kept ([`choose_piece`]). With no safe action the set is the minimal-risk action:
+//! the strongest braking, unless the ego can no longer stop before a zone it has entered and
+//! can still clear it before the crosser arrives at its present speed (then the largest
+//! acceleration: stopping would leave it in the crossing path, [`committed`]).
 
 use super::{Binding, EnvelopeParams, Restriction, Rule};
 use crate::game::{Action, ActionSpace, GameConfig, Kinematics};
@@ -235,13 +243,25 @@ pub fn arrival_time(s: f64, v: f64, a: f64, target: f64, lim: &EgoLimits) -> f64
     lim.hold + lim.time_to_cover_going(target - s1, v1)
 }
 
+/// Earliest time to cover `d` m from speed `v` for a vehicle that accelerates at `accel` for
+/// at most `accel_time` s and then no longer gains speed (no maximum speed otherwise).
+fn earliest_arrival(d: f64, v: f64, accel: f64, accel_time: f64) -> f64 {
+    let d_acc = v * accel_time + 0.5 * accel * accel_time * accel_time;
+    if d <= d_acc {
+        time_to_cover(d, v, accel)
+    } else {
+        accel_time + time_to_cover(d - d_acc, v + accel * accel_time, 0.0)
+    }
+}
+
 /// The other's reachable arrival interval at station `entry` of its route, s: the earliest
-/// (full acceleration, no maximum speed) and the latest (infinite when it can stop before).
+/// (accelerating at `others_max_accel` for `others_accel_time`, then holding that speed; no
+/// maximum speed) and the latest (infinite when it can stop before).
 pub fn arrival_interval(s: f64, v: f64, entry: f64, p: &EnvelopeParams) -> (f64, f64) {
     if s >= entry {
         return (0.0, 0.0);
     }
-    let early = time_to_cover(entry - s, v, p.others_max_accel);
+    let early = earliest_arrival(entry - s, v, p.others_max_accel, p.others_accel_time);
     let stop = v * v / (2.0 * p.others_max_brake);
     let late = if s + stop < entry {
         f64::INFINITY
@@ -378,8 +398,15 @@ pub fn relation(ix: &Intersection, me: &Observed, other: &Observed) -> Relation 
 /// One vehicle's constraint on the ego, precomputed from the scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Constraint {
-    /// Stop before `entry` or clear `exit` before `early` (ego stations include `margin`).
-    Crossing { entry: f64, exit: f64, early: f64 },
+    /// Stop before `entry` or clear `exit` before `early` (ego stations include `margin`);
+    /// `nominal` is when the other reaches its zone holding its current speed (only for the
+    /// choice of the minimal-risk action, [`committed`]).
+    Crossing {
+        entry: f64,
+        exit: f64,
+        early: f64,
+        nominal: f64,
+    },
     /// Stop at or before `limit` (the leader's stopping point minus lengths and margin), and
     /// the current gap must be positive.
     Leader { limit: f64, gap_ok: bool },
@@ -408,6 +435,7 @@ fn constraint(
             entry: z.ego.0 - p.margin,
             exit: z.ego.1 + p.margin,
             early: arrival_interval(so, vo, z.other.0, p).0,
+            nominal: time_to_cover(z.other.0 - so, vo, 0.0),
         }),
         Relation::Leader { station } => Some(Constraint::Leader {
             limit: station + vo * vo / (2.0 * p.others_max_brake) - half_lengths - p.margin,
@@ -449,7 +477,9 @@ fn safe_under(s: f64, v: f64, a: f64, cs: &[Constraint], lim: &EgoLimits) -> boo
     let mut crossings: Vec<(f64, f64, f64)> = cs
         .iter()
         .filter_map(|c| match *c {
-            Constraint::Crossing { entry, exit, early } => Some((entry, exit, early)),
+            Constraint::Crossing {
+                entry, exit, early, ..
+            } => Some((entry, exit, early)),
             _ => None,
         })
         .collect();
@@ -669,11 +699,15 @@ pub fn restrict(
         })
         .collect();
     binding.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let evacuate = committed(sa, va, range, &all, &lim);
     let (actions, minimal_risk) = match space {
         ActionSpace::Finite(list) => {
             let keep: Vec<Action> = list.iter().copied().filter(|a| ok(a.accel)).collect();
             if keep.is_empty() {
-                (ActionSpace::Finite(vec![minimal_risk_action(list)]), true)
+                (
+                    ActionSpace::Finite(vec![minimal_risk_action(list, evacuate)]),
+                    true,
+                )
             } else {
                 (ActionSpace::Finite(keep), false)
             }
@@ -682,7 +716,10 @@ pub fn restrict(
             let pieces = safe_intervals(*lo, *hi, &ok);
             match choose_piece(&pieces, nominal_accel(me, &lim, (*lo, *hi))) {
                 Some((a, b)) => (ActionSpace::Interval { lo: a, hi: b }, false),
-                None => (ActionSpace::Interval { lo: *lo, hi: *lo }, true),
+                None => {
+                    let a = if evacuate { *hi } else { *lo };
+                    (ActionSpace::Interval { lo: a, hi: a }, true)
+                }
             }
         }
     };
@@ -699,12 +736,95 @@ pub fn restrict(
     }
 }
 
-/// The strongest braking of a finite set (lowest acceleration, route kept).
-fn minimal_risk_action(list: &[Action]) -> Action {
-    list.iter()
-        .copied()
-        .min_by(|a, b| a.accel.total_cmp(&b.accel))
-        .unwrap_or(Action::keep(0.0))
+/// Must the ego evacuate a conflict zone rather than brake, when no action is safe?
+///
+/// Yes when it has passed the point of no return of a crossing zone it has not cleared (even
+/// the strongest braking `lowest`, held and then `lim.brake`, stops it beyond the zone's
+/// entry), no vehicle leads it in its lane, and at the largest action `highest` it clears
+/// every such zone before the vehicle crossing there arrives *holding its current speed*,
+/// while still able to stop before every other zone it has not entered. Braking would then
+/// leave it standing in a crossing path; otherwise braking is the lesser risk.
+fn committed(
+    s: f64,
+    v: f64,
+    (lowest, highest): (f64, f64),
+    cs: &[Constraint],
+    lim: &EgoLimits,
+) -> bool {
+    if cs.iter().any(|c| matches!(c, Constraint::Leader { .. })) {
+        return false;
+    }
+    let stop = stop_station(s, v, lowest, lim);
+    let crossings = cs.iter().filter_map(|c| match *c {
+        Constraint::Crossing {
+            entry,
+            exit,
+            nominal,
+            ..
+        } => Some((entry, exit, nominal)),
+        _ => None,
+    });
+    let (inside, rest): (Vec<_>, Vec<_>) = crossings
+        .filter(|&(_, exit, _)| s < exit)
+        .partition(|&(entry, _, _)| stop > entry);
+    let Some(go_until) = inside.iter().map(|c| c.1).reduce(f64::max) else {
+        return false;
+    };
+    let clears = inside
+        .iter()
+        .all(|&(_, exit, nominal)| arrival_time(s, v, highest, exit, lim) < nominal);
+    let then_stop = plan_stop(s, v, highest, Some(go_until), lim);
+    clears && rest.iter().all(|&(entry, _, _)| then_stop <= entry)
+}
+
+/// The minimal-risk action of a finite set: its strongest braking (lowest acceleration,
+/// route kept), or its largest acceleration when the ego must evacuate a conflict zone
+/// ([`committed`]).
+fn minimal_risk_action(list: &[Action], evacuate: bool) -> Action {
+    let pick = |a: &&Action, b: &&Action| a.accel.total_cmp(&b.accel);
+    let found = if evacuate {
+        list.iter().max_by(pick)
+    } else {
+        list.iter().min_by(pick)
+    };
+    found.copied().unwrap_or(Action::keep(0.0))
+}
+
+/// Is `accel` the envelope's proper response for the ego `me` with respect to `other` alone:
+/// safe, or, when no action is safe with respect to it, the minimal-risk action (the strongest
+/// braking, or the largest acceleration when the ego must evacuate `other`'s conflict zone)?
+/// Used for blame.
+pub fn proper_response(
+    ix: &Intersection,
+    me: &Observed,
+    other: &Observed,
+    accel: f64,
+    space: &ActionSpace,
+    game: &GameConfig,
+    params: &EnvelopeParams,
+) -> bool {
+    let lim = EgoLimits::new(space, game, params);
+    if is_safe(ix, me, &[other], accel, &lim, params) {
+        return true;
+    }
+    let Some((_, s, v)) = route_state(me) else {
+        return true;
+    };
+    let (lo, hi) = accel_range(space);
+    if accel <= lo + 1e-9 {
+        return true;
+    }
+    let cs: Vec<Constraint> = constraints(ix, me, &[other], &lim, params)
+        .into_iter()
+        .map(|x| x.1)
+        .collect();
+    let nothing_safe = match space {
+        ActionSpace::Finite(list) => list.iter().all(|a| !safe_under(s, v, a.accel, &cs, &lim)),
+        ActionSpace::Interval { lo, hi } => {
+            safe_intervals(*lo, *hi, &|a| safe_under(s, v, a, &cs, &lim)).is_empty()
+        }
+    };
+    nothing_safe && accel >= hi - 1e-9 && committed(s, v, (lo, hi), &cs, &lim)
 }
 
 /// Is acceleration `accel` safe for the ego `me` with respect to the single vehicle `other`

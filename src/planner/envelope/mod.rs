@@ -15,6 +15,10 @@ use crate::game::{ActionSpace, AgentId, Environment, GameConfig};
 use crate::sim::planner::Observed;
 use serde::{Deserialize, Serialize};
 
+/// The default and largest [`EnvelopeParams::others_accel_time`], s: longer than any approach
+/// to a crossing takes, so it bounds nothing.
+pub const UNBOUNDED_ACCEL_TIME: f64 = 60.0;
+
 /// RSS parameters (units in each field). Defaults are documented where they are chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -27,6 +31,10 @@ pub struct EnvelopeParams {
     pub ego_max_accel: f64,
     /// Largest acceleration any other vehicle may apply, m/s^2.
     pub others_max_accel: f64,
+    /// How long another vehicle may go on accelerating at `others_max_accel` towards a
+    /// crossing, s; after it, its speed is assumed not to rise (intersections only; see
+    /// [`intersection`]). 60 s (the default) is beyond any crossing, i.e. no such assumption.
+    pub others_accel_time: f64,
     /// Strongest braking any other vehicle may apply, m/s^2 (> 0).
     pub others_max_brake: f64,
     /// Braking an other vehicle is assumed to apply at least when it must respond, m/s^2.
@@ -48,6 +56,7 @@ impl Default for EnvelopeParams {
             ego_brake: 3.0,
             ego_max_accel: 3.0,
             others_max_accel: 3.0,
+            others_accel_time: UNBOUNDED_ACCEL_TIME,
             others_max_brake: 3.0,
             others_min_brake: 3.0,
             margin: 1.0,
@@ -89,6 +98,7 @@ impl EnvelopeParams {
             ego_brake: 6.0,
             ego_max_accel: 3.0,
             others_max_accel: 2.0,
+            others_accel_time: UNBOUNDED_ACCEL_TIME,
             others_max_brake: 6.0,
             others_min_brake: 4.0,
             margin: 1.0,
@@ -104,6 +114,12 @@ impl EnvelopeParams {
             ("ego_brake", self.ego_brake, 0.1, 15.0),
             ("ego_max_accel", self.ego_max_accel, 0.0, 15.0),
             ("others_max_accel", self.others_max_accel, 0.0, 15.0),
+            (
+                "others_accel_time",
+                self.others_accel_time,
+                0.0,
+                UNBOUNDED_ACCEL_TIME,
+            ),
             ("others_max_brake", self.others_max_brake, 0.1, 15.0),
             ("others_min_brake", self.others_min_brake, 0.1, 15.0),
             ("margin", self.margin, 0.0, 50.0),
