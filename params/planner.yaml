@@ -56,6 +56,7 @@
     #   ego_max_accel: 3.0         # [m/s^2] the ego's largest acceleration during it
     #   others_max_accel: 2.0      # [m/s^2] any other vehicle's largest acceleration
     #   others_accel_time: 60.0    # [s] (intersection) how long it may go on accelerating towards a crossing (60 = no bound)
+    #   players_accel_time: 0.5    # [s] (intersection) the same for a vehicle the beliefs trust to play the game
     #   others_max_brake: 6.0      # [m/s^2] any other vehicle's strongest braking
     #   others_min_brake: 4.0      # [m/s^2] braking another vehicle applies at least when it must respond
     #   margin: 1.0                # [m] added to every safe distance

@@ -24,6 +24,7 @@ fn car(ix: &Intersection, id: u32, route: &str, s: f64, v: f64) -> Observed {
         desired_speed: 5.0,
         weights: Weights::default(),
         dims: BoxDims::default(),
+        believed_player: false,
     }
 }
 
@@ -74,7 +75,7 @@ fn independently_safe_capped(
         }
     };
     // Each other's footprints every 0.2 m along its route (and 60 m beyond its end).
-    let tracks: Vec<(f64, f64, Vec<OrientedBox>)> = others
+    let tracks: Vec<(&Observed, f64, f64, EnvelopeParams, Vec<OrientedBox>)> = others
         .iter()
         .map(|o| {
             let Kinematics::Route {
@@ -87,31 +88,42 @@ fn independently_safe_capped(
             };
             let n = ((ro.path.length() + 60.0) / 0.2) as usize;
             let boxes = (0..=n).map(|k| boxed(ro, k as f64 * 0.2, o.dims)).collect();
-            (*so, *vo, boxes)
+            (o, *so, *vo, p.for_vehicle(o), boxes)
         })
         .collect();
     let switches = (0..=((horizon - hold) / 0.5) as usize).map(|k| hold + k as f64 * 0.5);
     switches.into_iter().any(|switch| {
         let (mut se, mut ve) = (*s, *v);
-        let mut t = 0.0;
-        while t < horizon {
-            let acc = if t < hold {
+        // Time as a step count: summing 0.05 s steps would hold the action one step too
+        // long (ten of them add up to just under 0.5 s).
+        let (hold_steps, switch_steps) =
+            ((hold / dt).round() as usize, (switch / dt).round() as usize);
+        for step in 0..(horizon / dt).round() as usize {
+            let acc = if step < hold_steps {
                 a
-            } else if t < switch - 1e-9 {
+            } else if step < switch_steps {
                 p.ego_max_accel
             } else {
                 -p.ego_brake
             };
             (se, ve) = pgame::game::advance_1d_capped(se, ve, acc, cap, dt);
-            t += dt;
+            let t = (step + 1) as f64 * dt;
             if se > route.box_exit + 15.0 {
                 break;
             }
             let me_box = boxed(route, se, me.dims);
-            for (so, vo, boxes) in &tracks {
-                let near = pgame::game::advance_1d(*so, *vo, -p.others_max_brake, t).0;
-                let far = reach(*so, *vo, p, t);
-                let (k0, k1) = ((near / 0.2).floor() as usize, (far / 0.2).ceil() as usize);
+            for (o, so, vo, po, boxes) in &tracks {
+                let near = pgame::game::advance_1d(*so, *vo, -po.others_max_brake, t).0;
+                let far = reach(*so, *vo, po, t);
+                // The reachable stations [near, far]: both ends exactly, every 0.2 m between.
+                let Kinematics::Route { route: ro, .. } = &o.kinematics else {
+                    unreachable!()
+                };
+                let ends = [boxed(ro, near, o.dims), boxed(ro, far, o.dims)];
+                if ends.iter().any(|ob| me_box.overlaps(ob)) {
+                    return false;
+                }
+                let (k0, k1) = ((near / 0.2).ceil() as usize, (far / 0.2).floor() as usize);
                 for ob in boxes.iter().take(k1 + 1).skip(k0) {
                     if (ob.x - me_box.x).hypot(ob.y - me_box.y) < 6.0 && me_box.overlaps(ob) {
                         return false;
@@ -183,6 +195,14 @@ fn a_crosser_that_stops_gaining_speed_after_its_response_time_lets_the_ego_go_fi
         let game = GameConfig::default();
         let strict = accels(&restrict(&ix, &me, &[&other], &finite(), &game, &unbounded).actions);
         let r = restrict(&ix, &me, &[&other], &finite(), &game, &reasonable);
+        // The default parameters give a crosser believed to play the game (0.5 s,
+        // `players_accel_time`) exactly that assumption, and any other the worst case.
+        let player = Observed {
+            believed_player: true,
+            ..other.clone()
+        };
+        let trusted = restrict(&ix, &me, &[&player], &finite(), &game, &unbounded);
+        assert_eq!(trusted, r);
         let left = accels(&r.actions);
         assert!(
             strict.iter().all(|a| left.contains(a)),
@@ -459,7 +479,7 @@ proptest! {
     fn every_action_in_the_restriction_is_safe_by_an_independent_check(
         s in 5.0f64..40.0,
         v in 0.0f64..9.0,
-        others in proptest::collection::vec((0usize..5, 0.0f64..45.0, 0.0f64..9.0), 1..4),
+        others in proptest::collection::vec((0usize..5, 0.0f64..45.0, 0.0f64..9.0, any::<bool>()), 1..4),
         continuous in any::<bool>(),
         saturating in any::<bool>(),
         reasonable in any::<bool>(),
@@ -467,12 +487,13 @@ proptest! {
         let ix = ix();
         let me = car(&ix, 1, "south_straight", s, v);
         let mut cars = Vec::new();
-        for (k, (r, so, vo)) in others.iter().enumerate() {
+        for (k, (r, so, vo, player)) in others.iter().enumerate() {
             let route = CROSSING[*r];
             if route == "south_left" && *so <= s {
                 continue; // a follower in the ego's lane
             }
-            let c = car(&ix, k as u32 + 2, route, *so, *vo);
+            // Some crossers are believed to play (the shorter `players_accel_time` applies).
+            let c = Observed { believed_player: *player, ..car(&ix, k as u32 + 2, route, *so, *vo) };
             // Skip scenes that start in contact.
             let b = |o: &Observed| {
                 let Kinematics::Route { route, s, .. } = &o.kinematics else { unreachable!() };

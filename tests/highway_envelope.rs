@@ -34,6 +34,7 @@ fn car(id: u32, s: f64, lane: usize, v: f64) -> Observed {
         desired_speed: v.max(1.0),
         weights: Weights::default(),
         dims: BoxDims::default(),
+        believed_player: false,
     }
 }
 

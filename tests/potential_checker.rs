@@ -213,6 +213,7 @@ fn accepts_games_with_non_strategic_vehicles_and_the_envelope() {
         desired_speed: 27.0,
         weights: Weights::default(),
         dims,
+        believed_player: false,
     };
     let truck = BoxDims {
         length: 12.0,

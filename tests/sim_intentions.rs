@@ -5,7 +5,7 @@
 use pgame::game::checker::{check_potential, CostGame};
 use pgame::game::Action;
 use pgame::game::AgentId;
-use pgame::planner::beliefs::DriverKind;
+use pgame::planner::beliefs::{BeliefParams, DriverKind};
 use pgame::sim::scenario::{BehaviourSpec, RunOptions};
 use pgame::sim::{build_game, Scenario};
 
@@ -43,6 +43,8 @@ fn crossers_that_keep_their_speed_are_believed_constant_speed() {
             "vehicle {id}: {b:?}"
         );
         assert!(b.updates >= 6, "vehicle {id}: {b:?}");
+        // Vehicles that ignore the game earn no trust from the envelope.
+        assert!(!b.trusted(&BeliefParams::default()), "vehicle {id}: {b:?}");
     }
     for id in [2, 5] {
         let b = intentions.belief(AgentId(id)).expect("tracked");

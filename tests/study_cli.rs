@@ -97,6 +97,24 @@ fn a_small_table_writes_every_output() {
         .next()
         .unwrap()
         .contains("ego_at_fault_collisions"));
+    // One episodes.csv row per situation and column; each column's mean of the rows is the
+    // table's average ego speed.
+    let episodes = std::fs::read_to_string(dir.join("episodes.csv")).unwrap();
+    assert_eq!(episodes.lines().count(), 1 + 8 * 3, "{episodes}");
+    for rec in csv.lines().skip(1) {
+        let f: Vec<&str> = rec.split(',').collect();
+        let speeds: Vec<f64> = episodes
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .filter(|e| e[0] == f[0] && e[1] == f[1])
+            .map(|e| e[3].parse().unwrap())
+            .collect();
+        assert_eq!(speeds.len(), 3, "{rec}");
+        let mean = speeds.iter().sum::<f64>() / 3.0;
+        let avg: f64 = f[5].parse().unwrap();
+        assert!((mean - avg).abs() < 1e-5, "{rec}: {mean}");
+    }
     // Every collision row names a replay scenario that exists.
     let col = std::fs::read_to_string(dir.join("collisions.csv")).unwrap();
     for line in col.lines().skip(1) {
@@ -115,5 +133,55 @@ fn a_small_table_writes_every_output() {
             "{line}"
         );
     }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// `--replay-all` writes a replay scenario for every situation of every column (not only for
+/// collisions), and `pgame simulate` runs one.
+#[test]
+fn replay_all_writes_a_scenario_per_situation() {
+    let dir = std::env::temp_dir().join(format!("pgame-study-replays-{}", std::process::id()));
+    let out = dir.to_str().unwrap();
+    let o = pgame(&[
+        "study",
+        "--table",
+        "1",
+        "--methods",
+        "finite_pfo",
+        "--episodes",
+        "2",
+        "--first",
+        "7",
+        "--out",
+        out,
+        "--jobs",
+        "1",
+        "--replay-all",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut names: Vec<String> = std::fs::read_dir(dir.join("replay"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    let mut want: Vec<String> = ["ne", "constant_speed", "random_acceleration"]
+        .iter()
+        .flat_map(|t| [7, 8].map(|k| format!("finite_pfo_{t}_{k}.yaml")))
+        .collect();
+    want.sort();
+    assert_eq!(names, want);
+    let sim = dir.join("sim");
+    let o = pgame(&[
+        "simulate",
+        "--scenario",
+        dir.join("replay/finite_pfo_constant_speed_8.yaml")
+            .to_str()
+            .unwrap(),
+        "--out",
+        sim.to_str().unwrap(),
+        "--reproducible",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(sim.join("summary.json").exists());
     std::fs::remove_dir_all(&dir).ok();
 }

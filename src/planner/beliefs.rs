@@ -90,6 +90,11 @@ pub struct BeliefParams {
     pub idm: IdmModel,
     /// Smoothing of the desired-speed estimate (weight of a new estimate, 0..1).
     pub desired_speed_gain: f64,
+    /// A vehicle is *trusted* to play ([`Belief::trusted`]) once *player* is its most likely
+    /// kind with at least this probability...
+    pub trust_probability: f64,
+    /// ...after at least this many updates (the prior alone earns no trust).
+    pub trust_updates: u32,
 }
 
 impl Default for BeliefParams {
@@ -100,6 +105,8 @@ impl Default for BeliefParams {
             forgetting: 0.05,
             idm: IdmModel::default(),
             desired_speed_gain: 0.3,
+            trust_probability: 0.8,
+            trust_updates: 2,
         }
     }
 }
@@ -147,6 +154,17 @@ impl Belief {
             }
         }
         best
+    }
+
+    /// Has the vehicle shown, by what it did, that it plays the game: *player* is its most
+    /// likely kind with probability at least `trust_probability`, after `trust_updates`
+    /// updates? The prior (0.5) earns no trust, and a vehicle whose accelerations the
+    /// equilibrium does not explain (one that ignores the others, or drives erratically)
+    /// loses it within a decision or two.
+    pub fn trusted(&self, params: &BeliefParams) -> bool {
+        self.updates >= params.trust_updates
+            && self.most_likely() == DriverKind::Player
+            && self.probability(DriverKind::Player) >= params.trust_probability
     }
 
     /// Bayes' rule with the observed mean acceleration `observed` (m/s^2) against what each
@@ -334,6 +352,44 @@ mod tests {
         }
         assert_eq!(b.most_likely(), DriverKind::Player, "{b:?}");
         assert!(b.probability(DriverKind::Player) > 0.8, "{b:?}");
+    }
+
+    #[test]
+    fn trust_is_earned_by_play_and_lost_by_ignoring_the_equilibrium() {
+        let p = BeliefParams::default();
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut b = Belief::new(&p, 5.0);
+        assert!(!b.trusted(&p), "the prior earns no trust");
+        let pred = |eq: f64| Predictions {
+            player: Some(eq),
+            follower: 0.3,
+            constant: 0.0,
+        };
+        let mut trusted_after = None;
+        for k in 0..6 {
+            let eq = if k % 2 == 0 { -2.0 } else { 1.5 };
+            b.update(noisy(&mut rng, eq), &pred(eq), &p);
+            if b.trusted(&p) && trusted_after.is_none() {
+                trusted_after = Some(b.updates);
+            }
+        }
+        let n = trusted_after.expect("trusted after following the equilibrium");
+        assert!(n >= p.trust_updates, "{n}");
+        // It stops yielding when the equilibrium asks it to: trust goes within two decisions.
+        for k in 0..2 {
+            b.update(noisy(&mut rng, 0.0), &pred(-2.5), &p);
+            if k == 1 {
+                assert!(!b.trusted(&p), "{b:?}");
+            }
+        }
+        // Random accelerations (an erratic driver) do not earn it back.
+        let mut trusted = 0;
+        for _ in 0..40 {
+            let eq = rng.gen_range(-1.0..1.0);
+            b.update(rng.gen_range(-3.0..3.0), &pred(eq), &p);
+            trusted += usize::from(b.trusted(&p));
+        }
+        assert!(trusted <= 8, "trusted at {trusted} of 40 decisions: {b:?}");
     }
 
     #[test]

@@ -172,6 +172,7 @@ impl Intentions {
                 if b.updates > 0 && !given(v.id) {
                     seen.desired_speed = b.desired_speed.max(0.1);
                 }
+                seen.believed_player = b.trusted(self.beliefs.params());
                 match b.most_likely() {
                     DriverKind::Player => {}
                     DriverKind::ConstantSpeed => predicted.push((v.id, Action::keep(0.0))),

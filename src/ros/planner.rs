@@ -450,6 +450,14 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
         read_only: false,
     },
     ParamDecl {
+        name: "envelope.players_accel_time",
+        default: ParamValue::Double(0.5),
+        description: "[s] envelope (intersection): the same for a vehicle the beliefs trust to play the game (intentions on)",
+        range: Range::closed(0.0, crate::planner::envelope::UNBOUNDED_ACCEL_TIME),
+        check: checks::non_negative,
+        read_only: false,
+    },
+    ParamDecl {
         name: "envelope.others_max_brake",
         default: ParamValue::Double(6.0),
         description: "[m/s^2] envelope: strongest braking of any other vehicle",
@@ -501,6 +509,7 @@ fn envelope_params(p: &Params) -> Result<EnvelopeParams, ArgsError> {
     e.ego_max_accel = p.f64("envelope.ego_max_accel")?;
     e.others_max_accel = p.f64("envelope.others_max_accel")?;
     e.others_accel_time = p.f64("envelope.others_accel_time")?;
+    e.players_accel_time = p.f64("envelope.players_accel_time")?;
     e.others_max_brake = p.f64("envelope.others_max_brake")?;
     e.others_min_brake = p.f64("envelope.others_min_brake")?;
     e.margin = p.f64("envelope.margin")?;
@@ -695,6 +704,7 @@ pub fn apply_scenario_defaults(p: &mut Params) -> Result<Vec<(String, ParamValue
             ("envelope.ego_max_accel", e.ego_max_accel),
             ("envelope.others_max_accel", e.others_max_accel),
             ("envelope.others_accel_time", e.others_accel_time),
+            ("envelope.players_accel_time", e.players_accel_time),
             ("envelope.others_max_brake", e.others_max_brake),
             ("envelope.others_min_brake", e.others_min_brake),
             ("envelope.margin", e.margin),
@@ -1478,6 +1488,7 @@ impl Planner {
             desired_speed: v.known_desired_speed().unwrap_or(desired),
             weights,
             dims: v.footprint(),
+            believed_player: false,
         }
     }
 

@@ -26,6 +26,12 @@ pub struct Observed {
     pub weights: Weights,
     /// Footprint (the vehicle's own length and width; defaults only where none is known).
     pub dims: BoxDims,
+    /// Its observed behaviour has shown it to play the game: the decision core's beliefs
+    /// make *player* its most likely kind, firmly ([`crate::planner::beliefs::Belief::trusted`]).
+    /// Only then may the safety envelope assume it responds to the others
+    /// ([`crate::planner::envelope::EnvelopeParams::players_accel_time`]). Always false
+    /// without tracks and beliefs (the world's and the node's raw observations).
+    pub believed_player: bool,
 }
 
 /// Finite (`21` lane-change actions / an acceleration list) or continuous (`[-3, 3]`) game.

@@ -197,6 +197,7 @@ impl SimVehicle {
             desired_speed: self.desired_speed,
             weights: self.weights,
             dims: self.dims,
+            believed_player: false,
         }
     }
 }

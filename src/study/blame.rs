@@ -21,6 +21,12 @@
 //! outside the limits assumed, or entered when it could not have cleared it), nor when it
 //! braked as hard as it could. Every column, the paper's too, is judged by the same
 //! [`EnvelopeParams`] (the study's), whether or not its ego uses the envelope.
+//!
+//! The judge sees the world's states, not the ego's beliefs: no vehicle is
+//! [`Observed::believed_player`] to it, so an envelope ego that trusted a vehicle it believed
+//! to play (`players_accel_time`) is still judged by the untrusting standard, the stricter
+//! one. A proper response also covers evacuating a conflict zone the ego can no longer stop
+//! before ([`proper_response`]).
 
 use crate::game::{ActionSpace, AgentId, GameConfig};
 use crate::planner::envelope::intersection::{proper_response, relation, Relation};

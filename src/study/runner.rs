@@ -432,6 +432,10 @@ impl Study {
                 column.surrounding.spec()
             };
             v.envelope = (v.id == sc.ego && column.method.uses_envelope()).then_some(self.envelope);
+            // The envelope egos keep tracks and beliefs: they hold vehicles believed not to
+            // play to their predictions, and their envelope trusts only vehicles whose play
+            // it has observed (`EnvelopeParams::players_accel_time`).
+            v.intentions = v.id == sc.ego && column.method.uses_envelope();
         }
         Ok((sc, sit))
     }
@@ -440,7 +444,10 @@ impl Study {
     /// set restricted by its envelope: the game is common knowledge (as every NE vehicle
     /// knows every other's strategy set in the paper's setting), so the equilibrium every
     /// vehicle plays is one, and the others do not wait for an ego that the envelope keeps
-    /// from going. No-op for other columns.
+    /// from going. No-op for other columns. The NE vehicles do not share the ego's beliefs:
+    /// the restriction they compute trusts nobody (the world's states carry no
+    /// [`crate::sim::Observed::believed_player`]), so where the ego's trust widens its set
+    /// they assume it narrower, and yield less than the ego's own game expects.
     pub fn install_shared_restricted_game(
         &self,
         world: &mut World,

@@ -138,9 +138,48 @@ class NetNs:
                 p.kill()
                 p.wait()
 
+    def leftovers(self):
+        """Processes still in this namespace besides its holder (e.g. one a launch script or a
+        supervisor started and did not end): pid and command line."""
+        try:
+            mine = os.readlink(f"/proc/{self.holder.pid}/ns/net")
+        except OSError:
+            return []
+        found = []
+        for entry in os.listdir("/proc"):
+            if not entry.isdigit() or int(entry) == self.holder.pid:
+                continue
+            try:
+                if os.readlink(f"/proc/{entry}/ns/net") != mine:
+                    continue
+                with open(f"/proc/{entry}/cmdline", "rb") as f:
+                    cmd = f.read().replace(b"\0", b" ").decode(errors="replace").strip()
+            except OSError:
+                continue  # ended meanwhile
+            found.append((int(entry), cmd))
+        return found
+
     def close(self):
         for p in self.procs:
             self.stop(p)
+        # Whatever else still runs in the namespace would be orphaned with it: end it (SIGINT,
+        # then SIGKILL) and say so, so a test that leaks a process is found.
+        left = self.leftovers()
+        for pid, cmd in left:
+            print(f"NetNs.close: ending leftover process {pid}: {cmd}", file=sys.stderr)
+            try:
+                os.kill(pid, signal.SIGINT)
+            except OSError:
+                pass
+        deadline = time.monotonic() + 3.0
+        while left and time.monotonic() < deadline:
+            time.sleep(0.05)
+            left = self.leftovers()
+        for pid, _ in left:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
         self.holder.kill()
         self.holder.wait()
 

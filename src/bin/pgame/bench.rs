@@ -324,6 +324,7 @@ fn decision(args: &BenchArgs) -> Result<()> {
                 desired_speed: a.desired_speed,
                 weights: a.weights,
                 dims: a.dims,
+                believed_player: false,
             })
             .collect();
         let me = AgentId(1);

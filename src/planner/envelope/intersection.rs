@@ -18,7 +18,11 @@
 //!   other (it may do anything within its limits over its response time, then respond),
 //!   weaker than RSS's, which brakes: here it only stops gaining speed, so a driver who never
 //!   reacts and holds its speed stays covered (README, "Safety among traffic that does not
-//!   play the game", gives the speeds and collisions of both), `t_late`
+//!   play the game", gives the speeds and collisions of both). A vehicle the decision core
+//!   believes, from what it did, to play the game ([`Observed::believed_player`]) gets the
+//!   shorter `players_accel_time` (default: the response time): trust that is earned by
+//!   observed play, and lost as soon as the beliefs stop explaining it by the equilibrium;
+//!   `t_late`
 //!   infinite when it can still stop before the zone at `others_max_brake`, and it may stop
 //!   inside the zone, so nothing can be assumed about when it leaves. An ego action is safe
 //!   iff, holding it over the response time, the ego can still either (a) stop before its
@@ -395,6 +399,18 @@ pub fn relation(ix: &Intersection, me: &Observed, other: &Observed) -> Relation 
     Relation::Crossing(zone)
 }
 
+/// The smallest station along the ego's route of `other`'s footprint with its centre at
+/// station `at` of its own route (each corner projected onto the ego's route).
+fn rear_on(me: &Observed, other: &Observed, at: f64) -> Option<f64> {
+    let (ra, _, _) = route_state(me)?;
+    let (rb, _, _) = route_state(other)?;
+    let b = footprint(rb, at, other.dims);
+    b.corners()
+        .iter()
+        .map(|&(x, y)| ra.path.project(x, y).s)
+        .reduce(f64::min)
+}
+
 /// One vehicle's constraint on the ego, precomputed from the scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Constraint {
@@ -434,13 +450,26 @@ fn constraint(
         Relation::Crossing(z) => Some(Constraint::Crossing {
             entry: z.ego.0 - p.margin,
             exit: z.ego.1 + p.margin,
-            early: arrival_interval(so, vo, z.other.0, p).0,
+            early: arrival_interval(so, vo, z.other.0, &p.for_vehicle(other)).0,
             nominal: time_to_cover(z.other.0 - so, vo, 0.0),
         }),
-        Relation::Leader { station } => Some(Constraint::Leader {
-            limit: station + vo * vo / (2.0 * p.others_max_brake) - half_lengths - p.margin,
-            gap_ok: station - s > half_lengths,
-        }),
+        Relation::Leader { station } => {
+            // Where the leader's footprint begins along the ego's route, now and where it
+            // stops: a leader turning off the shared lane is rotated, and its path's arc
+            // length runs ahead of the ego's straight stations, so its centre station less
+            // half its length would overstate the room (its corners are projected instead).
+            let stop = so + vo * vo / (2.0 * p.others_max_brake);
+            let rear = |at: f64| {
+                rear_on(me, other, at).unwrap_or(station + (at - so) - 0.5 * other.dims.length)
+            };
+            let half_me = 0.5 * me.dims.length;
+            let rear_now = rear(so).min(station - 0.5 * other.dims.length);
+            let rear_stop = rear(stop).min(rear_now + (stop - so));
+            Some(Constraint::Leader {
+                limit: rear_stop - half_me - p.margin,
+                gap_ok: rear_now - s > half_me,
+            })
+        }
         Relation::MergingFollower { station, merge } => {
             let (f1, fv1) = advance(station, vo, p.others_max_accel, lim.hold);
             let follower_stop = f1 + fv1 * fv1 / (2.0 * p.others_min_brake);

@@ -35,6 +35,13 @@ pub struct EnvelopeParams {
     /// crossing, s; after it, its speed is assumed not to rise (intersections only; see
     /// [`intersection`]). 60 s (the default) is beyond any crossing, i.e. no such assumption.
     pub others_accel_time: f64,
+    /// The same for a vehicle believed to play the game ([`Observed::believed_player`]: its
+    /// observed accelerations were explained by the equilibrium, which responds to the
+    /// ego), s; the shorter of the two applies. Default 0.5 s, the response time: it may do
+    /// anything within its limits for that long, then it stops gaining speed (RSS's
+    /// reasonable other, which would even brake). Only intersections use it, and only
+    /// planners with tracks and beliefs set the flag.
+    pub players_accel_time: f64,
     /// Strongest braking any other vehicle may apply, m/s^2 (> 0).
     pub others_max_brake: f64,
     /// Braking an other vehicle is assumed to apply at least when it must respond, m/s^2.
@@ -57,6 +64,7 @@ impl Default for EnvelopeParams {
             ego_max_accel: 3.0,
             others_max_accel: 3.0,
             others_accel_time: UNBOUNDED_ACCEL_TIME,
+            players_accel_time: 0.5,
             others_max_brake: 3.0,
             others_min_brake: 3.0,
             margin: 1.0,
@@ -99,12 +107,23 @@ impl EnvelopeParams {
             ego_max_accel: 3.0,
             others_max_accel: 2.0,
             others_accel_time: UNBOUNDED_ACCEL_TIME,
+            players_accel_time: 0.5,
             others_max_brake: 6.0,
             others_min_brake: 4.0,
             margin: 1.0,
             lateral_margin: 0.5,
             lateral_motion: 0.5,
         }
+    }
+
+    /// The parameters that apply to `other`: a vehicle believed to play the game may keep
+    /// accelerating only for the shorter `players_accel_time`.
+    pub fn for_vehicle(&self, other: &Observed) -> Self {
+        let mut p = *self;
+        if other.believed_player {
+            p.others_accel_time = p.others_accel_time.min(p.players_accel_time);
+        }
+        p
     }
 
     /// The first field outside its physical range, with the reason.
@@ -117,6 +136,12 @@ impl EnvelopeParams {
             (
                 "others_accel_time",
                 self.others_accel_time,
+                0.0,
+                UNBOUNDED_ACCEL_TIME,
+            ),
+            (
+                "players_accel_time",
+                self.players_accel_time,
                 0.0,
                 UNBOUNDED_ACCEL_TIME,
             ),
