@@ -8,7 +8,7 @@
 //!    [`relation`], seen from `X`);
 //! 2. at some ego decision before the contact, the ego commanded an acceleration that was
 //!    neither safe with respect to `X` by the envelope's pair rule, evaluated with the *real*
-//!    states of both at that instant ([`safe_with_respect_to`]: at a crossing, it could still
+//!    states of both at that instant ([`proper_response`]: at a crossing, it could still
 //!    stop before the zone or clear it before `X`'s earliest possible arrival; behind `X`, it
 //!    kept the RSS longitudinal distance), nor the strongest braking of its action set (RSS's
 //!    proper response when nothing is safe).

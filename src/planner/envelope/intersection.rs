@@ -833,20 +833,17 @@ pub fn proper_response(
     params: &EnvelopeParams,
 ) -> bool {
     let lim = EgoLimits::new(space, game, params);
-    if is_safe(ix, me, &[other], accel, &lim, params) {
-        return true;
-    }
     let Some((_, s, v)) = route_state(me) else {
         return true;
     };
-    let (lo, hi) = accel_range(space);
-    if accel <= lo + 1e-9 {
-        return true;
-    }
     let cs: Vec<Constraint> = constraints(ix, me, &[other], &lim, params)
         .into_iter()
         .map(|x| x.1)
         .collect();
+    let (lo, hi) = accel_range(space);
+    if accel <= lo + 1e-9 || safe_under(s, v, accel, &cs, &lim) {
+        return true;
+    }
     let nothing_safe = match space {
         ActionSpace::Finite(list) => list.iter().all(|a| !safe_under(s, v, a.accel, &cs, &lim)),
         ActionSpace::Interval { lo, hi } => {
@@ -854,19 +851,4 @@ pub fn proper_response(
         }
     };
     nothing_safe && accel >= hi - 1e-9 && committed(s, v, (lo, hi), &cs, &lim)
-}
-
-/// Is acceleration `accel` safe for the ego `me` with respect to the single vehicle `other`
-/// (the envelope's rule for that pair alone)? Used for blame.
-pub fn safe_with_respect_to(
-    ix: &Intersection,
-    me: &Observed,
-    other: &Observed,
-    accel: f64,
-    space: &ActionSpace,
-    game: &GameConfig,
-    params: &EnvelopeParams,
-) -> bool {
-    let lim = EgoLimits::new(space, game, params);
-    is_safe(ix, me, &[other], accel, &lim, params)
 }
