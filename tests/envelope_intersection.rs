@@ -28,6 +28,17 @@ fn car(ix: &Intersection, id: u32, route: &str, s: f64, v: f64) -> Observed {
     }
 }
 
+/// The footprint `dims` with its centre at station `s` of route `r`.
+fn boxed(r: &Route, s: f64, dims: BoxDims) -> OrientedBox {
+    let q = r.path.pose(s);
+    OrientedBox {
+        x: q.x,
+        y: q.y,
+        heading: q.heading,
+        dims,
+    }
+}
+
 fn finite() -> ActionSpace {
     ActionSpace::accelerations(&[-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0])
 }
@@ -65,15 +76,6 @@ fn independently_safe_capped(
         unreachable!()
     };
     let (hold, dt, horizon) = (p.response_time.max(0.5), 0.05, 10.0);
-    let boxed = |r: &Route, s: f64, dims: BoxDims| {
-        let q = r.path.pose(s);
-        OrientedBox {
-            x: q.x,
-            y: q.y,
-            heading: q.heading,
-            dims,
-        }
-    };
     // Each other's footprints every 0.2 m along its route (and 60 m beyond its end).
     let tracks: Vec<(&Observed, f64, f64, EnvelopeParams, Vec<OrientedBox>)> = others
         .iter()
@@ -154,15 +156,6 @@ fn contact_at_constant_speed(me: &Observed, other: &Observed, a: f64) -> bool {
     ) = (&me.kinematics, &other.kinematics)
     else {
         unreachable!()
-    };
-    let boxed = |r: &Route, s: f64, dims: BoxDims| {
-        let q = r.path.pose(s);
-        OrientedBox {
-            x: q.x,
-            y: q.y,
-            heading: q.heading,
-            dims,
-        }
     };
     let (mut se, mut ve) = (*s, *v);
     (1..=200).any(|k| {
