@@ -52,11 +52,13 @@ fn crossers_that_keep_their_speed_are_believed_constant_speed() {
     }
 }
 
+/// ... and that the vehicles playing the game earn the envelope's trust by playing it: each
+/// is trusted at some decision of the episode (`beliefs.csv`'s `trusted` column).
 #[test]
 fn vehicles_that_play_the_game_stay_players() {
     let sc = intersection(&[]);
     let mut world = sc.build_world(RunOptions::default()).expect("world builds");
-    world.run(80).expect("runs");
+    let episode = pgame::sim::log::run_episode(&mut world, 4.0).expect("runs");
     let intentions = world
         .behaviour(AgentId(1))
         .and_then(|b| b.intentions())
@@ -64,6 +66,14 @@ fn vehicles_that_play_the_game_stay_players() {
     for id in 2..=5 {
         let b = intentions.belief(AgentId(id)).expect("tracked");
         assert_eq!(b.most_likely(), DriverKind::Player, "vehicle {id}: {b:?}");
+    }
+    let csv = episode.beliefs_csv();
+    for id in ["2", "3", "4", "5"] {
+        let trusted = csv.lines().skip(1).any(|l| {
+            let r: Vec<&str> = l.split(',').collect();
+            r[2] == id && r[10] == "1"
+        });
+        assert!(trusted, "vehicle {id} never trusted: {csv}");
     }
 }
 
@@ -115,10 +125,10 @@ fn the_episode_logs_each_decisions_beliefs() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next(),
-        Some("time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted")
+        Some("time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted,trusted")
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    assert!(rows.iter().all(|r| r.len() == 10 && r[1] == "1"), "{csv}");
+    assert!(rows.iter().all(|r| r.len() == 11 && r[1] == "1"), "{csv}");
     let last_time = rows.last().expect("rows")[0];
     for id in ["3", "4"] {
         let last = rows
@@ -138,4 +148,42 @@ fn the_episode_logs_each_decisions_beliefs() {
         assert_eq!(last[6], "player", "{last:?}");
         assert_eq!(last[9], "0", "{last:?}");
     }
+}
+
+/// The simulator logs every envelope restriction (`envelope.csv`, what `pgame simulate`
+/// writes): a row per decision of the envelope ego, and with the ego started 10 m before the
+/// box, the constant-speed crossers, which earn no trust, bind its choice by the crossing
+/// rule at some decision.
+#[test]
+fn the_episode_logs_each_decisions_envelope() {
+    let mut sc = intersection(&[3, 4]);
+    let ego = sc.ego;
+    for v in sc.vehicles.iter_mut().filter(|v| v.id == ego) {
+        v.envelope = Some(pgame::planner::envelope::EnvelopeParams::default());
+        v.s = 30.0;
+    }
+    let mut world = sc.build_world(RunOptions::default()).expect("world builds");
+    let episode = pgame::sim::log::run_episode(&mut world, 4.0).expect("runs");
+    assert!(episode.has_envelope());
+    let csv = episode.envelope_csv();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("time,decider,bound,minimal_risk,accel_min,accel_max,actions,binding")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 8, "one row per decision of the ego: {csv}");
+    assert!(rows.iter().all(|r| r.len() == 8 && r[1] == "1"), "{csv}");
+    for r in &rows {
+        let (lo, hi): (f64, f64) = (r[4].parse().unwrap(), r[5].parse().unwrap());
+        assert!((-3.0..=3.0).contains(&lo) && lo <= hi && hi <= 3.0, "{r:?}");
+        // A bound row names who bound it; an unbound one names nobody.
+        assert_eq!(r[2] == "1", !r[7].is_empty(), "{r:?}");
+    }
+    assert!(
+        rows.iter().any(|r| r[7]
+            .split(';')
+            .any(|b| b == "3:crossing" || b == "4:crossing")),
+        "{csv}"
+    );
 }

@@ -93,7 +93,15 @@ pub struct BeliefParams {
     /// A vehicle is *trusted* to play ([`Belief::trusted`]) once *player* is its most likely
     /// kind with at least this probability...
     pub trust_probability: f64,
-    /// ...after at least this many updates (the prior alone earns no trust).
+    /// ...and the equilibrium has predicted its acceleration within `trust_fit` standard
+    /// deviations (`accel_sigma`) at each of its last `trust_updates` updates. The posterior
+    /// only says which hypothesis explains the vehicle *best*; this says the best one
+    /// explains it *well*. A driver none of the hypotheses describes (one that draws its
+    /// accelerations at random) otherwise earns trust whenever its draw happens to land
+    /// nearer the equilibrium than the other hypotheses, however far from all of them.
+    pub trust_fit: f64,
+    /// Consecutive fitting updates trust needs (the prior alone earns no trust; one miss
+    /// withdraws it at once).
     pub trust_updates: u32,
 }
 
@@ -106,6 +114,7 @@ impl Default for BeliefParams {
             idm: IdmModel::default(),
             desired_speed_gain: 0.3,
             trust_probability: 0.8,
+            trust_fit: 1.0,
             trust_updates: 2,
         }
     }
@@ -132,6 +141,9 @@ pub struct Belief {
     pub desired_speed: f64,
     /// Updates so far.
     pub updates: u32,
+    /// Consecutive updates at which the equilibrium predicted the vehicle's acceleration
+    /// within `trust_fit` standard deviations (see [`BeliefParams::trust_fit`]).
+    pub player_fits: u32,
 }
 
 impl Belief {
@@ -140,6 +152,7 @@ impl Belief {
             probabilities: params.prior,
             desired_speed,
             updates: 0,
+            player_fits: 0,
         }
     }
     pub fn probability(&self, kind: DriverKind) -> f64 {
@@ -157,12 +170,12 @@ impl Belief {
     }
 
     /// Has the vehicle shown, by what it did, that it plays the game: *player* is its most
-    /// likely kind with probability at least `trust_probability`, after `trust_updates`
-    /// updates? The prior (0.5) earns no trust, and a vehicle whose accelerations the
-    /// equilibrium does not explain (one that ignores the others, or drives erratically)
-    /// loses it within a decision or two.
+    /// likely kind with probability at least `trust_probability`, and the equilibrium
+    /// predicted it well at each of its last `trust_updates` updates? The prior (0.5) earns
+    /// no trust, and a vehicle whose accelerations the equilibrium does not explain (one
+    /// that ignores the others, or drives erratically) loses it at the first miss.
     pub fn trusted(&self, params: &BeliefParams) -> bool {
-        self.updates >= params.trust_updates
+        self.player_fits >= params.trust_updates.max(1)
             && self.most_likely() == DriverKind::Player
             && self.probability(DriverKind::Player) >= params.trust_probability
     }
@@ -172,6 +185,13 @@ impl Belief {
     pub fn update(&mut self, observed: f64, predicted: &Predictions, params: &BeliefParams) {
         if !observed.is_finite() {
             return;
+        }
+        if let Some(p) = predicted.player {
+            if (observed - p).abs() <= params.trust_fit * params.accel_sigma {
+                self.player_fits = self.player_fits.saturating_add(1);
+            } else {
+                self.player_fits = 0;
+            }
         }
         let like = |p: f64| {
             let z = (observed - p) / params.accel_sigma;
@@ -390,6 +410,37 @@ mod tests {
             trusted += usize::from(b.trusted(&p));
         }
         assert!(trusted <= 8, "trusted at {trusted} of 40 decisions: {b:?}");
+    }
+
+    /// A driver none of the hypotheses describes: its accelerations land nearer the
+    /// equilibrium's prediction than the others', but far from all of them. The posterior
+    /// then makes it a player, since the equilibrium explains it *best*; trust needs the
+    /// equilibrium to explain it *well*, and is withheld.
+    #[test]
+    fn the_best_of_bad_explanations_earns_no_trust() {
+        let p = BeliefParams::default();
+        let mut b = Belief::new(&p, 5.0);
+        let pred = Predictions {
+            player: Some(1.0),
+            follower: 0.3,
+            constant: 0.0,
+        };
+        for _ in 0..6 {
+            b.update(2.5, &pred, &p);
+        }
+        assert_eq!(b.most_likely(), DriverKind::Player, "{b:?}");
+        assert!(
+            b.probability(DriverKind::Player) > p.trust_probability,
+            "{b:?}"
+        );
+        assert!(!b.trusted(&p), "{b:?}");
+        // Two predictions that fit earn it; the next miss withdraws it at once.
+        b.update(1.2, &pred, &p);
+        assert!(!b.trusted(&p), "one fit is not enough: {b:?}");
+        b.update(0.9, &pred, &p);
+        assert!(b.trusted(&p), "{b:?}");
+        b.update(2.0, &pred, &p);
+        assert!(!b.trusted(&p), "{b:?}");
     }
 
     #[test]

@@ -33,6 +33,9 @@ pub struct BeliefReport {
     pub id: AgentId,
     pub belief: Belief,
     pub most_likely: DriverKind,
+    /// Trusted to play ([`Belief::trusted`]): the envelope's crossing rule gave it the
+    /// players' shorter acceleration time.
+    pub trusted: bool,
 }
 
 /// The scene prepared for one decision.
@@ -118,6 +121,7 @@ impl Intentions {
 
     /// Every belief except `me`'s, by id.
     pub fn reports(&self, me: AgentId) -> Vec<BeliefReport> {
+        let params = *self.beliefs.params();
         let mut out: Vec<BeliefReport> = self
             .beliefs
             .iter()
@@ -126,6 +130,7 @@ impl Intentions {
                 id,
                 belief: *b,
                 most_likely: b.most_likely(),
+                trusted: b.trusted(&params),
             })
             .collect();
         out.sort_by_key(|r| r.id);

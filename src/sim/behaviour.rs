@@ -204,7 +204,7 @@ impl Behaviour {
                     }
                     None => &world.config().planner,
                 };
-                let (mut game, _restriction) =
+                let (mut game, restriction) =
                     build_restricted_game(world.env(), v.id, &observed, cfg)?;
                 // The ego starts from its stitched state, and a command-driven ego holds its
                 // lane change in progress: its own game.
@@ -234,11 +234,14 @@ impl Behaviour {
                 let k = game
                     .index_of(v.id)
                     .ok_or(SimError::UnknownVehicle { id: v.id.0 })?;
+                // Held until the next decision: a strategy that saturates at the desired
+                // speed within the step is executed as its mean acceleration.
+                let action = game.executed(k, &solution.profile[k]);
+                let mut plan = PlanInfo::of(solution, players);
+                plan.envelope = restriction;
                 Ok(Decision {
-                    // Held until the next decision: a strategy that saturates at the desired
-                    // speed within the step is executed as its mean acceleration.
-                    action: game.executed(k, &solution.profile[k]),
-                    plan: Some(PlanInfo::of(solution, players)),
+                    action,
+                    plan: Some(plan),
                 })
             }
             Behaviour::NeWithIntentions { solver, decider } => {
@@ -272,6 +275,7 @@ impl Behaviour {
                     solver.as_ref(),
                 )?;
                 let mut plan = PlanInfo::of(decided.plan.solution, decided.plan.players);
+                plan.envelope = decided.plan.envelope;
                 plan.beliefs = decided
                     .beliefs
                     .iter()

@@ -418,11 +418,12 @@ impl Episode {
 
     /// Every decider's belief about every other vehicle, per decision, as CSV
     /// (`beliefs.csv`): probabilities of player / follower / constant speed, the most
-    /// likely kind, the estimated desired speed, and whether the game held the vehicle to
-    /// its prediction. Fixed formatting: reproducible.
+    /// likely kind, the estimated desired speed, whether the game held the vehicle to its
+    /// prediction, and whether the envelope trusted it to play. Fixed formatting:
+    /// reproducible.
     pub fn beliefs_csv(&self) -> String {
         let mut out = String::from(
-            "time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted\n",
+            "time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted,trusted\n",
         );
         for d in self.steps.iter().flat_map(|s| s.decisions.iter()) {
             let Some(plan) = &d.plan else { continue };
@@ -431,16 +432,66 @@ impl Episode {
                 // Writing to a String cannot fail.
                 let _ = writeln!(
                     out,
-                    "{:.3},{},{},{p:.6},{f:.6},{c:.6},{},{:.6},{},{}",
+                    "{:.3},{},{},{p:.6},{f:.6},{c:.6},{},{:.6},{},{},{}",
                     d.time,
                     d.id.0,
                     b.id.0,
                     b.most_likely.name(),
                     b.belief.desired_speed,
                     b.belief.updates,
-                    u8::from(*predicted)
+                    u8::from(*predicted),
+                    u8::from(b.trusted)
                 );
             }
+        }
+        out
+    }
+
+    /// Whether any decision was restricted by a safety envelope.
+    pub fn has_envelope(&self) -> bool {
+        self.steps
+            .iter()
+            .flat_map(|s| s.decisions.iter())
+            .any(|d| d.plan.as_ref().is_some_and(|p| p.envelope.is_some()))
+    }
+
+    /// Every envelope restriction, per decision, as CSV (`envelope.csv`): whether it removed
+    /// actions, whether no action was safe (the set is the minimal-risk action), the
+    /// accelerations left (lowest, highest; and how many for a finite set), and the vehicles
+    /// that bound the choice with their rules (`id:rule`, `;`-separated, nearest first).
+    /// Fixed formatting: reproducible.
+    pub fn envelope_csv(&self) -> String {
+        use crate::game::ActionSpace;
+        let mut out =
+            String::from("time,decider,bound,minimal_risk,accel_min,accel_max,actions,binding\n");
+        for d in self.steps.iter().flat_map(|s| s.decisions.iter()) {
+            let Some(r) = d.plan.as_ref().and_then(|p| p.envelope.as_ref()) else {
+                continue;
+            };
+            let (lo, hi, n) = match &r.actions {
+                ActionSpace::Interval { lo, hi } => (*lo, *hi, String::new()),
+                ActionSpace::Finite(a) => {
+                    let (lo, hi) = a.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |m, x| {
+                        (m.0.min(x.accel), m.1.max(x.accel))
+                    });
+                    (lo, hi, a.len().to_string())
+                }
+            };
+            let binding: Vec<String> = r
+                .binding
+                .iter()
+                .map(|b| format!("{}:{}", b.by.0, b.rule.name()))
+                .collect();
+            // Writing to a String cannot fail.
+            let _ = writeln!(
+                out,
+                "{:.3},{},{},{},{lo:.6},{hi:.6},{n},{}",
+                d.time,
+                d.id.0,
+                u8::from(r.bound),
+                u8::from(r.minimal_risk),
+                binding.join(";")
+            );
         }
         out
     }

@@ -248,6 +248,8 @@ pub struct PlanInfo {
     /// A planner with intentions: its belief about each other vehicle in the scene after
     /// this decision, and whether the game held it to a prediction (empty otherwise).
     pub beliefs: Vec<(crate::planner::intentions::BeliefReport, bool)>,
+    /// The safety envelope's restriction of the decider's strategy set, when one applied.
+    pub envelope: Option<crate::planner::envelope::Restriction>,
 }
 
 impl PlanInfo {
@@ -263,6 +265,7 @@ impl PlanInfo {
             profile: solution.profile,
             trace: solution.trace,
             beliefs: Vec::new(),
+            envelope: None,
         }
     }
 }

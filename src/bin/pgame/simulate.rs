@@ -152,6 +152,9 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     if episode.has_beliefs() {
         write("beliefs.csv", episode.beliefs_csv())?;
     }
+    if episode.has_envelope() {
+        write("envelope.csv", episode.envelope_csv())?;
+    }
     #[cfg(feature = "mcap")]
     if let Some(p) = &args.mcap {
         let f = std::fs::File::create(p).with_context(|| format!("creating {}", p.display()))?;

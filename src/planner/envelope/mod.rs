@@ -173,6 +173,18 @@ pub enum Rule {
     Crossing,
 }
 
+impl Rule {
+    /// Its snake_case name, as serialized.
+    pub fn name(self) -> &'static str {
+        match self {
+            Rule::Longitudinal => "longitudinal",
+            Rule::LaneChange => "lane_change",
+            Rule::Lateral => "lateral",
+            Rule::Crossing => "crossing",
+        }
+    }
+}
+
 /// One vehicle that bound the choice, and by which rule.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Binding {
