@@ -402,14 +402,15 @@ mod tests {
                 assert!(!b.trusted(&p), "{b:?}");
             }
         }
-        // Random accelerations (an erratic driver) do not earn it back.
+        // Random accelerations (an erratic driver) do not earn it back: that takes two draws
+        // in a row within 0.5 m/s^2 of the equilibrium (about 1 in 36).
         let mut trusted = 0;
         for _ in 0..40 {
             let eq = rng.gen_range(-1.0..1.0);
             b.update(rng.gen_range(-3.0..3.0), &pred(eq), &p);
             trusted += usize::from(b.trusted(&p));
         }
-        assert!(trusted <= 8, "trusted at {trusted} of 40 decisions: {b:?}");
+        assert!(trusted <= 2, "trusted at {trusted} of 40 decisions: {b:?}");
     }
 
     /// A driver none of the hypotheses describes: its accelerations land nearer the
