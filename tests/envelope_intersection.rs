@@ -437,6 +437,47 @@ fn continuous_restriction_is_one_safe_interval() {
     }
 }
 
+/// The envelope is invariant along its own boundary: an ego that holds the highest kept
+/// yielding action (it stops exactly at the zone entry) can still stop before the zone at
+/// the next decision, also when the station observed then is off by up to half a
+/// millimetre (stations are projected from positions). Without the comparison's
+/// tolerance, a micrometre of that error left nothing safe, and the ego at the line
+/// counted itself committed to the zone.
+#[test]
+fn holding_the_edge_of_the_yielding_set_leaves_braking_safe_at_the_next_decision() {
+    let ix = ix();
+    let p = EnvelopeParams::default();
+    let space = ActionSpace::paper_interval();
+    let game = GameConfig::default();
+    // The crosser too near to go first: the set is "yield", [-3, hi], where holding hi and
+    // then braking stops the ego exactly at the zone entry.
+    let me = car(&ix, 1, "south_straight", 30.0, 5.0);
+    let other = car(&ix, 3, "west_straight", 32.0, 5.0);
+    let r = restrict(&ix, &me, &[&other], &space, &game, &p);
+    let ActionSpace::Interval { lo, hi } = r.actions else {
+        panic!("{r:?}")
+    };
+    assert!(
+        !r.minimal_risk && lo == -3.0 && hi > -3.0 && hi < 3.0,
+        "{r:?}"
+    );
+    let (s1, v1) = pgame::game::advance_1d(30.0, 5.0, hi, 0.5);
+    for error in [0.0, 1e-6, 1e-5, 1e-4, 5e-4] {
+        let me = car(&ix, 1, "south_straight", s1 + error, v1);
+        let other = car(&ix, 3, "west_straight", 32.0 + 2.5, 5.0);
+        let r = restrict(&ix, &me, &[&other], &space, &game, &p);
+        assert!(!r.minimal_risk, "station error {error}: {r:?}");
+        assert!(
+            accels(&r.actions).contains(&-3.0),
+            "station error {error}: {r:?}"
+        );
+        assert!(
+            independently_safe(&me, std::slice::from_ref(&other), -3.0, &p),
+            "station error {error}"
+        );
+    }
+}
+
 #[test]
 fn the_others_arrival_interval_is_bounded_by_their_limits() {
     let p = EnvelopeParams::default();

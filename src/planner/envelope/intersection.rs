@@ -62,8 +62,12 @@
 //! The safe set is a finite union of intervals. A finite set keeps its safe actions; for an
 //! interval the predicate is evaluated on a 0.05 m/s^2 grid and each run of safe points is
 //! widened by bisection towards its unsafe neighbours (every end is itself safe), and one
-//! piece is kept ([`choose_piece`]). With no safe action the set is the minimal-risk action:
-//! the strongest braking, unless the ego can no longer stop before a zone it has entered and
+//! piece is kept ([`choose_piece`]). When no action is strictly safe but the strongest braking
+//! is safe within a millimetre (the observation error of an ego that braked to the line,
+//! [`STATION_TOLERANCE`]), that braking is kept as a safe action. With no safe action the set
+//! is the minimal-risk action:
+//! the strongest braking, unless the ego can no longer stop before a zone it has entered (its
+//! own extent, not only the margin before it) and
 //! can still clear it before the crosser arrives at its present speed (then the largest
 //! acceleration: stopping would leave it in the crossing path, [`committed`]).
 
@@ -83,6 +87,18 @@ const ZONE_STEP: f64 = 0.25;
 
 /// Bisection iterations on an acceleration interval (6 m/s^2 wide: ~1e-11 m/s^2).
 const BISECTIONS: usize = 40;
+
+/// Tolerance of the "stops at or before" comparisons when nothing is strictly safe, m. The
+/// ends of a safe interval are found by bisection, so the action kept there stops the ego
+/// *at* a zone entry or a leader's limit, and the state observed at the next decision stops
+/// it there only up to the observation's own error (stations are projected from positions:
+/// about 1e-6 m per decision, which accumulates while the ego brakes to the line). Strictly,
+/// braking was then "unsafe", nothing was safe, and the ego, standing at the line, counted
+/// itself committed to the zone. So when no action is strictly safe, the strongest braking
+/// is kept as a safe action (not the minimal-risk one) if it is safe within this tolerance:
+/// it is the continuation of the plan kept at the last decision. A millimetre is far below
+/// the footprint pad (0.3 m) and the margin.
+const STATION_TOLERANCE: f64 = 1e-3;
 
 /// Interval of centre stations on each route where the two footprints can overlap.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -415,13 +431,15 @@ fn rear_on(me: &Observed, other: &Observed, at: f64) -> Option<f64> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Constraint {
     /// Stop before `entry` or clear `exit` before `early` (ego stations include `margin`);
-    /// `nominal` is when the other reaches its zone holding its current speed (only for the
-    /// choice of the minimal-risk action, [`committed`]).
+    /// `nominal` is when the other reaches its zone holding its current speed, and `zone`
+    /// the zone's own entry, without the margin (both only for the choice of the
+    /// minimal-risk action, [`committed`]).
     Crossing {
         entry: f64,
         exit: f64,
         early: f64,
         nominal: f64,
+        zone: f64,
     },
     /// Stop at or before `limit` (the leader's stopping point minus lengths and margin), and
     /// the current gap must be positive.
@@ -452,6 +470,7 @@ fn constraint(
             exit: z.ego.1 + p.margin,
             early: arrival_interval(so, vo, z.other.0, &p.for_vehicle(other)).0,
             nominal: time_to_cover(z.other.0 - so, vo, 0.0),
+            zone: z.ego.0,
         }),
         Relation::Leader { station } => {
             // Where the leader's footprint begins along the ego's route, now and where it
@@ -502,7 +521,10 @@ fn plan_stop(s: f64, v: f64, a: f64, go_until: Option<f64>, lim: &EgoLimits) -> 
 /// not do: "clear the first zone" and "stop before the second" must be one trajectory). The
 /// plans tried: brake right after the hold (stop before every zone), and for each `m`, go
 /// until the `m` nearest crossing zones (by entry) are cleared, then brake before the rest.
-fn safe_under(s: f64, v: f64, a: f64, cs: &[Constraint], lim: &EgoLimits) -> bool {
+///
+/// `tol` (m) relaxes every "stops at or before" comparison (0 for the safe set, see
+/// [`STATION_TOLERANCE`]).
+fn safe_under(s: f64, v: f64, a: f64, cs: &[Constraint], lim: &EgoLimits, tol: f64) -> bool {
     let mut crossings: Vec<(f64, f64, f64)> = cs
         .iter()
         .filter_map(|c| match *c {
@@ -531,17 +553,19 @@ fn safe_under(s: f64, v: f64, a: f64, cs: &[Constraint], lim: &EgoLimits) -> boo
         let cleared = crossings[..m]
             .iter()
             .all(|&(_, exit, early)| arrival_time(s, v, a, exit, lim) < early);
-        let stopped = crossings[m..].iter().all(|&(entry, _, _)| stop <= entry);
+        let stopped = crossings[m..]
+            .iter()
+            .all(|&(entry, _, _)| stop <= entry + tol);
         cleared
             && stopped
             && cs.iter().all(|c| match *c {
                 Constraint::Crossing { .. } => true,
-                Constraint::Leader { limit, .. } => stop <= limit,
+                Constraint::Leader { limit, .. } => stop <= limit + tol,
                 Constraint::MergingFollower {
                     merge,
                     follower_limit,
                     gap_ok,
-                } => stop <= merge || (gap_ok && stop >= follower_limit),
+                } => stop <= merge + tol || (gap_ok && stop >= follower_limit - tol),
             })
     })
 }
@@ -577,7 +601,7 @@ pub fn is_safe(
         .into_iter()
         .map(|x| x.1)
         .collect();
-    safe_under(s, v, a, &cs, lim)
+    safe_under(s, v, a, &cs, lim, 0.0)
 }
 
 /// Closed sub-intervals of an acceleration range (sorted, disjoint).
@@ -696,7 +720,9 @@ pub fn restrict(
         .capped(game.saturate_at_desired.then_some(me.desired_speed));
     let cs = constraints(road, me, others, &lim, params);
     let all: Vec<Constraint> = cs.iter().map(|x| x.1).collect();
-    let ok = |a: f64| safe_under(sa, va, a, &all, &lim);
+    let ok = |a: f64| safe_under(sa, va, a, &all, &lim, 0.0);
+    // Nothing strictly safe, but the strongest braking within the observation's error.
+    let braking_holds = || safe_under(sa, va, range.0, &all, &lim, STATION_TOLERANCE);
     // Vehicles that bind: some action of the set is unsafe with that vehicle alone.
     let probes: Vec<f64> = match space {
         ActionSpace::Finite(list) => list.iter().map(|a| a.accel).collect(),
@@ -707,7 +733,11 @@ pub fn restrict(
                 .collect()
         }
     };
-    let alone_binds = |c: &Constraint| probes.iter().any(|&a| !safe_under(sa, va, a, &[*c], &lim));
+    let alone_binds = |c: &Constraint| {
+        probes
+            .iter()
+            .any(|&a| !safe_under(sa, va, a, &[*c], &lim, 0.0))
+    };
     // When no vehicle binds alone (only their combination does), every constraining vehicle
     // is listed.
     let any_alone = cs.iter().any(|(_, c)| alone_binds(c));
@@ -732,7 +762,12 @@ pub fn restrict(
     let (actions, minimal_risk) = match space {
         ActionSpace::Finite(list) => {
             let keep: Vec<Action> = list.iter().copied().filter(|a| ok(a.accel)).collect();
-            if keep.is_empty() {
+            if keep.is_empty() && braking_holds() {
+                (
+                    ActionSpace::Finite(vec![minimal_risk_action(list, false)]),
+                    false,
+                )
+            } else if keep.is_empty() {
                 (
                     ActionSpace::Finite(vec![minimal_risk_action(list, evacuate)]),
                     true,
@@ -745,6 +780,7 @@ pub fn restrict(
             let pieces = safe_intervals(*lo, *hi, &ok);
             match choose_piece(&pieces, nominal_accel(me, &lim, (*lo, *hi))) {
                 Some((a, b)) => (ActionSpace::Interval { lo: a, hi: b }, false),
+                None if braking_holds() => (ActionSpace::Interval { lo: *lo, hi: *lo }, false),
                 None => {
                     let a = if evacuate { *hi } else { *lo };
                     (ActionSpace::Interval { lo: a, hi: a }, true)
@@ -768,11 +804,12 @@ pub fn restrict(
 /// Must the ego evacuate a conflict zone rather than brake, when no action is safe?
 ///
 /// Yes when it has passed the point of no return of a crossing zone it has not cleared (even
-/// the strongest braking `lowest`, held and then `lim.brake`, stops it beyond the zone's
-/// entry), no vehicle leads it in its lane, and at the largest action `highest` it clears
-/// every such zone before the vehicle crossing there arrives *holding its current speed*,
-/// while still able to stop before every other zone it has not entered. Braking would then
-/// leave it standing in a crossing path; otherwise braking is the lesser risk.
+/// the strongest braking `lowest`, held and then `lim.brake`, stops it beyond the zone's own
+/// entry: inside the crossing path, not only inside the margin before it), no vehicle leads
+/// it in its lane, and at the largest action `highest` it clears every such zone before the
+/// vehicle crossing there arrives *holding its current speed*, while still able to stop
+/// before every other zone it has not entered. Braking would then leave it standing in a
+/// crossing path; otherwise braking is the lesser risk.
 fn committed(
     s: f64,
     v: f64,
@@ -789,21 +826,25 @@ fn committed(
             entry,
             exit,
             nominal,
+            zone,
             ..
-        } => Some((entry, exit, nominal)),
+        } => Some((entry, exit, nominal, zone)),
         _ => None,
     });
     let (inside, rest): (Vec<_>, Vec<_>) = crossings
-        .filter(|&(_, exit, _)| s < exit)
-        .partition(|&(entry, _, _)| stop > entry);
+        .filter(|&(_, exit, _, _)| s < exit)
+        .partition(|&(_, _, _, zone)| stop > zone + STATION_TOLERANCE);
     let Some(go_until) = inside.iter().map(|c| c.1).reduce(f64::max) else {
         return false;
     };
     let clears = inside
         .iter()
-        .all(|&(_, exit, nominal)| arrival_time(s, v, highest, exit, lim) < nominal);
+        .all(|&(_, exit, nominal, _)| arrival_time(s, v, highest, exit, lim) < nominal);
     let then_stop = plan_stop(s, v, highest, Some(go_until), lim);
-    clears && rest.iter().all(|&(entry, _, _)| then_stop <= entry)
+    clears
+        && rest
+            .iter()
+            .all(|&(entry, _, _, _)| then_stop <= entry + STATION_TOLERANCE)
 }
 
 /// The minimal-risk action of a finite set: its strongest braking (lowest acceleration,
@@ -841,13 +882,15 @@ pub fn proper_response(
         .map(|x| x.1)
         .collect();
     let (lo, hi) = accel_range(space);
-    if accel <= lo + 1e-9 || safe_under(s, v, accel, &cs, &lim) {
+    if accel <= lo + 1e-9 || safe_under(s, v, accel, &cs, &lim, 0.0) {
         return true;
     }
     let nothing_safe = match space {
-        ActionSpace::Finite(list) => list.iter().all(|a| !safe_under(s, v, a.accel, &cs, &lim)),
+        ActionSpace::Finite(list) => list
+            .iter()
+            .all(|a| !safe_under(s, v, a.accel, &cs, &lim, 0.0)),
         ActionSpace::Interval { lo, hi } => {
-            safe_intervals(*lo, *hi, &|a| safe_under(s, v, a, &cs, &lim)).is_empty()
+            safe_intervals(*lo, *hi, &|a| safe_under(s, v, a, &cs, &lim, 0.0)).is_empty()
         }
     };
     nothing_safe && accel >= hi - 1e-9 && committed(s, v, (lo, hi), &cs, &lim)
