@@ -1986,14 +1986,11 @@ fn belief_messages(d: &Decided) -> Vec<VehicleBelief> {
         .collect()
 }
 
-/// The envelope's rule names (their snake_case serde names), one per binding vehicle.
+/// The envelope's rule names ([`crate::planner::envelope::Rule::name`]), one per binding vehicle.
 fn rule_names(r: &Restriction) -> Vec<String> {
     r.binding
         .iter()
-        .map(|b| match serde_json::to_value(b.rule) {
-            Ok(serde_json::Value::String(name)) => name,
-            _ => format!("{:?}", b.rule),
-        })
+        .map(|b| b.rule.name().to_string())
         .collect()
 }
 

@@ -233,3 +233,22 @@ pub fn restrict(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Rule;
+
+    /// The names the status and the logs print are the serialized ones.
+    #[test]
+    fn rule_names_are_their_serde_names() {
+        for rule in [
+            Rule::Longitudinal,
+            Rule::LaneChange,
+            Rule::Lateral,
+            Rule::Crossing,
+        ] {
+            let serialized = serde_json::to_value(rule).expect("serializes");
+            assert_eq!(serialized, serde_json::Value::String(rule.name().into()));
+        }
+    }
+}
