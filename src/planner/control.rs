@@ -114,7 +114,7 @@ pub fn highway_path(
     out
 }
 
-/// [m] a vehicle farther than this from its lane's centre is between two lanes (a lane
+/// \[m\] a vehicle farther than this from its lane's centre is between two lanes (a lane
 /// change under way, see [`hold_lane_change`]). The lane driver's arrival tolerance is
 /// 0.05 m; half a metre leaves a settled vehicle's small offsets alone.
 pub const BETWEEN_LANES: f64 = 0.5;

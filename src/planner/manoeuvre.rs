@@ -28,11 +28,11 @@ use crate::road::Highway;
 use crate::vehicle::{wrap_angle, VehicleState};
 use crate::GameError;
 
-/// [m] a change has settled once the vehicle is this close to the target lane's centre
+/// \[m\] a change has settled once the vehicle is this close to the target lane's centre
 /// (the offset below which [`control::hold_lane_change`] sees a vehicle as in its lane) ...
 pub const SETTLED_OFFSET: f64 = control::BETWEEN_LANES;
 
-/// [rad] ... and its heading is this close to the road's (2 deg: at 27 m/s the vehicle
+/// \[rad\] ... and its heading is this close to the road's (2 deg: at 27 m/s the vehicle
 /// then drifts sideways at under 1 m/s, no longer crossing lanes). The lane driver's own
 /// changes end with about 0.2 deg left.
 pub const SETTLED_HEADING: f64 = 2.0 * std::f64::consts::PI / 180.0;

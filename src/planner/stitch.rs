@@ -42,7 +42,7 @@ use crate::vehicle::VehicleState;
 /// plan.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StitchTolerance {
-    /// [m] across the road. Apollo re-plans beyond 0.5 m, for a tracking law that follows
+    /// \[m\] across the road. Apollo re-plans beyond 0.5 m, for a tracking law that follows
     /// its own smooth trajectories within centimetres. The plan here is the paper's lane
     /// driver, whose turn-out is a steering step (-10 deg for one step) no rate-limited
     /// plant follows: pure pursuit is up to 1 m behind it laterally for a moment in every
@@ -52,7 +52,7 @@ pub struct StitchTolerance {
     /// lane: the vehicle is still nearer the plan's lateral position than the next lane's
     /// centre.
     pub lateral: f64,
-    /// [m] along the road (Apollo's 2.5 m): well below a car length.
+    /// \[m\] along the road (Apollo's 2.5 m): well below a car length.
     pub longitudinal: f64,
 }
 

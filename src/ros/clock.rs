@@ -14,9 +14,9 @@
 
 use std::time::Instant;
 
-/// [ns] A forward step larger than this is a jump (logged, grid re-anchored).
+/// \[ns\] A forward step larger than this is a jump (logged, grid re-anchored).
 pub const FORWARD_JUMP_NS: i64 = 10_000_000_000;
-/// [ns] A forward step larger than this is implausible (rejected).
+/// \[ns\] A forward step larger than this is implausible (rejected).
 pub const IMPLAUSIBLE_NS: i64 = 86_400_000_000_000;
 /// Consecutive, mutually consistent implausible samples after which they are believed.
 pub const WILD_ACCEPT_AFTER: u32 = 10;
@@ -39,9 +39,9 @@ pub enum Verdict {
     First,
     /// An ordinary step (forward within [`FORWARD_JUMP_NS`], or none).
     Step,
-    /// Backward from `from` [ns]: a new episode.
+    /// Backward from `from` \[ns\]: a new episode.
     Back { from: i64 },
-    /// Forward by `by` [ns], beyond [`FORWARD_JUMP_NS`].
+    /// Forward by `by` \[ns\], beyond [`FORWARD_JUMP_NS`].
     Forward { by: i64 },
     /// Not believed; ROS time stays where it was.
     Rejected,
@@ -67,7 +67,7 @@ pub struct ClockFilter {
 }
 
 impl ClockFilter {
-    /// The last accepted time [ns].
+    /// The last accepted time \[ns\].
     pub fn last(&self) -> Option<i64> {
         self.last
     }

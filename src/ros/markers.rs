@@ -57,13 +57,13 @@ pub const PALETTE: [ColorRGBA; 8] = [
     rgba(0.2, 0.2, 0.55, 1.0),
 ];
 
-/// [m] height of the footprint boxes (a car's, roughly).
+/// \[m\] height of the footprint boxes (a car's, roughly).
 const BOX_HEIGHT: f64 = 1.5;
-/// [m] width of the trajectory and outline lines.
+/// \[m\] width of the trajectory and outline lines.
 const LINE_WIDTH: f64 = 0.25;
-/// [m] how far the envelope outline stands off the binding vehicle's footprint.
+/// \[m\] how far the envelope outline stands off the binding vehicle's footprint.
 const OUTLINE_MARGIN: f64 = 0.4;
-/// [m] height of the text lines and of the first line above the ground.
+/// \[m\] height of the text lines and of the first line above the ground.
 const TEXT_HEIGHT: f64 = 1.2;
 const TEXT_Z: f64 = 4.0;
 

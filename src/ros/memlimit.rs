@@ -16,7 +16,7 @@
 /// Environment variable with the ceiling in MiB (`0` or `off`: no ceiling).
 pub const LIMIT_ENV: &str = "PGAME_MEMORY_LIMIT_MB";
 
-/// Default ceiling [MiB] of private writable memory.
+/// Default ceiling \[MiB\] of private writable memory.
 pub const DEFAULT_LIMIT_MB: u64 = 1024;
 
 /// The ceiling asked for by the value of [`LIMIT_ENV`] (None: no ceiling).
@@ -34,7 +34,7 @@ pub fn limit_from_env(v: Option<&str>) -> Result<Option<u64>, String> {
 }
 
 /// Lowers the soft `RLIMIT_DATA` to `mb` MiB (never above the hard limit, never raises
-/// it). Returns the limit in effect [bytes].
+/// it). Returns the limit in effect \[bytes\].
 pub fn set_data_limit(mb: u64) -> Result<u64, String> {
     let want = mb.saturating_mul(1 << 20);
     let mut cur = libc::rlimit {

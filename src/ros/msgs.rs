@@ -120,7 +120,7 @@ ros_message!(Clock, "rosgraph_msgs", "Clock");
 /// `ackermann_msgs/msg/AckermannDrive` (all `float32`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct AckermannDrive {
-    /// [rad] desired front wheel steering angle, positive left.
+    /// \[rad\] desired front wheel steering angle, positive left.
     pub steering_angle: f32,
     /// [rad/s] desired steering rate; 0 = as fast as possible.
     pub steering_angle_velocity: f32,
@@ -200,25 +200,25 @@ ros_message!(DiagnosticArray, "diagnostic_msgs", "DiagnosticArray");
 pub struct VehicleState {
     pub header: Header,
     pub id: u32,
-    /// [m]
+    /// \[m\]
     pub x: f64,
-    /// [m]
+    /// \[m\]
     pub y: f64,
     /// [m/s]
     pub speed: f64,
-    /// [rad] heading
+    /// \[rad\] heading
     pub phi: f64,
-    /// [rad] slip angle
+    /// \[rad\] slip angle
     pub beta: f64,
-    /// [m]
+    /// \[m\]
     pub length: f64,
-    /// [m]
+    /// \[m\]
     pub width: f64,
     /// Lane index from the right, or [`VehicleState::LANE_UNKNOWN`].
     pub lane: i32,
     /// Intersection route name; empty = none.
     pub route: String,
-    /// [m] station along `route` if known (see the `.msg`).
+    /// \[m\] station along `route` if known (see the `.msg`).
     pub station: f64,
     /// [m/s] NaN or 0 = unknown.
     pub desired_speed: f64,
@@ -261,7 +261,7 @@ pub struct PredictedTrajectory {
     pub acceleration: f64,
     /// `LANE_CHANGE_*`
     pub lane_change: i8,
-    /// [s]
+    /// \[s\]
     pub dt: f64,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
@@ -301,16 +301,16 @@ pub struct PlannerStatus {
     pub manoeuvre: String,
     /// [m/s^2]
     pub acceleration: f64,
-    /// [rad]
+    /// \[rad\]
     pub steering_angle: f64,
     pub lane_change: i8,
     pub solver: String,
     pub solver_status: String,
     pub potential: f64,
     pub ne_gap: f64,
-    /// [s]
+    /// \[s\]
     pub solve_time: f64,
-    /// [s]
+    /// \[s\]
     pub time_budget: f64,
     pub num_agents: u32,
     pub iterations: u32,

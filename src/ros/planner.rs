@@ -47,11 +47,11 @@ use super::msgs::{self, PlannerStatus, PredictedTrajectory, VehicleBelief};
 /// Planner parameters (`params/planner.yaml`), validated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerConfig {
-    /// [s] time between decisions (ROS time).
+    /// \[s\] time between decisions (ROS time).
     pub decision_period: f64,
-    /// [s] inputs older than this trigger the fallback.
+    /// \[s\] inputs older than this trigger the fallback.
     pub state_timeout: f64,
-    /// [s] wall-time budget of one game build + solve.
+    /// \[s\] wall-time budget of one game build + solve.
     pub time_budget: f64,
     /// Solver name (see [`solver_names`]).
     pub solver: String,
@@ -59,7 +59,7 @@ pub struct PlannerConfig {
     pub max_vehicles: usize,
     /// Most agents put into one game (the ego and the nearest others).
     pub max_agents: usize,
-    /// [m] vehicles farther than this from the ego are left out of the game (0 = none).
+    /// \[m\] vehicles farther than this from the ego are left out of the game (0 = none).
     pub interaction_range: f64,
     /// [m/s] desired speed of vehicles that do not say theirs.
     pub default_desired_speed: f64,
@@ -67,7 +67,7 @@ pub struct PlannerConfig {
     pub ego_desired_speed: f64,
     /// [m/s^2] deceleration of the fallback command (> 0; applied as -value).
     pub fallback_deceleration: f64,
-    /// Road: number of lanes, lane width [m], length [m].
+    /// Road: number of lanes, lane width \[m\], length \[m\].
     pub lanes: usize,
     pub lane_width: f64,
     pub road_length: f64,
@@ -79,7 +79,7 @@ pub struct PlannerConfig {
     pub frame_id: String,
     /// [m/s] plausibility bound on speeds of incoming vehicles.
     pub max_speed: f64,
-    /// [m] intersection: vehicles farther than this from their route are rejected.
+    /// \[m\] intersection: vehicles farther than this from their route are rejected.
     pub route_tolerance: f64,
     /// Timing statistics file written at shutdown (empty = none).
     pub stats_file: String,
@@ -87,10 +87,10 @@ pub struct PlannerConfig {
     pub scenario: String,
     /// SCHED_FIFO priority of the decision and watchdog threads (0 = normal scheduling).
     pub thread_priority: i64,
-    /// [s] with the system clock, the decision thread busy-waits this long before each
+    /// \[s\] with the system clock, the decision thread busy-waits this long before each
     /// decision instant instead of sleeping.
     pub spin_before: f64,
-    /// [Hz] `/ego/command` rate between decisions (ROS time).
+    /// \[Hz\] `/ego/command` rate between decisions (ROS time).
     pub control_rate: f64,
     /// The path-tracking law (`control.*`).
     pub pursuit: PurePursuitParams,
@@ -813,25 +813,25 @@ impl Rejection {
     }
 }
 
-/// [m] Smallest plausible body dimension. `VehicleState.msg` documents `length` and
+/// \[m\] Smallest plausible body dimension. `VehicleState.msg` documents `length` and
 /// `width` as required and `> 0` (no "0 = unknown", unlike `desired_speed`), so 0 and -0
 /// are invalid; this floor also refuses denormals and other sizes no road user has.
 pub const MIN_BODY_SIZE: f64 = 0.1;
-/// [m] Longest plausible body (a long road train is about 25 m).
+/// \[m\] Longest plausible body (a long road train is about 25 m).
 pub const MAX_BODY_LENGTH: f64 = 30.0;
-/// [m] Widest plausible body (wide loads are about 4.5 m).
+/// \[m\] Widest plausible body (wide loads are about 4.5 m).
 pub const MAX_BODY_WIDTH: f64 = 5.0;
-/// [rad] Headings are accepted within +-2 pi (one turn either way: a sender that does not
+/// \[rad\] Headings are accepted within +-2 pi (one turn either way: a sender that does not
 /// wrap its yaw, or wraps it to [0, 2 pi), is still understood) and normalised to
 /// (-pi, pi] as the .msg documents ([`normalized_heading`]); beyond that the number is
 /// not a heading any sender meant and the vehicle is rejected.
 pub const MAX_HEADING: f64 = 2.0 * std::f64::consts::PI;
-/// [lanes] Highway: a vehicle whose reference point lies farther than this many lane widths
+/// \[lanes\] Highway: a vehicle whose reference point lies farther than this many lane widths
 /// outside the road edges is not on this road (an ego there gets the fallback).
 pub const OFF_ROAD_MARGIN: f64 = 0.5;
-/// [bytes] Longest accepted `route` name.
+/// \[bytes\] Longest accepted `route` name.
 pub const MAX_ROUTE_BYTES: usize = 64;
-/// [bytes] Longest accepted `header.frame_id` (the `frame_id` parameter's limit: the ego's
+/// \[bytes\] Longest accepted `header.frame_id` (the `frame_id` parameter's limit: the ego's
 /// is copied into every outgoing message when that parameter is empty).
 pub const MAX_FRAME_ID_BYTES: usize = 256;
 
@@ -952,7 +952,7 @@ pub struct Screened {
 pub struct Command {
     /// [m/s^2] within the action bounds.
     pub acceleration: f64,
-    /// [rad] within the steering limit.
+    /// \[rad\] within the steering limit.
     pub steering_angle: f64,
     /// [m/s] expected speed after one decision period.
     pub speed: f64,
@@ -1067,7 +1067,7 @@ fn on_the_road(road: &Highway, v: &msgs::VehicleState) -> Result<(), (Rejection,
     Ok(())
 }
 
-/// A published `station` is used when its pose is this close to the published `x, y` [m].
+/// A published `station` is used when its pose is this close to the published `x, y` \[m\].
 pub const STATION_AGREEMENT: f64 = 0.1;
 
 /// The node's planner: the library's decision core ([`Decider`]: tracks, beliefs, envelope,

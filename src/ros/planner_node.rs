@@ -202,15 +202,15 @@ impl Shared {
 /// Timing samples for the benchmark.
 #[derive(Default)]
 struct Stats {
-    /// [s] period between consecutive `/ego/command` publications (wall time).
+    /// \[s\] period between consecutive `/ego/command` publications (wall time).
     periods: Vec<f64>,
-    /// [s] decision trigger → command published, minus the solve.
+    /// \[s\] decision trigger → command published, minus the solve.
     overheads: Vec<f64>,
-    /// [s] solve times.
+    /// \[s\] solve times.
     solves: Vec<f64>,
-    /// [s] how late the decision thread woke after each instant (system clock).
+    /// \[s\] how late the decision thread woke after each instant (system clock).
     wake_late: Vec<f64>,
-    /// [s] period between consecutive `/ego/command` publications of the control loop and
+    /// \[s\] period between consecutive `/ego/command` publications of the control loop and
     /// the decisions together (wall time, system clock).
     command_periods: Vec<f64>,
     /// Commands published between decisions.
@@ -918,7 +918,7 @@ fn publish_clock_silence(
 }
 
 /// Waits (on the system clock) until `target_ns`: sleeps in slices of at most 50 ms until
-/// `spin_ns` before it, then spins. Returns how late it is at return [s], or None on stop.
+/// `spin_ns` before it, then spins. Returns how late it is at return \[s\], or None on stop.
 fn sleep_until_wall(target_ns: i64, spin_ns: i64, stop: &AtomicBool) -> Option<f64> {
     loop {
         if stop.load(Ordering::Acquire) {

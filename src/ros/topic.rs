@@ -25,7 +25,7 @@ pub struct TopicArgs {
 pub enum TopicCommand {
     /// List the ROS 2 topics discovered on ROS_DOMAIN_ID, with their types.
     List {
-        /// How long to listen for discovery [s].
+        /// How long to listen for discovery \[s\].
         #[arg(long, default_value_t = 2.0)]
         wait: f64,
         /// Also show how many publishers and subscribers each topic has.

@@ -5,7 +5,7 @@
 //! - **IDM** (M. Treiber, A. Hennecke, D. Helbing, "Congested traffic states in empirical
 //!   observations and microscopic simulations", Phys. Rev. E 62, 1805, 2000, eqs. (1)-(2)):
 //!   `a_IDM = a [1 - (v/v0)^delta - (s*/s)^2]`, `s* = s0 + max(0, v T + v dv / (2 sqrt(a b)))`,
-//!   with `s` the gap between bumpers (each vehicle's own length, [`SimVehicle::dims`]) and
+//!   with `s` the gap between bumpers (each vehicle's own length, [`SimVehicle::dims`](super::world::SimVehicle::dims)) and
 //!   `dv = v - v_leader`. Car parameters of that paper's Table I: `a = 0.73 m/s^2`,
 //!   `b = 1.67 m/s^2`, `T = 1.6 s`, `s0 = 2 m`, `delta = 4` ([`IdmModel::treiber2000_car`]).
 //! - **Trucks** ([`IdmModel::truck`]): the truck set of A. Kesting, M. Treiber, D. Helbing,
@@ -26,7 +26,7 @@
 //!
 //! # What a driver sees
 //! Every vehicle occupies the lanes its footprint covers laterally, and while a lane change is
-//! under way ([`LaneDriver::changing`]) also its target lane: a vehicle moving into my lane is
+//! under way ([`LaneDriver::changing`](crate::vehicle::LaneDriver::changing)) also its target lane: a vehicle moving into my lane is
 //! a leader or follower there from the moment it starts, as a signalling driver would be.
 //! A driver judges the others with its own IDM parameters (it cannot know theirs) and their
 //! desired speeds. A vehicle does not start a new change while one is in progress; during a

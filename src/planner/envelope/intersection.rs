@@ -64,12 +64,12 @@
 //! widened by bisection towards its unsafe neighbours (every end is itself safe), and one
 //! piece is kept ([`choose_piece`]). When no action is strictly safe but the strongest braking
 //! is safe within a millimetre (the observation error of an ego that braked to the line,
-//! [`STATION_TOLERANCE`]), that braking is kept as a safe action. With no safe action the set
+//! `STATION_TOLERANCE`), that braking is kept as a safe action. With no safe action the set
 //! is the minimal-risk action:
 //! the strongest braking, unless the ego can no longer stop before a zone it has entered (its
 //! own extent, not only the margin before it) and
 //! can still clear it before the crosser arrives at its present speed (then the largest
-//! acceleration: stopping would leave it in the crossing path, [`committed`]).
+//! acceleration: stopping would leave it in the crossing path, `committed`).
 
 use super::{Binding, EnvelopeParams, Restriction, Rule};
 use crate::game::{Action, ActionSpace, GameConfig, Kinematics};
