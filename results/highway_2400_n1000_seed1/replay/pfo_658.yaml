@@ -23,6 +23,7 @@ game:
   tie_break: 1.0e-6
   tie_break_seed: 0
   saturate_at_desired: true
+  return_after_box: false
 tanh_box:
   dxc: 7.0
   dyc: 4.5
@@ -140,6 +141,8 @@ vehicles:
     ego_brake: 6.0
     ego_max_accel: 3.0
     others_max_accel: 2.0
+    others_accel_time: 60.0
+    players_accel_time: 0.5
     others_max_brake: 6.0
     others_min_brake: 4.0
     margin: 1.0

@@ -23,6 +23,7 @@ game:
   tie_break: 1.0e-6
   tie_break_seed: 0
   saturate_at_desired: false
+  return_after_box: false
 tanh_box:
   dxc: 7.0
   dyc: 4.5
