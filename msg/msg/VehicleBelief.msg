@@ -12,3 +12,8 @@ float64 desired_speed        # [m/s] estimated (the announced one when VehicleSt
 uint32 updates               # observations the belief rests on (0 = the prior only)
 bool predicted               # true: this decision's game held it to its most likely model's prediction
                              # (a non-strategic vehicle) instead of optimising its action
+bool trusted                 # true: trusted to play: player is its most likely kind with p_player >= 0.8
+                             # and the equilibrium predicted its mean acceleration within 0.5 m/s^2 at
+                             # each of its last 2 updates. At a crossing the safety envelope
+                             # then lets it gain speed only for players_accel_time, not for the whole
+                             # crossing (a wider safe set for the ego); the first miss withdraws it

@@ -290,6 +290,9 @@ pub struct VehicleBelief {
     pub updates: u32,
     /// Held to its prediction in this decision's game.
     pub predicted: bool,
+    /// Trusted to play ([`crate::planner::beliefs::Belief::trusted`]): the intersection envelope's
+    /// crossing rule gives it the players' shorter acceleration time.
+    pub trusted: bool,
 }
 ros_message!(VehicleBelief, "pgame_msgs", "VehicleBelief");
 

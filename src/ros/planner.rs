@@ -1981,6 +1981,7 @@ fn belief_messages(d: &Decided) -> Vec<VehicleBelief> {
                 desired_speed: b.belief.desired_speed,
                 updates: b.belief.updates,
                 predicted: d.is_predicted(b.id),
+                trusted: b.trusted,
             }
         })
         .collect()
@@ -2768,11 +2769,56 @@ mod tests {
         assert_ne!(b.most_likely, "player", "{b:?}");
         assert!(b.p_player < 0.5, "{b:?}");
         assert!(b.predicted, "{b:?}");
+        assert!(!b.trusted, "{b:?}");
         assert!(b.updates >= 5, "{b:?}");
         assert!((b.desired_speed - 20.0).abs() < 1.0, "{b:?}");
         let sum = b.p_player + b.p_follower + b.p_constant_speed;
         assert!((sum - 1.0).abs() < 1e-9, "{b:?}");
         // Without intentions the paper's planner: no beliefs, every vehicle a player.
         assert!(run("intentions:=false").beliefs.is_empty());
+    }
+
+    /// The other side: a car that does what the game predicted for it at the last decision
+    /// (the acceleration of its `/planner/status` prediction) earns trust, and the status
+    /// says so; trust never comes without *player* being likely.
+    #[test]
+    fn a_car_that_plays_the_predicted_equilibrium_is_reported_trusted() {
+        let p = Planner::new(cfg_with(&["-p", "intentions:=true"])).expect("planner");
+        let mut other = car(2, 40.0, 0, 24.0);
+        let mut trusted_at = None;
+        for k in 0..12 {
+            let t = 0.5 * k as f64;
+            let ego = car(1, 25.0 * t, 1, 25.0);
+            p.observe(std::slice::from_ref(&other), t);
+            let status = p
+                .decide(&ego, std::slice::from_ref(&other), t, None)
+                .expect("decision")
+                .status;
+            let b = status
+                .beliefs
+                .iter()
+                .find(|b| b.id == 2)
+                .expect("a belief about car 2");
+            assert!(
+                !b.trusted || (b.most_likely == "player" && b.p_player >= 0.8),
+                "{b:?}"
+            );
+            if b.trusted && trusted_at.is_none() {
+                trusted_at = Some(k);
+            }
+            let a = status
+                .predictions
+                .iter()
+                .find(|q| q.id == 2)
+                .map(|q| q.acceleration)
+                .unwrap_or_else(|| panic!("no prediction for car 2: {:?}", status.predictions));
+            other.x += other.speed * 0.5 + 0.5 * a * 0.25;
+            other.speed += a * 0.5;
+        }
+        let k = trusted_at.expect("car 2 trusted at some decision");
+        assert!(
+            k >= 2,
+            "trusted after {k} decisions, before two fitting updates"
+        );
     }
 }

@@ -77,6 +77,9 @@ def test_peer_gets_commands_at_20_hz_and_status_and_path_at_the_decision_rate(ns
             assert b["most_likely"] in ("player", "follower", "constant_speed"), b
             assert math.isfinite(b["desired_speed"]) and b["desired_speed"] > 0.0, b
             assert b["id"] != 0 and b["predicted"] in (False, True), b
+            # trust (the envelope's) only for a likely player
+            assert b["trusted"] in (False, True), b
+            assert not b["trusted"] or (b["most_likely"] == "player" and b["p_player"] >= 0.8), b
     assert all(b["updates"] >= 3 for b in normal[-1]["beliefs"]), normal[-1]["beliefs"]
     s = normal[-1]
     assert s["num_agents"] == 4  # ego + the 3 cars of the scene
