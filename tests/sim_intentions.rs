@@ -112,6 +112,13 @@ fn a_game_with_predicted_vehicles_is_still_an_exact_potential_game() {
     assert!(r.cycles_checked > 0);
 }
 
+/// The rows of a log CSV, split at commas, after checking its header line.
+fn csv_rows<'a>(csv: &'a str, header: &str) -> Vec<Vec<&'a str>> {
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some(header), "{csv}");
+    lines.map(|l| l.split(',').collect()).collect()
+}
+
 /// The simulator logs the beliefs (`beliefs.csv`, what `pgame simulate` writes): every
 /// decision of the ego has a row per other vehicle, and the constant-speed crossers end up
 /// believed constant speed and held to their predictions by the game.
@@ -122,12 +129,10 @@ fn the_episode_logs_each_decisions_beliefs() {
     let episode = pgame::sim::log::run_episode(&mut world, 4.0).expect("runs");
     assert!(episode.has_beliefs());
     let csv = episode.beliefs_csv();
-    let mut lines = csv.lines();
-    assert_eq!(
-        lines.next(),
-        Some("time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted,trusted")
+    let rows = csv_rows(
+        &csv,
+        "time,decider,id,p_player,p_follower,p_constant_speed,most_likely,desired_speed,updates,predicted,trusted",
     );
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert!(rows.iter().all(|r| r.len() == 11 && r[1] == "1"), "{csv}");
     let last_time = rows.last().expect("rows")[0];
     for id in ["3", "4"] {
@@ -166,12 +171,10 @@ fn the_episode_logs_each_decisions_envelope() {
     let episode = pgame::sim::log::run_episode(&mut world, 4.0).expect("runs");
     assert!(episode.has_envelope());
     let csv = episode.envelope_csv();
-    let mut lines = csv.lines();
-    assert_eq!(
-        lines.next(),
-        Some("time,decider,bound,minimal_risk,accel_min,accel_max,actions,binding")
+    let rows = csv_rows(
+        &csv,
+        "time,decider,bound,minimal_risk,accel_min,accel_max,actions,binding",
     );
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 8, "one row per decision of the ego: {csv}");
     assert!(rows.iter().all(|r| r.len() == 8 && r[1] == "1"), "{csv}");
     for r in &rows {
