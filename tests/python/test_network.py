@@ -119,7 +119,7 @@ def test_planner_and_traffic_node_on_two_hosts_over_a_lossy_link(two_hosts, bin_
         drain(at_a)
         ev = collect(at_b, WINDOW)
         sent = drain(at_a)
-        dec, cmd = periods(ev, "status"), periods(ev, "cmd")
+        dec, cmd, sent_cmd = periods(ev, "status"), periods(ev, "cmd"), periods(sent, "cmd")
         f = dict(decision_median=statistics.median(dec) if dec else None,
                  decision_max=max(dec, default=None),
                  command_median=statistics.median(cmd) if cmd else None,
@@ -127,9 +127,9 @@ def test_planner_and_traffic_node_on_two_hosts_over_a_lossy_link(two_hosts, bin_
                  commands_per_s=len(cmd) / WINDOW,
                  fallbacks=sum(1 for e in ev if e.get("topic") == "status" and e["fallback"]),
                  published_decisions_per_s=len(periods(sent, "status")) / WINDOW,
-                 published_commands_per_s=len(periods(sent, "cmd")) / WINDOW,
+                 published_commands_per_s=len(sent_cmd) / WINDOW,
                  # what A's own peer saw (no loss on the host): a stall of the planner itself
-                 published_command_max_gap=max(periods(sent, "cmd"), default=None))
+                 published_command_max_gap=max(sent_cmd, default=None))
         print(f"{tenths * 10} % loss: " + ", ".join(f"{k} {v:.3f}" for k, v in f.items() if v is not None))
         return f
 
