@@ -31,11 +31,11 @@ use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 use pgame::ros::args::{parse_ros_args, ParamValue, Params, Range};
-use pgame::ros::clock::ClockFilter;
+use pgame::ros::dds::clock::ClockFilter;
+use pgame::ros::dds::params_srv::{from_raw, list_names, ParamStore};
+use pgame::ros::dds::service::{classify, RawPayload};
 use pgame::ros::msgs::*;
-use pgame::ros::params_srv::{from_raw, list_names, ParamStore};
 use pgame::ros::planner::{apply_scenario_defaults, Planner, PlannerConfig, PLANNER_PARAMS};
-use pgame::ros::service::{classify, RawPayload};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 use ros2_client::dds::rustdds::bytes::Bytes;

@@ -1,22 +1,14 @@
-//! The ROS 2 edge: wire types, `--ros-args`, the DDS node wrapper, the planner and traffic
-//! nodes and the topic tools. Nothing outside `src/ros/` and the node binaries imports it,
+//! The ROS 2 edge: wire types, `--ros-args`, the DDS node base (`dds/`), the planner and
+//! traffic nodes and the topic tools. Nothing outside `src/ros/` and the node binaries imports it,
 //! and it is the only place that knows DDS (`ros2-client`, pinned in Cargo.toml).
 
 pub mod args;
-pub mod clock;
-pub mod discovery;
-pub mod liveness;
+pub mod dds;
 pub mod markers;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;
-pub mod memlimit;
 pub mod msgs;
-pub mod node;
-pub mod params_srv;
 pub mod planner;
 pub mod planner_node;
-pub mod security;
-pub mod service;
 pub mod topic;
 pub mod traffic_node;
-pub mod type_description;

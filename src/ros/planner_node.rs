@@ -33,7 +33,7 @@
 //!
 //! # Sim time (`use_sim_time`)
 //! `/clock` is read best effort (any publisher's QoS matches) and every sample is judged
-//! ([`super::clock`]): a backward jump starts a new episode (grid, inputs and stamps
+//! ([`super::dds::clock`]): a backward jump starts a new episode (grid, inputs and stamps
 //! reset), a jump of whole periods re-anchors the grid at the new time, an implausible
 //! sample is rejected; while the clock is silent for `state_timeout` of wall time the
 //! fallback goes out once per period of wall time, stamped with the time it is stuck at.
@@ -50,10 +50,11 @@ use futures::StreamExt;
 use ros2_client::dds::Publisher;
 
 use super::args::USE_SIM_TIME;
-use super::clock::ClockCounts;
+use super::dds::clock::{system_time_ns, ClockCounts, SimClock};
+use super::dds::logging;
+use super::dds::node::RosNode;
+use super::dds::params_srv::ParamStore;
 use super::msgs::*;
-use super::node::{self, system_time_ns, RosNode, SimClock};
-use super::params_srv::ParamStore;
 use super::planner::{
     apply_scenario_defaults, Decision, EgoPlan, Planner, PlannerConfig, Rejection, PLANNER_PARAMS,
 };
@@ -284,7 +285,7 @@ pub fn main_with_args(argv: Vec<String>) -> anyhow::Result<()> {
         let use_sim_time = params.bool(USE_SIM_TIME)?;
         run(&mut ros, cfg, use_sim_time).await
     });
-    node::quiet_transport();
+    logging::quiet_transport();
     rt.shutdown_timeout(Duration::from_millis(300));
     r
 }
@@ -338,7 +339,10 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         diag: ros.publisher::<DiagnosticArray>("/diagnostics")?,
         path: ros.publisher::<Path>("/planner/path")?,
         markers: ros.publisher::<MarkerArray>("/planner/markers")?,
-        names: super::discovery::watch(&ros.domain_participant(), &ros.fully_qualified_name())?,
+        names: super::dds::discovery::watch(
+            &ros.domain_participant(),
+            &ros.fully_qualified_name(),
+        )?,
     };
     let clock = if use_sim_time {
         RosClock::Sim(ros.sim_clock()?)
@@ -492,7 +496,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         _ = tokio::signal::ctrl_c() => {}
         _ = sigterm.recv() => {}
     }
-    super::liveness::shutting_down();
+    super::dds::liveness::shutting_down();
     shared.stop.store(true, Ordering::Release);
     shared.notify();
     let joined = tokio::time::timeout(
@@ -519,7 +523,7 @@ struct Pubs {
     path: Publisher<Path>,
     markers: Publisher<MarkerArray>,
     /// One name, one node: its status goes with every `/diagnostics`.
-    names: super::discovery::NameCheck,
+    names: super::dds::discovery::NameCheck,
 }
 
 /// Where a decision goes: the four topics (a recorder in the tests).

@@ -11,8 +11,9 @@ use anyhow::{bail, Context as _};
 use futures::StreamExt;
 
 use super::args::RosArgs;
+use super::dds::logging;
+use super::dds::node::RosNode;
 use super::msgs::*;
-use super::node::{self, RosNode};
 
 /// `pgame topic ...`
 #[derive(Debug, clap::Args)]
@@ -123,7 +124,7 @@ pub fn ros_topic_of_dds(dds: &str) -> Option<String> {
 }
 
 fn tool_node(name: &str) -> anyhow::Result<RosNode> {
-    node::init_logging(None);
+    logging::init_logging(None);
     let args = RosArgs {
         rosout: false,
         ..Default::default()
@@ -178,7 +179,7 @@ pub fn run(args: TopicArgs) -> anyhow::Result<()> {
                 dispatch_relay(&mut node, &from, &to, &msg_type, count).await
             }
         };
-        node::quiet_transport();
+        logging::quiet_transport();
         r
     });
     rt.shutdown_timeout(Duration::from_millis(200));

@@ -29,8 +29,9 @@ use futures::StreamExt;
 use ros2_client::dds::Publisher;
 
 use super::args::{checks, ParamDecl, ParamValue, Params, Range};
+use super::dds::logging;
+use super::dds::node::RosNode;
 use super::msgs::*;
-use super::node::{self, RosNode};
 use crate::game::{Action, Environment};
 use crate::planner::control::ActuatorParams;
 use crate::sim::log::{self as episode_log, RunningSummary};
@@ -453,7 +454,7 @@ pub fn main_with_args(argv: Vec<String>) -> anyhow::Result<()> {
         let cfg = config(&ros.params())?;
         run(&mut ros, cfg).await
     });
-    node::quiet_transport();
+    logging::quiet_transport();
     rt.shutdown_timeout(Duration::from_millis(300));
     r
 }

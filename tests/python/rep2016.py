@@ -1,6 +1,6 @@
 """REP 2016 type descriptions and REP 2011 RIHS01 hashes from .msg/.srv text, written for
 the tests from the REP and from rosidl_generator_type_description's algorithm (Jazzy),
-independently of the Rust implementation (src/ros/type_description.rs), which it checks.
+independently of the Rust implementation (src/ros/dds/type_description.rs), which it checks.
 
 - A .msg file is parsed into fields (constants and comments dropped); its types are mapped
   to IDL as rosidl_adapter does (`byte` -> octet, `char` -> uint8) and to the ids of

@@ -23,7 +23,8 @@ use std::path::{Path, PathBuf};
 
 use ros2_client::dds::{Context, ContextOptions};
 
-use super::node::NodeError;
+use super::error::NodeError;
+pub use super::error::SecurityError;
 
 /// The enclave's files, in the order they are checked (`rmw_dds_common`'s names).
 pub const SECURITY_FILES: [&str; 6] = [
@@ -82,24 +83,6 @@ pub enum SecurityPlan {
     Unsecured { warning: String },
     /// Secured with the enclave's files in `dir`.
     Secure { enclave: String, dir: PathBuf },
-}
-
-/// Why a secured node cannot start.
-#[derive(Debug, thiserror::Error, PartialEq)]
-#[non_exhaustive]
-pub enum SecurityError {
-    #[error("SECURITY ERROR: ROS_SECURITY_ENABLE is true, ROS_SECURITY_STRATEGY is Enforce and ROS_SECURITY_KEYSTORE is not set")]
-    NoKeystore,
-    #[error("SECURITY ERROR: directory '{0}' does not exist (enclave not in the keystore)")]
-    NoEnclave(PathBuf),
-    #[error("SECURITY ERROR: couldn't find all security files in '{dir}': missing {missing}")]
-    MissingFiles { dir: PathBuf, missing: String },
-    #[error("SECURITY ERROR: ROS_SECURITY_STRATEGY is Enforce but this build has no DDS Security (build with `--features security`)")]
-    NotBuilt,
-    #[error("SECURITY ERROR: {file}: {reason}")]
-    BadFile { file: PathBuf, reason: String },
-    #[error("SECURITY ERROR: the DDS participant refused the security files in '{dir}': {reason}")]
-    Refused { dir: PathBuf, reason: String },
 }
 
 /// Decides, as `rcl_get_security_options_from_environment` and the RMW do, whether and

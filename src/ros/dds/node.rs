@@ -6,302 +6,25 @@
 //! The nodes made by [`RosNode::create`] set their memory ceiling (memlimit.rs) and run
 //! the DDS-liveness watchdog (liveness.rs).
 //!
-//! This file and `params_srv.rs` are the only ones that touch the `ros2-client` API; an
-//! upgrade of the pinned version should touch nothing else.
+//! The files of `dds/` are where the `ros2-client` API is used (outside them only its
+//! `Publisher` type and the CDR serializer are named), so an upgrade of the pinned version
+//! touches this directory and little else.
 
-use std::sync::{Arc, Mutex, OnceLock};
-use std::time::Duration;
+use std::sync::Arc;
 
 use futures::StreamExt;
 use ros2_client::dds::{Context, Node, Publisher, ServiceMapping, Subscription};
-use ros2_client::qos::{Durability, History, QosProfile, Reliability, WhenFull};
+use ros2_client::qos::QosProfile;
 use ros2_client::{MessageTypeName, Name, NodeName, NodeOptions};
 
-use super::args::{self, ArgsError, ParamDecl, Params, RosArgs};
-use super::clock::{ClockCounts, ClockFilter, Verdict};
-use super::msgs::{Clock, RosMessage, Time};
+use super::clock::{system_time_ns, SimClock};
+use super::env::{domain_id_from_env, service_mapping_from_env};
+use super::error::NodeError;
+use super::logging::{attach_rosout, init_logging};
 use super::params_srv::ParamStore;
-
-/// The system clock in nanoseconds since the epoch (0 if it is before 1970).
-pub fn system_time_ns() -> i64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::SystemTime::UNIX_EPOCH)
-        .ok()
-        .and_then(|d| i64::try_from(d.as_nanos()).ok())
-        .unwrap_or(0)
-}
-
-/// Errors of node creation and I/O set-up.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum NodeError {
-    #[error(transparent)]
-    Args(#[from] ArgsError),
-    #[error("ROS_DOMAIN_ID `{0}` is not an integer in 0..=232")]
-    BadDomainId(String),
-    #[error("invalid ROS name `{name}`: {reason}")]
-    BadName { name: String, reason: String },
-    #[error("DDS: {0}")]
-    Dds(String),
-    #[error("{0}")]
-    Config(String),
-    #[error(transparent)]
-    Security(#[from] super::security::SecurityError),
-}
-
-/// QoS for our topics: the ROS 2 default (reliable, volatile, keep last 10).
-///
-/// Reliability and durability are announced in discovery as set here; the history depth
-/// is not: RustDDS 0.15.1 keeps no history in its publication/subscription data and never
-/// sends `PID_HISTORY`, so peers assume the DDS default (keep last 1) in
-/// `ros2 topic info -v`. Only a patched RustDDS can change that; the local writer and
-/// reader caches do keep 10.
-pub fn default_qos() -> QosProfile {
-    QosProfile::publisher_default()
-        .reliability(Reliability::Reliable {
-            when_full: WhenFull::Wait(Duration::from_millis(50)),
-        })
-        .durability(Durability::Volatile)
-        .history(History::KeepLast { depth: 10 })
-}
-
-/// QoS of our `/clock` subscription: best effort, keep last 1 (rclcpp's and rclpy's
-/// `ClockQoS`). A best-effort reader matches reliable and best-effort publishers alike
-/// (`ros2 bag play --clock`, Gazebo, our traffic node); a reliable one would refuse the
-/// best-effort ones, and then nothing is ever decided.
-pub fn clock_qos() -> QosProfile {
-    QosProfile::publisher_default()
-        .reliability(Reliability::BestEffort)
-        .durability(Durability::Volatile)
-        .history(History::KeepLast { depth: 1 })
-}
-
-/// `/parameter_events` as rclcpp declares it: reliable, volatile, keep last 1000.
-pub fn parameter_events_qos() -> QosProfile {
-    default_qos().history(History::KeepLast { depth: 1000 })
-}
-
-/// The request/reply mapping `RMW_IMPLEMENTATION` pins for the parameter services:
-/// Cyclone's own for `rmw_cyclonedds_cpp`, the "Enhanced" one for Fast DDS and Connext
-/// (in its default "extended" mode); `None` (unset or another RMW) serves both, each
-/// request in the mapping it came in (see `service.rs`).
-pub fn service_mapping_from_env(rmw: Option<&str>) -> Option<ServiceMapping> {
-    match rmw.map(str::trim) {
-        Some(r) if r.contains("cyclonedds") => Some(ServiceMapping::Cyclone),
-        Some(r) if r.contains("fastrtps") || r.contains("fastdds") || r.contains("connext") => {
-            Some(ServiceMapping::Enhanced)
-        }
-        _ => None,
-    }
-}
-
-/// The logger name rcl gives a node: its fully qualified name without the leading slash,
-/// namespaces joined by dots (`/car1/pgame_planner` -> `car1.pgame_planner`), which is
-/// what `/rosout` consumers (rqt_console, `ros2 run ... --log-level NAME:=debug`) match on.
-pub fn rcl_logger_name(fully_qualified: &str) -> String {
-    fully_qualified.trim_start_matches('/').replace('/', ".")
-}
-
-/// Parses `ROS_DOMAIN_ID` (unset or empty means 0).
-pub fn domain_id_from_env(v: Option<&str>) -> Result<u16, NodeError> {
-    match v.map(str::trim) {
-        None | Some("") => Ok(0),
-        Some(s) => match s.parse::<u16>() {
-            Ok(d) if d <= 232 => Ok(d),
-            _ => Err(NodeError::BadDomainId(s.to_string())),
-        },
-    }
-}
-
-// ---------------------------------------------------------------------------------------
-// Logging: env_logger to the terminal, and our own records also to /rosout.
-
-struct RosLogger {
-    inner: env_logger::Logger,
-    rosout: OnceLock<(ros2_client::dds::NodeLoggingHandle, String)>,
-}
-
-impl log::Log for RosLogger {
-    fn enabled(&self, metadata: &log::Metadata) -> bool {
-        self.inner.enabled(metadata)
-    }
-    fn log(&self, record: &log::Record) {
-        if !self.inner.matches(record) {
-            return;
-        }
-        if QUIET_TRANSPORT.load(std::sync::atomic::Ordering::Relaxed)
-            && !record.target().starts_with("pgame")
-        {
-            return;
-        }
-        self.inner.log(record);
-        if record.target().starts_with("pgame") {
-            if let Some((handle, name)) = self.rosout.get() {
-                use ros2_client::dds::RosoutRaw;
-                let level = match record.level() {
-                    log::Level::Error => ros2_client::log::LogLevel::Error,
-                    log::Level::Warn => ros2_client::log::LogLevel::Warn,
-                    log::Level::Info => ros2_client::log::LogLevel::Info,
-                    log::Level::Debug | log::Level::Trace => ros2_client::log::LogLevel::Debug,
-                };
-                handle.rosout_raw(
-                    ros2_client::builtin_interfaces::Time::now(),
-                    level,
-                    name,
-                    &record.args().to_string(),
-                    record.file().unwrap_or(""),
-                    record.module_path().unwrap_or(""),
-                    record.line().unwrap_or(0),
-                );
-            }
-        }
-    }
-    fn flush(&self) {
-        self.inner.flush()
-    }
-}
-
-static LOGGER: OnceLock<&'static RosLogger> = OnceLock::new();
-static QUIET_TRANSPORT: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-/// From now on, drop the transport's log records (RustDDS reports its own orderly
-/// teardown as errors). Call it when the node is about to shut down.
-pub fn quiet_transport() {
-    QUIET_TRANSPORT.store(true, std::sync::atomic::Ordering::Relaxed);
-}
-
-/// The default log filter: our messages at `info`, the DDS transport's only when they are
-/// errors (RustDDS warns a lot, harmlessly, at start and stop). RustDDS's discovery database
-/// is silenced: ros2-client still creates a local `/clock` topic of type
-/// `builtin_interfaces/Time` for its spinner (which we no longer run, see
-/// [`RosNode::start`]) while ROS (and we) use `rosgraph_msgs/Clock`, which it reports as an
-/// "inconsistent topic" error. `RUST_LOG` or
-/// `--ros-args --log-level FILTER` replace it.
-pub const DEFAULT_LOG_FILTER: &str =
-    "warn,pgame=info,rustdds=error,rustdds::discovery::discovery_db=off,ros2_client=error";
-
-/// Installs the logger once per process. `filter` overrides `RUST_LOG` and the default.
-pub fn init_logging(filter: Option<&str>) {
-    if LOGGER.get().is_some() {
-        return;
-    }
-    let mut b = env_logger::Builder::new();
-    match (filter, std::env::var("RUST_LOG").ok()) {
-        (Some(f), _) => b.parse_filters(&normalise_level(f)),
-        (None, Some(env)) if !env.trim().is_empty() => b.parse_filters(&env),
-        _ => b.parse_filters(DEFAULT_LOG_FILTER),
-    };
-    b.format_timestamp_millis();
-    let inner = b.build();
-    let max = inner.filter();
-    let logger: &'static RosLogger = Box::leak(Box::new(RosLogger {
-        inner,
-        rosout: OnceLock::new(),
-    }));
-    if log::set_logger(logger).is_ok() {
-        log::set_max_level(max);
-        let _ = LOGGER.set(logger);
-    }
-}
-
-/// ROS log levels (`DEBUG`, `info`, ...) as filters for our crate, transport kept quiet.
-fn normalise_level(f: &str) -> String {
-    let l = f.trim().to_ascii_lowercase();
-    match l.as_str() {
-        "debug" | "info" | "warn" | "error" | "trace" => {
-            format!("warn,pgame={l},rustdds=error,rustdds::discovery::discovery_db=off,ros2_client=error")
-        }
-        "fatal" => "error".to_string(),
-        _ => f.to_string(),
-    }
-}
-
-// ---------------------------------------------------------------------------------------
-
-/// A hook called on every `/clock` message (from the subscription task; keep it short).
-pub type ClockHook = Arc<dyn Fn() + Send + Sync>;
-
-/// A simulated-time source fed by `/clock` (`rosgraph_msgs/Clock`), every sample judged
-/// by a [`ClockFilter`] (backward = new episode, implausible = rejected; see clock.rs).
-#[derive(Clone, Default)]
-pub struct SimClock {
-    state: Arc<Mutex<ClockFilter>>,
-    notify: Arc<tokio::sync::Notify>,
-    hooks: Arc<Mutex<Vec<ClockHook>>>,
-}
-
-impl SimClock {
-    /// The latest accepted `/clock` time, if any arrived.
-    pub fn now(&self) -> Option<Time> {
-        self.state
-            .lock()
-            .ok()
-            .and_then(|g| g.last())
-            .map(Time::from_nanos)
-    }
-    /// Anomaly counters; `back_jumps` is also the episode number.
-    pub fn counts(&self) -> ClockCounts {
-        self.state.lock().map(|g| g.counts).unwrap_or_default()
-    }
-    /// How long ago (wall time) the last sample was accepted; None before the first.
-    pub fn silent_for(&self) -> Option<Duration> {
-        self.state
-            .lock()
-            .ok()
-            .and_then(|g| g.last_accepted_at())
-            .map(|at| at.elapsed())
-    }
-    /// Offers a sample (the subscription task does; public for tests and replays).
-    pub fn offer(&self, t: Time) -> Verdict {
-        let t_ns = t.to_nanos();
-        let (verdict, counts) = match self.state.lock() {
-            Ok(mut g) => (g.offer(t_ns), g.counts),
-            Err(_) => return Verdict::Rejected,
-        };
-        let secs = |ns: i64| ns as f64 * 1e-9;
-        match verdict {
-            Verdict::Back { from } => log::warn!(
-                target: "pgame::ros",
-                "/clock jumped back from {:.3} s to {:.3} s: a new episode ({} so far)",
-                secs(from),
-                secs(t_ns),
-                counts.back_jumps
-            ),
-            Verdict::Forward { by } => log::warn!(
-                target: "pgame::ros",
-                "/clock jumped forward by {:.3} s to {:.3} s",
-                secs(by),
-                secs(t_ns)
-            ),
-            Verdict::Rejected if counts.rejected.is_power_of_two() => log::warn!(
-                target: "pgame::ros",
-                "/clock sample at {:.3} s rejected as implausible ({} so far)",
-                secs(t_ns),
-                counts.rejected
-            ),
-            _ => {}
-        }
-        if verdict.accepted() {
-            self.notify.notify_waiters();
-            let hooks: Vec<ClockHook> = self.hooks.lock().map(|h| h.clone()).unwrap_or_default();
-            for h in hooks {
-                h();
-            }
-        }
-        verdict
-    }
-    /// Calls `hook` on every accepted `/clock` message (lets a plain thread wait for the
-    /// clock).
-    pub fn on_change(&self, hook: ClockHook) {
-        if let Ok(mut h) = self.hooks.lock() {
-            h.push(hook);
-        }
-    }
-    /// Waits until a `/clock` message arrives (or returns at once if `timeout` passes).
-    pub async fn changed(&self, timeout: Duration) {
-        let _ = tokio::time::timeout(timeout, self.notify.notified()).await;
-    }
-}
+use super::qos::{clock_qos, default_qos};
+use crate::ros::args::{self, ArgsError, ParamDecl, Params, RosArgs};
+use crate::ros::msgs::{Clock, RosMessage, Time};
 
 /// A node: the `ros2-client` node plus what `--ros-args` and the environment said.
 pub struct RosNode {
@@ -377,12 +100,7 @@ impl RosNode {
         let node = context
             .new_node(node_name, options)
             .map_err(|e| NodeError::Dds(format!("cannot create node: {e}")))?;
-        if let Some(logger) = LOGGER.get() {
-            let _ = logger.rosout.set((
-                node.logging_handle(),
-                rcl_logger_name(&node.fully_qualified_name()),
-            ));
-        }
+        attach_rosout(node.logging_handle(), &node.fully_qualified_name());
         log::info!(
             target: "pgame::ros",
             "node {} on ROS_DOMAIN_ID {domain}, parameter services in {} mapping",
@@ -667,47 +385,5 @@ impl Drop for RosNode {
     /// The DDS threads end with the participant: not a reason to restart.
     fn drop(&mut self) {
         super::liveness::shutting_down();
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn domain_id_parsing() {
-        assert_eq!(domain_id_from_env(None).ok(), Some(0));
-        assert_eq!(domain_id_from_env(Some("")).ok(), Some(0));
-        assert_eq!(domain_id_from_env(Some(" 42 ")).ok(), Some(42));
-        assert!(domain_id_from_env(Some("233")).is_err());
-        assert!(domain_id_from_env(Some("-1")).is_err());
-        let e = domain_id_from_env(Some("abc")).expect_err("not a number");
-        assert!(e.to_string().contains("ROS_DOMAIN_ID `abc`"));
-    }
-
-    #[test]
-    fn mapping_follows_rmw() {
-        assert_eq!(
-            service_mapping_from_env(Some("rmw_cyclonedds_cpp")),
-            Some(ServiceMapping::Cyclone)
-        );
-        assert_eq!(
-            service_mapping_from_env(Some("rmw_fastrtps_cpp")),
-            Some(ServiceMapping::Enhanced)
-        );
-        assert_eq!(service_mapping_from_env(None), None);
-        assert_eq!(service_mapping_from_env(Some("")), None);
-    }
-
-    #[test]
-    fn logger_names_follow_rcl() {
-        assert_eq!(rcl_logger_name("/pgame_planner"), "pgame_planner");
-        assert_eq!(rcl_logger_name("/car1/pgame_planner"), "car1.pgame_planner");
-    }
-
-    #[test]
-    fn level_names_become_filters() {
-        assert!(normalise_level("DEBUG").contains("pgame=debug"));
-        assert_eq!(normalise_level("pgame=trace"), "pgame=trace");
     }
 }

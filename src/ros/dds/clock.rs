@@ -12,7 +12,10 @@
 //!   unless [`WILD_ACCEPT_AFTER`] such samples in a row agree with each other (then it is
 //!   a real, if huge, jump: a switch to another time base).
 
-use std::time::Instant;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use crate::ros::msgs::Time;
 
 /// \[ns\] A forward step larger than this is a jump (logged, grid re-anchored).
 pub const FORWARD_JUMP_NS: i64 = 10_000_000_000;
@@ -110,6 +113,104 @@ impl ClockFilter {
             self.last_accepted_at = Some(Instant::now());
         }
         verdict
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The node's clocks: the system one, and the simulated one fed by `/clock`.
+
+/// The system clock in nanoseconds since the epoch (0 if it is before 1970).
+pub fn system_time_ns() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::SystemTime::UNIX_EPOCH)
+        .ok()
+        .and_then(|d| i64::try_from(d.as_nanos()).ok())
+        .unwrap_or(0)
+}
+
+/// A hook called on every `/clock` message (from the subscription task; keep it short).
+pub type ClockHook = Arc<dyn Fn() + Send + Sync>;
+
+/// A simulated-time source fed by `/clock` (`rosgraph_msgs/Clock`), every sample judged
+/// by a [`ClockFilter`] (backward = new episode, implausible = rejected; see
+/// [`ClockFilter::offer`]).
+#[derive(Clone, Default)]
+pub struct SimClock {
+    state: Arc<Mutex<ClockFilter>>,
+    notify: Arc<tokio::sync::Notify>,
+    hooks: Arc<Mutex<Vec<ClockHook>>>,
+}
+
+impl SimClock {
+    /// The latest accepted `/clock` time, if any arrived.
+    pub fn now(&self) -> Option<Time> {
+        self.state
+            .lock()
+            .ok()
+            .and_then(|g| g.last())
+            .map(Time::from_nanos)
+    }
+    /// Anomaly counters; `back_jumps` is also the episode number.
+    pub fn counts(&self) -> ClockCounts {
+        self.state.lock().map(|g| g.counts).unwrap_or_default()
+    }
+    /// How long ago (wall time) the last sample was accepted; None before the first.
+    pub fn silent_for(&self) -> Option<Duration> {
+        self.state
+            .lock()
+            .ok()
+            .and_then(|g| g.last_accepted_at())
+            .map(|at| at.elapsed())
+    }
+    /// Offers a sample (the subscription task does; public for tests and replays).
+    pub fn offer(&self, t: Time) -> Verdict {
+        let t_ns = t.to_nanos();
+        let (verdict, counts) = match self.state.lock() {
+            Ok(mut g) => (g.offer(t_ns), g.counts),
+            Err(_) => return Verdict::Rejected,
+        };
+        let secs = |ns: i64| ns as f64 * 1e-9;
+        match verdict {
+            Verdict::Back { from } => log::warn!(
+                target: "pgame::ros",
+                "/clock jumped back from {:.3} s to {:.3} s: a new episode ({} so far)",
+                secs(from),
+                secs(t_ns),
+                counts.back_jumps
+            ),
+            Verdict::Forward { by } => log::warn!(
+                target: "pgame::ros",
+                "/clock jumped forward by {:.3} s to {:.3} s",
+                secs(by),
+                secs(t_ns)
+            ),
+            Verdict::Rejected if counts.rejected.is_power_of_two() => log::warn!(
+                target: "pgame::ros",
+                "/clock sample at {:.3} s rejected as implausible ({} so far)",
+                secs(t_ns),
+                counts.rejected
+            ),
+            _ => {}
+        }
+        if verdict.accepted() {
+            self.notify.notify_waiters();
+            let hooks: Vec<ClockHook> = self.hooks.lock().map(|h| h.clone()).unwrap_or_default();
+            for h in hooks {
+                h();
+            }
+        }
+        verdict
+    }
+    /// Calls `hook` on every accepted `/clock` message (lets a plain thread wait for the
+    /// clock).
+    pub fn on_change(&self, hook: ClockHook) {
+        if let Ok(mut h) = self.hooks.lock() {
+            h.push(hook);
+        }
+    }
+    /// Waits until a `/clock` message arrives (or returns at once if `timeout` passes).
+    pub async fn changed(&self, timeout: Duration) {
+        let _ = tokio::time::timeout(timeout, self.notify.notified()).await;
     }
 }
 

@@ -37,7 +37,7 @@ use ros2_client::qos::QosProfile;
 use serde::de::{DeserializeOwned, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize};
 
-use super::node::NodeError;
+use super::error::NodeError;
 
 /// Length of rmw_cyclonedds' request/reply header (client handle + sequence number).
 pub const CYCLONE_HEADER_LEN: usize = 16;

@@ -29,7 +29,7 @@ use ros2_client::dds::{Node, ServiceMapping};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-use super::node::NodeError;
+use super::error::NodeError;
 use super::service::DualServer;
 
 /// `type_description_interfaces/msg/FieldType`.
@@ -150,7 +150,7 @@ const SOURCES: &[(&str, &str)] = {
             (
                 concat!($pkg, "/msg/", $name),
                 include_str!(concat!(
-                    "../../launch_scripts/msg_std/",
+                    "../../../launch_scripts/msg_std/",
                     $pkg,
                     "/",
                     $name,
@@ -162,7 +162,7 @@ const SOURCES: &[(&str, &str)] = {
             (
                 concat!($pkg, "/srv/", $name),
                 include_str!(concat!(
-                    "../../launch_scripts/msg_std/",
+                    "../../../launch_scripts/msg_std/",
                     $pkg,
                     "/",
                     $name,
@@ -175,7 +175,7 @@ const SOURCES: &[(&str, &str)] = {
         ($name:literal) => {
             (
                 concat!("pgame_msgs/msg/", $name),
-                include_str!(concat!("../../msg/msg/", $name, ".msg")),
+                include_str!(concat!("../../../msg/msg/", $name, ".msg")),
             )
         };
     }
@@ -659,7 +659,7 @@ pub fn serve(
             &format!("{base}/get_type_description"),
             "type_description_interfaces",
             "GetTypeDescription",
-            &super::node::default_qos(),
+            &super::qos::default_qos(),
             forced,
         )?;
     tokio::spawn(async move {

@@ -106,7 +106,7 @@ mod tests {
         let st = std::process::Command::new(exe)
             .args([
                 "--exact",
-                "ros::memlimit::tests::a_huge_allocation_fails_under_the_ceiling",
+                "ros::dds::memlimit::tests::a_huge_allocation_fails_under_the_ceiling",
             ])
             .env("PGAME_MEMLIMIT_CHILD", "1")
             .stdout(std::process::Stdio::null())

@@ -28,9 +28,9 @@ use ros2_client::dds::{Node, Publisher, ServiceMapping};
 use ros2_client::parameters::raw;
 use ros2_client::rcl_interfaces as rcl;
 
-use super::args::{ArgsError, ParamDecl, ParamValue, Params, Range, USE_SIM_TIME};
-use super::node::NodeError;
+use super::error::NodeError;
 use super::service::DualServer;
+use crate::ros::args::{ArgsError, ParamDecl, ParamValue, Params, Range, USE_SIM_TIME};
 
 /// A node's rules between parameters, checked on a whole candidate set before a write is
 /// accepted (e.g. `time_budget < decision_period`).
@@ -226,7 +226,7 @@ impl ParamServers {
         forced: Option<ServiceMapping>,
         node_name: &str,
     ) -> Result<ParamServers, NodeError> {
-        let qos = super::node::default_qos();
+        let qos = super::qos::default_qos();
         let fq = node.fully_qualified_name();
         let base = if fq == "/" { String::new() } else { fq.clone() };
         macro_rules! server {
@@ -243,7 +243,7 @@ impl ParamServers {
             };
         }
         let events = node
-            .create_publisher(events_topic, Some(super::node::parameter_events_qos()))
+            .create_publisher(events_topic, Some(super::qos::parameter_events_qos()))
             .map_err(|e| NodeError::Dds(format!("{node_name}: /parameter_events: {e}")))?;
         Ok(ParamServers {
             list: server!("list_parameters", "ListParameters"),

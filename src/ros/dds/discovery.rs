@@ -24,8 +24,8 @@ use ros2_client::dds::rustdds::{
 use ros2_client::entities_info::ParticipantEntitiesInfo;
 use ros2_client::Gid;
 
-use super::msgs::{DiagnosticStatus, KeyValue};
-use super::node::NodeError;
+use super::error::NodeError;
+use crate::ros::msgs::{DiagnosticStatus, KeyValue};
 
 /// What the participants on the domain announce: participant (GUID prefix, as text) ->
 /// the fully qualified names of its nodes. A later announcement of a participant replaces

@@ -1,0 +1,38 @@
+//! The QoS profiles of the node's topics and services. A leaf of `dds/`: the node, the
+//! parameter services and the type-description service all take their QoS from here.
+
+use std::time::Duration;
+
+use ros2_client::qos::{Durability, History, QosProfile, Reliability, WhenFull};
+
+/// QoS for our topics: the ROS 2 default (reliable, volatile, keep last 10).
+///
+/// Reliability and durability are announced in discovery as set here; the history depth
+/// is not: RustDDS 0.15.1 keeps no history in its publication/subscription data and never
+/// sends `PID_HISTORY`, so peers assume the DDS default (keep last 1) in
+/// `ros2 topic info -v`. Only a patched RustDDS can change that; the local writer and
+/// reader caches do keep 10.
+pub fn default_qos() -> QosProfile {
+    QosProfile::publisher_default()
+        .reliability(Reliability::Reliable {
+            when_full: WhenFull::Wait(Duration::from_millis(50)),
+        })
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth: 10 })
+}
+
+/// QoS of our `/clock` subscription: best effort, keep last 1 (rclcpp's and rclpy's
+/// `ClockQoS`). A best-effort reader matches reliable and best-effort publishers alike
+/// (`ros2 bag play --clock`, Gazebo, our traffic node); a reliable one would refuse the
+/// best-effort ones, and then nothing is ever decided.
+pub fn clock_qos() -> QosProfile {
+    QosProfile::publisher_default()
+        .reliability(Reliability::BestEffort)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth: 1 })
+}
+
+/// `/parameter_events` as rclcpp declares it: reliable, volatile, keep last 1000.
+pub fn parameter_events_qos() -> QosProfile {
+    default_qos().history(History::KeepLast { depth: 1000 })
+}
