@@ -4,7 +4,6 @@
 mod bench;
 mod simulate;
 mod study;
-mod study_highway;
 mod train_rl;
 
 use clap::{Parser, Subcommand};

@@ -2,7 +2,7 @@
 //! `pfo`, `pfo_paper` and `idm_mobil` over the same situations (see
 //! `pgame::study::highway` for the traffic, the spawning and the blame rule).
 
-use crate::study::{prepare_out_dir, StudyArgs};
+use super::args::{prepare_out_dir, StudyArgs};
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use pgame::study::highway::{self, HighwayConfig, HighwayMethod, HighwayStudy};

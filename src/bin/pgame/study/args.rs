@@ -1,0 +1,92 @@
+//! The arguments of `pgame study`, shared by the tables and the highway study.
+
+use anyhow::{Context, Result};
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct StudyArgs {
+    /// Which table of the paper: 1, 2 or 3 (required unless --check-avoidable or --highway).
+    #[arg(long)]
+    pub table: Option<u32>,
+    /// The highway study instead of a table (see `pgame::study::highway`).
+    #[arg(long, conflicts_with = "table", requires = "density")]
+    pub highway: bool,
+    /// Highway study: carriageway flow, veh/h (all three lanes).
+    #[arg(long)]
+    pub density: Option<f64>,
+    /// Situations per column (paper: 5000).
+    #[arg(long, default_value_t = 5000)]
+    pub episodes: usize,
+    /// Seed of the situations (situation k of seed S is the same whatever --jobs).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// First situation: run situations FIRST..FIRST+EPISODES (e.g. a held-out range for a
+    /// tuning done on 0..5000).
+    #[arg(long, default_value_t = 0)]
+    pub first: u64,
+    /// Output directory (created if missing; required unless --check-avoidable).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Base intersection scenario whose initial positions the situations vary.
+    #[arg(long, default_value = "params/scenarios/intersection.yaml")]
+    pub scenario: PathBuf,
+    /// Trained double-DQN weights (Table III).
+    #[arg(long, default_value = "assets/dqn/ddqn.safetensors")]
+    pub weights: PathBuf,
+    /// Hidden width of the DQN (must match the weights).
+    #[arg(long, default_value_t = 64)]
+    pub hidden: usize,
+    /// Only the columns of these methods (finite_pfo, continuous_pfo, continuous_brd, pcca,
+    /// dqn, and the envelope egos finite_pfo_rss, continuous_pfo_rss, continuous_brd_rss),
+    /// comma separated; default: every column of the table.
+    #[arg(long, value_delimiter = ',')]
+    pub methods: Vec<String>,
+    /// Episode length, s (paper tables: 12; highway study: 60).
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// PCCA: safe distance D of the barrier, m, between the centres of the discs covering
+    /// the bodies, or between the vehicles' centres with --pcca-centres (default: the
+    /// library's).
+    #[arg(long)]
+    pub pcca_safe_distance: Option<f64>,
+    /// PCCA: constrain the vehicles' centre distance, as the source does, instead of their
+    /// footprints (then pass --pcca-safe-distance too: our tuning was 9 m).
+    #[arg(long)]
+    pub pcca_centres: bool,
+    /// PCCA: pole lambda of the exponential barrier, 1/s (default: the library's).
+    #[arg(long)]
+    pub pcca_lambda: Option<f64>,
+    /// PCCA: gain of the nominal speed-tracking input, 1/s (default: the library's).
+    #[arg(long)]
+    pub pcca_speed_gain: Option<f64>,
+    /// RSS parameters (a YAML map of `EnvelopeParams` fields; absent fields keep their
+    /// defaults) of the `*_rss` egos' envelope, and the standard every column's
+    /// `ego_at_fault_collisions` is judged by. Default: the library's defaults.
+    #[arg(long)]
+    pub envelope: Option<PathBuf>,
+    /// Instead of running a table: for every collision listed in DIR/collisions.csv (a
+    /// study's output, run with the same --seed, --scenario and --envelope), search the ego's
+    /// action sequences in that replay for one that avoids it (exhaustive for traffic that
+    /// ignores the ego, re-simulated deviations for NE traffic; see
+    /// `pgame::study::avoidable`). Writes DIR/avoidability.csv.
+    #[arg(long, value_name = "DIR")]
+    pub check_avoidable: Option<PathBuf>,
+    /// Write a replay scenario for every situation of every column, not only for collisions
+    /// (to look at an episode in `pgame simulate`, e.g. one `episodes.csv` shows slow)
+    #[arg(long)]
+    pub replay_all: bool,
+}
+
+/// Creates `dir` and proves it is writable before any work is done.
+pub fn prepare_out_dir(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create output directory {}", dir.display()))?;
+    let probe = dir.join(".pgame-write-test");
+    std::fs::write(&probe, b"")
+        .with_context(|| format!("output directory {} is not writable", dir.display()))?;
+    std::fs::remove_file(&probe).ok();
+    Ok(())
+}
