@@ -1,6 +1,7 @@
 //! The ROS 2 edge: wire types, `--ros-args`, the DDS node base (`dds/`), the planner and
-//! traffic nodes and the topic tools. Nothing outside `src/ros/` and the node binaries imports it,
-//! and it is the only place that knows DDS (`ros2-client`, pinned in Cargo.toml).
+//! traffic nodes and the topic tools. Nothing outside `src/ros/` and the node binaries
+//! imports it, and it is the only place that knows DDS (`ros2-client`, pinned in
+//! Cargo.toml).
 
 pub mod args;
 pub mod dds;
