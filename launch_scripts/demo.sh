@@ -19,7 +19,7 @@ cleanup() { kill -TERM ${PLANNER:-} ${ECHO:-} 2>/dev/null || true; wait 2>/dev/n
 trap cleanup EXIT
 mkfifo "$OUT/status.fifo"
 # Under supervision: an abnormal end (the memory ceiling stopping a runaway allocation in
-# the DDS library, see README "Known limits") restarts the planner.
+# the DDS library, see docs/known-issues.md) restarts the planner.
 bash launch_scripts/supervise.sh "$BIN/pgame_planner" --ros-args --params-file params/planner.yaml \
   -p use_sim_time:=true -p scenario:="$SCENARIO" 2>"$OUT/planner.log" &
 PLANNER=$!

@@ -55,7 +55,7 @@ def generate_launch_description():
         ],
         ros_arguments=["--log-level", arg("log_level")],
         # The memory ceiling aborts the node on a runaway allocation in the DDS library
-        # (README, "Known limits"), and the liveness watchdog may exit: start it again.
+        # (docs/known-issues.md), and the liveness watchdog may exit: start it again.
         respawn=True,
         respawn_delay=0.2,
         output="screen",

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs a node and starts it again when it dies abnormally: an abort (the memory ceiling,
 # PGAME_MEMORY_LIMIT_MB, stopping a runaway allocation inside the DDS library), a crash,
-# or exit 70 (the DDS-liveness watchdog could not re-execute it). See README "Known limits".
+# or exit 70 (the DDS-liveness watchdog could not re-execute it). See docs/known-issues.md.
 #   bash launch_scripts/supervise.sh pgame_planner --ros-args ...
 # Exit 0 (the node finished) and 2 (bad arguments or parameters: a restart would fail
 # the same way) end the loop; SIGINT/SIGTERM to this script stop the node (SIGTERM: the

@@ -13,7 +13,7 @@ ego: 1
 # crossing from a collision (a right-angle touch is at a centre distance of 3.25 m), so we
 # measure the clearance between the footprints (`inverse_distance.body`) and use a common
 # pair weight of 10: over 5000 study situations with NE traffic neither game collides, and the
-# ego's mean speeds come within 0.2 m/s of the paper's Table I (see README, Studies).
+# ego's mean speeds come within 0.2 m/s of the paper's Table I (see docs/reproducing-the-paper.md).
 weights: {speed: 1.0, off_road: 1.0, pair: 10.0}
 inverse_distance:
   delta: 0.01

@@ -22,7 +22,7 @@ The measuring peers announce a 60 s participant lease, re-announced every second
 received, and re-discovers it only from an SPDP sample with a new sequence number, which
 Cyclone never sends (its periodic SPDP is the same sample, sequence number 1). With the
 default lease, one lost announcement makes the planner drop the measuring peer for minutes,
-so the measurement would be of that (README "Known limits", "Loss on the link"; reproduced
+so the measurement would be of that (docs/known-issues.md; reproduced
 by `test_outage_longer_than_a_cyclone_lease`). Our two nodes are both RustDDS (50 s lease,
 a new SPDP sample every 10 s) and do not meet it.
 """
@@ -184,7 +184,7 @@ KNOWN_LIMIT = (
     "known limit (RustDDS 0.15.1): after a link outage longer than a Cyclone peer's lease "
     "(10 s by default) the planner's participant drops it and does not re-discover it: Cyclone "
     "re-announces its participant with the same SPDP sample (sequence number 1), which RustDDS's "
-    "cache discards as a duplicate (README \"Known limits\", \"Loss on the link\")")
+    "cache discards as a duplicate (docs/known-issues.md)")
 
 
 def test_outage_longer_than_a_cyclone_lease(two_hosts, bin_dir):
@@ -194,7 +194,7 @@ def test_outage_longer_than_a_cyclone_lease(two_hosts, bin_dir):
     Asserted: the planner warns that it dropped the peer (its lease expired). Then, if the
     planner plans normally again within 3 s (as it does with our traffic node, a RustDDS
     participant, in the test above), the limit is gone and this test fails so that the
-    README is updated; while it stays in its fallback, an expected failure."""
+    docs/known-issues.md is updated; while it stays in its fallback, an expected failure."""
     a, b = two_hosts
     planner = start_planner(a, bin_dir, "--params-file", REPO / "params" / "planner.yaml",
                             "-p", f"scenario:={SCENARIO}")
@@ -221,4 +221,4 @@ def test_outage_longer_than_a_cyclone_lease(two_hosts, bin_dir):
     if took is None or took > 3.0:
         pytest.xfail(KNOWN_LIMIT + f"; normal decisions {took} s after the link returned")
     pytest.fail(f"normal decisions {took:.2f} s after the link returned: the known limit is gone, "
-                "update README \"Loss on the link\" and this test")
+                "update docs/known-issues.md and this test")

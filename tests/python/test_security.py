@@ -10,11 +10,11 @@ that got through shows; `test_the_intruders_are_seen_without_security` runs the 
 intruders against unsecured nodes to show the measurement sees them. A secured observer
 (`pgame topic echo` with the read-only /pgame_observer enclave) reads /planner/status and
 /ego/command, which nothing unsecured can. (/diagnostics would say more, but RustDDS
-0.15.1 does not decrypt it: README "Known limits".)
+0.15.1 does not decrypt it: docs/known-issues.md.)
 
 The binaries are built with `--features security` once per session (PGAME_SECURE_BIN_DIR
 uses prebuilt ones). The window is 10 s per attack (PGAME_SECURITY_WINDOW sets it; the
-issue asks for 30 s, which was run by hand, see the README).
+issue asks for 30 s, which was run by hand, see docs/security.md).
 """
 
 import json

@@ -96,7 +96,7 @@ def test_traffic_node_answers(ns, bin_dir):
 
 def test_endpoints_announce_their_type_hash_in_user_data(ns, bin_dir):
     """REP 2011: `typehash=RIHS01_<hex>;` in every endpoint's USER_DATA. rustdds 0.15.1
-    cannot send USER_DATA (README, "Known limits"): expected to fail until it can; any
+    cannot send USER_DATA (docs/known-issues.md): expected to fail until it can; any
     hash that is announced must be rosidl's."""
     start_planner(ns, bin_dir)
     eps = ns.peer(HERE / "type_description_peer.py", "--user-data", "6", timeout=60)
