@@ -582,6 +582,42 @@ impl fmt::Debug for ParamDecl {
     }
 }
 
+/// The declarations as a markdown section for the parameter reference (`docs/parameters.md`):
+/// `## title`, then one table row per declaration with its name, default, unit (a
+/// description's leading `[unit]`, `-` without one), range (as the descriptor states it,
+/// [`Range::describe`]; `-` when unbounded), whether it is live or read-only, and the rest of
+/// the description.
+pub fn parameter_reference(title: &str, decls: &[ParamDecl]) -> String {
+    let cell = |s: &str| s.replace('|', "\\|");
+    let mut out = format!(
+        "## {title}\n\n| name | default | unit | range | live | description |\n|---|---|---|---|---|---|\n"
+    );
+    for d in decls {
+        let (unit, text) = match d
+            .description
+            .strip_prefix('[')
+            .and_then(|r| r.split_once(']'))
+        {
+            Some((unit, rest)) => (unit, rest.trim_start()),
+            None => ("-", d.description),
+        };
+        let range = match d.range {
+            Range::Unbounded => "-".to_string(),
+            r => r.describe(),
+        };
+        let live = if d.read_only { "read-only" } else { "live" };
+        out.push_str(&format!(
+            "| `{}` | `{}` | {} | {} | {live} | {} |\n",
+            d.name,
+            d.default,
+            cell(unit),
+            cell(&range),
+            cell(text)
+        ));
+    }
+    out
+}
+
 /// Checks shared by many declarations.
 pub mod checks {
     use super::ParamValue;
