@@ -1,7 +1,7 @@
 //! Typed errors for the library's boundaries.
 //!
 //! Stopping early (a time budget, an iteration cap) is not an error: it is a
-//! [`crate::solve::Status`] inside an ordinary solution. `Err` is reserved for bad input
+//! solver status (`solve::Status`) inside an ordinary solution. `Err` is reserved for bad input
 //! and numerical breakdown.
 
 use thiserror::Error;

@@ -6,6 +6,7 @@
 
 #[cfg(feature = "studies")]
 pub mod baselines;
+pub mod drivers;
 pub mod error;
 pub mod game;
 pub mod planner;

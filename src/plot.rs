@@ -130,11 +130,11 @@ fn road_lines(road: &Highway, s0: f64, s1: f64) -> Vec<(bool, Vec<(f64, f64)>)> 
 }
 
 fn vehicle_polygon(r: &VehicleRecord, length: f64, width: f64) -> Vec<(f64, f64)> {
-    let b = crate::sim::OrientedBox {
+    let b = crate::road::OrientedBox {
         x: r.x,
         y: r.y,
         heading: r.heading,
-        dims: crate::sim::BoxDims { length, width },
+        dims: crate::road::BoxDims { length, width },
     };
     b.corners().to_vec()
 }

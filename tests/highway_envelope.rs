@@ -4,8 +4,8 @@
 
 use pgame::game::*;
 use pgame::planner::envelope::{self, EnvelopeParams, Rule};
+use pgame::planner::{plan, Observed};
 use pgame::road::Highway;
-use pgame::sim::planner::{plan, Observed};
 use pgame::sim::PlannerConfig;
 use pgame::solve::ExactPfo;
 use pgame::vehicle::{LaneChoice, LaneDriver, VehicleState};

@@ -197,7 +197,7 @@ fn accepts_footprint_pair_terms_between_cars_and_trucks() {
 /// ego's set restricted by the envelope is an exact potential game over what remains.
 #[test]
 fn accepts_games_with_non_strategic_vehicles_and_the_envelope() {
-    use pgame::sim::planner::{build_restricted_game, Observed};
+    use pgame::planner::{build_restricted_game, Observed};
     use pgame::vehicle::VehicleState;
     let road = std::sync::Arc::new(pgame::road::Highway::straight(3, 5.0, 3000.0).unwrap());
     let env = Environment::Highway(road);

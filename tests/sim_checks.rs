@@ -210,7 +210,7 @@ fn the_planner_api_decides_like_the_ne_behaviour() {
 #[test]
 fn non_strategic_vehicles_are_predicted_at_constant_speed() {
     use pgame::game::{ActionSpace, AgentId};
-    use pgame::sim::planner::build_game;
+    use pgame::planner::build_game;
     let path = format!(
         "{}/params/scenarios/intersection.yaml",
         env!("CARGO_MANIFEST_DIR")

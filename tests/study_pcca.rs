@@ -4,7 +4,7 @@
 use pgame::baselines::pcca::{centralized_qp, Pcca, PccaParams, RouteVehicle};
 use pgame::game::advance_1d;
 use pgame::road::Intersection;
-use pgame::sim::collision::{BoxDims, OrientedBox};
+use pgame::road::{BoxDims, OrientedBox};
 use std::sync::Arc;
 
 fn ix() -> Arc<Intersection> {

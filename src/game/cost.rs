@@ -4,6 +4,7 @@
 //! makes the game an exact potential game (Theorems 3 and 6).
 
 use crate::road::geometry::{heading_vector, Point2, Vector2};
+use crate::road::BoxDims;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::Arc;
@@ -271,34 +272,6 @@ pub struct InverseDistance {
     pub clearance: f64,
     /// Footprint whose clearance `d` measures (`None`: distance between centres, as the paper).
     pub body: Option<BoxDims>,
-}
-
-/// Footprint of a vehicle: a rectangle centred on the centre of mass, aligned with the body axis.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct BoxDims {
-    /// Length along the body axis, m (default 4.5; the paper's axle distances are
-    /// `l_f = l_r = 1.5 m`, so 4.5 m leaves 0.75 m of overhang at each end).
-    pub length: f64,
-    /// Width, m (default 2.0).
-    pub width: f64,
-}
-
-impl Default for BoxDims {
-    fn default() -> Self {
-        Self {
-            length: 4.5,
-            width: 2.0,
-        }
-    }
-}
-
-impl BoxDims {
-    /// Radius of each of the three discs that cover the box along its axis.
-    pub fn disc_radius(&self) -> f64 {
-        let (a, b) = (self.length / 6.0, self.width / 2.0);
-        (a * a + b * b).sqrt()
-    }
 }
 
 impl Default for InverseDistance {

@@ -10,9 +10,10 @@ pub mod checker;
 pub mod cost;
 
 use crate::error::GameError;
+pub use crate::road::BoxDims;
 use crate::road::{Highway, Intersection, Route};
 use crate::vehicle::{BicycleParams, LaneChoice, LaneDriver, SteeringParams, VehicleState};
-pub use cost::{BoxDims, CustomPair, InverseDistance, PairTerm, TanhBox, TrajPoint};
+pub use cost::{CustomPair, InverseDistance, PairTerm, TanhBox, TrajPoint};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 

@@ -28,8 +28,8 @@
 //! and Theorem 3's potential over the players is unchanged in form (the single-strategy
 //! agent has no deviation to check).
 
+pub use crate::drivers::IdmModel;
 use crate::game::AgentId;
-pub use crate::sim::traffic::IdmModel;
 use serde::Serialize;
 use std::collections::HashMap;
 

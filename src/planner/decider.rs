@@ -18,11 +18,12 @@
 //! ([`Decider::observe`]) and shapes the game with its lane-change hold
 //! ([`Decider::decide`]'s `shape`).
 
+use super::build::{build_restricted_game, solve_for, Plan, PlanError};
+use super::config::PlannerConfig;
 use super::intentions::{BeliefReport, Intentions};
+use super::scene::Observed;
 use super::tracks::TrackError;
 use crate::game::{Action, AgentId, Environment, Game};
-use crate::sim::planner::{build_restricted_game, solve_for, Observed, Plan, PlannerConfig};
-use crate::sim::SimError;
 use crate::solve::Solver;
 
 /// Tracks and beliefs of one deciding vehicle, or none (the paper's planner: every other
@@ -102,9 +103,9 @@ impl Decider {
         me: AgentId,
         vehicles: &[Observed],
         given: &dyn Fn(AgentId) -> bool,
-        shape: &dyn Fn(Game) -> Result<Game, SimError>,
+        shape: &dyn Fn(Game) -> Result<Game, PlanError>,
         solver: &dyn Solver,
-    ) -> Result<Decided, SimError> {
+    ) -> Result<Decided, PlanError> {
         let Some(intentions) = &mut self.intentions else {
             let (game, restriction) = build_restricted_game(env, me, vehicles, cfg)?;
             let game = shape(game)?;

@@ -7,14 +7,14 @@
 //! - at each decision, [`Intentions::prepare`]: weighs the last decision's predictions with
 //!   what each vehicle did since, and returns the scene as the game should see it (each
 //!   vehicle's estimated desired speed) and the predictions for vehicles not believed to
-//!   play (held as single-strategy agents, see [`crate::sim::planner::PlannerConfig::predicted`]);
+//!   play (held as single-strategy agents, see [`super::PlannerConfig::predicted`]);
 //! - after solving, [`Intentions::record`]: stores what every hypothesis predicts for the
 //!   coming period, from the equilibrium profile and the follower model.
 
 use super::beliefs::{Belief, BeliefParams, Beliefs, DriverKind, Predictions};
+use super::scene::Observed;
 use super::tracks::{Sample, TrackError, TrackParams, Tracks};
 use crate::game::{Action, ActionSpace, AgentId, Environment, Game, Kinematics, TrajPoint};
-use crate::sim::planner::Observed;
 
 /// A vehicle ahead closer than this (bumper gap, m) means the vehicle is not driving freely,
 /// so its speed says nothing about its desired speed.
@@ -198,8 +198,8 @@ impl Intentions {
     fn follower_accel(&self, env: &Environment, v: &Observed, vehicles: &[Observed]) -> f64 {
         let (_, speed) = longitudinal(env, &v.kinematics);
         let idm = self.beliefs.params().idm;
-        let leader = leader_of(env, v, vehicles)
-            .map(|(gap, speed)| crate::sim::traffic::Leader { gap, speed });
+        let leader =
+            leader_of(env, v, vehicles).map(|(gap, speed)| crate::drivers::Leader { gap, speed });
         idm.accel(speed, v.desired_speed, leader).clamp(-3.0, 3.0)
     }
 

@@ -19,8 +19,8 @@
 //! shrinks). Without a remembered change (the first decision, a restarted node) a vehicle
 //! between two lanes chooses between those two ([`control::hold_lane_change`]).
 //!
-//! The simulator's command-driven ego ([`crate::sim::world::CommandPlant`]) and the ROS
-//! planner node keep one each.
+//! The ego's planner (`ego::EgoPlanner`) keeps one, for the ROS planner node and
+//! the simulator's command-driven ego alike.
 
 use super::control;
 use crate::game::{Action, ActionSpace, AgentId, Game};

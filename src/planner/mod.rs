@@ -1,5 +1,5 @@
 //! The planner around the game, independent of DDS: what a deciding vehicle does besides
-//! solving (see DESIGN.md, "Layers and data flow").
+//! solving (docs/architecture.md).
 //!
 //! - [`envelope`]: a formal safety envelope (Responsibility-Sensitive Safety) that restricts
 //!   the deciding vehicle's own strategy set before the game is solved. Restricting one
@@ -22,15 +22,31 @@
 //! - [`stitch`]: trajectory stitching, the ego's game started from its previous plan while
 //!   the measured state is within a tolerance of it (safety still judged on the measurement).
 //!
+//! - [`ego`]: the ego's planner, what it carries between decisions (the last plan for
+//!   stitching, the lane change in progress) and the order a decision uses it; the node and
+//!   the simulator's ego both decide through it. [`command`]: the decision as a planned path
+//!   and the commands that follow it.
+//! - [`scene`], [`config`], [`build`]: what the planner knows of each vehicle, what shapes
+//!   its game, and the game built and solved for one deciding vehicle.
+//!
 //! The simulator's `ne` behaviour with intentions and the ROS planner node both decide
-//! through [`decider::Decider`]; the game itself comes from
-//! [`crate::sim::planner::build_restricted_game`].
+//! through [`decider::Decider`]; the game itself comes from [`build::build_restricted_game`].
 
 pub mod beliefs;
+pub mod build;
+pub mod command;
+pub mod config;
 pub mod control;
 pub mod decider;
+pub mod ego;
 pub mod envelope;
+pub mod input;
 pub mod intentions;
 pub mod manoeuvre;
+pub mod scene;
 pub mod stitch;
 pub mod tracks;
+
+pub use build::{build_game, build_restricted_game, plan, solve_for, Plan, PlanError};
+pub use config::{ActionConfig, ActionKind, PlannerConfig};
+pub use scene::{position, Observed};

@@ -24,15 +24,15 @@
 //!
 //! Only the game's start is stitched. Safety is judged on the measured state: the safety
 //! envelope ([`crate::planner::envelope`]) restricts the ego's strategy set from the measured
-//! state before the start is replaced ([`crate::sim::planner::build_restricted_game`] runs
+//! state before the start is replaced ([`super::build_restricted_game`] runs
 //! first, the stitched start is applied to the game it built), so a real deviation is never
 //! hidden from it, and the tolerance bounds how far the game's picture of the ego can be from
 //! the truth (under a third of a lane width laterally, half a car length along the road).
 //! The tracking law steers the measured state onto the new path.
 //!
-//! The simulator's ego (either plant, [`crate::sim::world::World`]) and the ROS planner node
-//! keep one [`Stitcher`] each, with the same tolerance, so `pgame simulate` and the runs over
-//! DDS decide from the same plan chain.
+//! The ego's planner (`ego::EgoPlanner`) keeps one [`Stitcher`], for the simulator's
+//! ego (either plant) and the ROS planner node alike, with the same tolerance, so `pgame
+//! simulate` and the runs over DDS decide from the same plan chain.
 
 use crate::game::{Action, GameConfig};
 use crate::road::Highway;

@@ -6,12 +6,12 @@
 //! published parameters, [`super::traffic`]) and `scripted`. Anything else — the study's baselines,
 //! a learned policy — plugs in as [`Behaviour::Custom`] through the [`Controller`] trait.
 
-use super::planner::{build_restricted_game, solve_for};
 use super::world::{Motion, PlanInfo, World};
 use super::SimError;
 use crate::game::{Action, AgentId, Environment};
 use crate::planner::decider::Decider;
 use crate::planner::intentions::Intentions;
+use crate::planner::{build_restricted_game, solve_for};
 use crate::road::geometry::length;
 use crate::solve::{Solution, Solver};
 use crate::vehicle::LaneChoice;
@@ -119,7 +119,7 @@ pub enum Behaviour {
     /// Intelligent driver model with the yielding rule.
     Idm(IdmParams),
     /// Highway IDM following the leader in its lane, with MOBIL lane changes.
-    IdmMobil(super::traffic::IdmMobilParams),
+    IdmMobil(crate::drivers::IdmMobilParams),
     /// A timed list of actions (sorted by time).
     Scripted(Vec<ScriptedAction>),
     /// Any other decision rule.
@@ -196,7 +196,7 @@ impl Behaviour {
                 let cfg = match v.envelope {
                     Some(p) => {
                         key = format!("{key}/envelope of {}", v.id.0);
-                        with_envelope = crate::sim::PlannerConfig {
+                        with_envelope = crate::planner::PlannerConfig {
                             envelope: Some(p),
                             ..world.config().planner.clone()
                         };
@@ -257,7 +257,7 @@ impl Behaviour {
                         o.weights.speed = w;
                     }
                 }
-                let cfg = crate::sim::PlannerConfig {
+                let cfg = crate::planner::PlannerConfig {
                     envelope: v.envelope,
                     ..world.config().planner.clone()
                 };
@@ -291,10 +291,10 @@ impl Behaviour {
             Behaviour::RandomAcceleration { rng } => {
                 let a = &world.config().planner.actions;
                 let accel = match a.kind {
-                    super::planner::ActionKind::Continuous => {
+                    crate::planner::ActionKind::Continuous => {
                         rng.gen_range(a.accel_min..=a.accel_max)
                     }
-                    super::planner::ActionKind::Finite => {
+                    crate::planner::ActionKind::Finite => {
                         if a.accelerations.is_empty() {
                             0.0
                         } else {

@@ -11,17 +11,17 @@
 //!   [`run_episode`] runs it and [`Episode`] produces `summary.json` and `log.csv`.
 
 pub mod behaviour;
-pub mod collision;
 pub mod log;
-pub mod planner;
 pub mod scenario;
 pub mod traffic;
 pub mod world;
 
+pub use crate::planner::{
+    build_game, plan, ActionConfig, ActionKind, Observed, Plan, PlannerConfig,
+};
+pub use crate::road::{BoxDims, OrientedBox};
 pub use behaviour::{Behaviour, Controller, Decision, IdmParams, ScriptedAction};
-pub use collision::{BoxDims, OrientedBox};
 pub use log::{run_episode, Episode, LaneChange, Summary, Timing};
-pub use planner::{build_game, plan, ActionConfig, ActionKind, Observed, Plan, PlannerConfig};
 pub use scenario::{Scenario, ScenarioError, SolverKind};
 pub use traffic::{IdmMobilParams, IdmModel, MobilParams};
 pub use world::{
@@ -46,4 +46,17 @@ pub enum SimError {
     UnknownVehicle { id: u32 },
     #[error("invalid world: {0}")]
     Setup(String),
+}
+
+/// A planner's failure is the simulation step's, with the same message (the vehicle and why).
+impl From<crate::planner::PlanError> for SimError {
+    fn from(e: crate::planner::PlanError) -> Self {
+        use crate::planner::PlanError;
+        match e {
+            PlanError::Game { id, source } => SimError::Game { id, source },
+            PlanError::Solve { id, source } => SimError::Solve { id, source },
+            PlanError::Controller { id, reason } => SimError::Controller { id, reason },
+            PlanError::UnknownVehicle { id } => SimError::UnknownVehicle { id },
+        }
+    }
 }

@@ -5,13 +5,13 @@
 //! Lanes are numbered as in the paper: `lane: 1` is the rightmost lane.
 
 use super::behaviour::{Behaviour, IdmParams, ScriptedAction};
-use super::collision::BoxDims;
-use super::planner::{ActionConfig, ActionKind, PlannerConfig};
-use super::traffic::IdmMobilParams;
 use super::world::{Motion, SimVehicle, World, WorldConfig};
 use super::SimError;
+use crate::drivers::IdmMobilParams;
 use crate::error::GeometryError;
 use crate::game::{Action, AgentId, Environment, GameConfig, InverseDistance, TanhBox, Weights};
+use crate::planner::{ActionConfig, ActionKind, PlannerConfig};
+use crate::road::BoxDims;
 use crate::road::{Highway, Intersection, Segment};
 use crate::solve::Solver;
 use crate::vehicle::{LaneDriver, VehicleState};

@@ -2,15 +2,15 @@
 //! a fine step, re-deciding at every decision period (receding horizon).
 
 use super::behaviour::{Behaviour, Decision, SolveCache};
-use super::collision::{BoxDims, OrientedBox};
-use super::planner::{Observed, PlannerConfig};
 use super::SimError;
 use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, Weights};
 use crate::planner::control::{self, Actuator, PathPoint, PurePursuitParams};
-use crate::planner::manoeuvre::{self, LaneChangeHold};
-use crate::planner::stitch::{Start, StitchTolerance, Stitcher};
+use crate::planner::ego::{EgoPlanner, PlanSampling};
+use crate::planner::stitch::{Start, StitchTolerance};
+use crate::planner::{Observed, PlanError, PlannerConfig};
 use crate::road::geometry::{self, Point2, Vector2};
 use crate::road::Route;
+use crate::road::{BoxDims, OrientedBox};
 use crate::solve::Status;
 use crate::vehicle::{BicycleParams, LaneChoice, LaneDriver, VehicleState};
 use std::sync::Arc;
@@ -38,9 +38,6 @@ pub struct Tracker {
     pub control_steps: u64,
     /// The path of the last decision.
     path: Vec<PathPoint>,
-    /// The lane change in progress, part of the state the next decision starts from, as
-    /// the ROS planner node keeps it ([`crate::planner::manoeuvre`]).
-    hold: LaneChangeHold,
 }
 
 impl CommandPlant {
@@ -75,13 +72,7 @@ impl Tracker {
             pursuit,
             control_steps: control_steps.max(1),
             path: Vec::new(),
-            hold: LaneChangeHold::default(),
         }
-    }
-
-    /// The lane change in progress.
-    pub fn lane_change(&self) -> &LaneChangeHold {
-        &self.hold
     }
 }
 
@@ -338,9 +329,10 @@ pub struct World {
     cache: SolveCache,
     /// The ego's plant when it is command-driven (`None`: the lane driver).
     plant: Option<CommandPlant>,
-    /// The ego's last plan, its next game's start while it follows it
-    /// ([`crate::planner::stitch`]; `None`: every decision from the measured state).
-    ego_plan: Option<Stitcher>,
+    /// The ego's planner state between decisions (its last plan, its next game's start
+    /// while it follows it, and, with a command plant the simulator tracks for, the lane
+    /// change in progress), as the ROS planner node keeps it.
+    ego_planner: EgoPlanner,
 }
 
 impl std::fmt::Debug for World {
@@ -389,7 +381,7 @@ impl World {
             contacts: vec![false; n * n],
             cache: SolveCache::default(),
             plant: None,
-            ego_plan: Some(Stitcher::default()),
+            ego_planner: EgoPlanner::new(Some(StitchTolerance::default()), false),
         })
     }
 
@@ -456,6 +448,9 @@ impl World {
     /// Drives the ego with `plant` from now on (highway ego: a bicycle applying commands;
     /// route ego: the commanded acceleration through the actuator).
     pub fn set_ego_plant(&mut self, plant: CommandPlant) {
+        // The planner side holds lane changes for a plant it tracks, as the node does.
+        self.ego_planner
+            .set_lane_change_hold(plant.tracker.is_some());
         self.plant = Some(plant);
     }
 
@@ -467,27 +462,23 @@ impl World {
     /// Trajectory stitching for the ego's decisions ([`crate::planner::stitch`]): on by
     /// default with `tolerance`; `None` decides every time from the measured state.
     pub fn set_ego_stitching(&mut self, tolerance: Option<StitchTolerance>) {
-        self.ego_plan = tolerance.map(Stitcher::new);
+        self.ego_planner.set_stitching(tolerance);
+    }
+
+    /// The ego's planner state between decisions.
+    pub fn ego_planner(&self) -> &EgoPlanner {
+        &self.ego_planner
     }
 
     /// Where the ego's game now starts, when the ego is a highway vehicle: with stitching
     /// on, its last plan's state while it follows that plan within the tolerance; its
     /// measured state otherwise.
     pub fn ego_start(&self) -> Option<Start> {
-        let Environment::Highway(road) = &self.env else {
-            return None;
-        };
         let i = self.index_of(self.ego)?;
         let Motion::Highway { state, .. } = &self.vehicles[i].motion else {
             return None;
         };
-        Some(match &self.ego_plan {
-            Some(stitcher) => stitcher.start(road, self.time(), state),
-            None => Start {
-                state: *state,
-                stitched: false,
-            },
-        })
+        self.ego_planner.start(&self.env, self.time(), state)
     }
 
     /// `game` (vehicle `id`'s) as the ego's decision sees itself, when `id` is the ego:
@@ -496,31 +487,12 @@ impl World {
     /// the simulator tracks for, its own strategy set restricted by the lane change it has
     /// in progress ([`LaneChangeHold::restrict`], the planner side remembering the change
     /// from decision to decision as the ROS planner node does). `None`: nothing changed.
-    pub fn shape_ego_game(&self, id: AgentId, game: &Game) -> Result<Option<Game>, SimError> {
-        let (Environment::Highway(road), true, Some(start)) =
-            (&self.env, id == self.ego, self.ego_start())
-        else {
+    pub fn shape_ego_game(&self, id: AgentId, game: &Game) -> Result<Option<Game>, PlanError> {
+        if id != self.ego {
             return Ok(None);
-        };
-        let err = |source| SimError::Game { id: id.0, source };
-        let mut shaped = None;
-        if start.stitched {
-            shaped = Some(manoeuvre::with_own_start(game, id, start.state).map_err(err)?);
         }
-        // Stitched, the game starts where its own lane-change law has the ego, as it does
-        // for the lane driver, and decides as freely; from a measurement the plant may be
-        // anywhere in a change the law would have finished or not begun: held.
-        let tracker = self.plant.as_ref().and_then(|p| p.tracker.as_ref());
-        if let (Some(tr), Some(k), false) = (tracker, game.index_of(id), start.stitched) {
-            let current = shaped.as_ref().unwrap_or(game);
-            if let Some(held) = tr
-                .hold
-                .restrict(road, &start.state, &current.agents()[k].actions)
-            {
-                shaped = Some(manoeuvre::with_own_actions(current, id, held).map_err(err)?);
-            }
-        }
-        Ok(shaped)
+        self.ego_planner
+            .shape(&self.env, id, self.ego_start().as_ref(), game)
     }
 
     /// A command for the command-driven ego, stamped `stamp` (s of simulated time): takes
@@ -597,11 +569,13 @@ impl World {
                     // The plan the next decision stitches to: the game's lane driver from
                     // where this decision started, at the integration step (a lane-driver
                     // ego is exactly on it).
-                    let (game, dt) = (&self.config.planner.game, self.config.sim_dt);
-                    let period = self.config.decision_period();
-                    if let Some(stitcher) = &mut self.ego_plan {
-                        stitcher.record(road, game, time, &st.state, &action, dt, 2.0 * period);
-                    }
+                    let game = &self.config.planner.game;
+                    let sampling = PlanSampling {
+                        step: self.config.sim_dt,
+                        span: 2.0 * self.config.decision_period(),
+                    };
+                    self.ego_planner
+                        .record(&self.env, game, time, &st.state, &action, sampling);
                     if let Some(plant) = &mut self.plant {
                         if let Some(tr) = &mut plant.tracker {
                             // The path to track, from where the decision started (the
@@ -613,7 +587,6 @@ impl World {
                             };
                             tr.path =
                                 control::highway_path(road, &game, &st.state, &action, None, None);
-                            tr.hold.record(road, &st.state, &action);
                         }
                     }
                 } else if let (
@@ -632,7 +605,8 @@ impl World {
                         ..self.config.planner.game
                     };
                     tr.path = control::highway_path(road, &game, state, &action, None, None);
-                    tr.hold.record(road, state, &action);
+                    self.ego_planner
+                        .record_lane_change(&self.env, state, &action);
                 }
                 decisions.push(DecisionRecord {
                     time,

@@ -31,8 +31,8 @@
 use crate::game::{ActionSpace, AgentId, GameConfig};
 use crate::planner::envelope::intersection::{proper_response, relation, Relation};
 use crate::planner::envelope::EnvelopeParams;
+use crate::planner::Observed;
 use crate::road::Intersection;
-use crate::sim::planner::Observed;
 
 /// The RSS standard a column is judged by.
 #[derive(Debug, Clone)]

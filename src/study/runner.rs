@@ -773,13 +773,13 @@ impl Controller for SharedRestrictedGame {
         let mut shared = self.shared.lock().unwrap_or_else(|e| e.into_inner());
         let fresh = matches!(&*shared, Some((step, _, _)) if *step == world.step_index());
         if !fresh {
-            let (game, _) = crate::sim::planner::build_restricted_game(
+            let (game, _) = crate::planner::build_restricted_game(
                 world.env(),
                 self.ego,
                 &world.observed(),
                 &self.cfg,
             )?;
-            let plan = crate::sim::planner::solve_for(&game, self.ego, self.solver.as_ref())?;
+            let plan = crate::planner::solve_for(&game, self.ego, self.solver.as_ref())?;
             *shared = Some((world.step_index(), plan.players, plan.solution.profile));
         }
         let Some((_, players, profile)) = &*shared else {

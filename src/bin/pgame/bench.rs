@@ -287,7 +287,7 @@ fn decision(args: &BenchArgs) -> Result<()> {
     use pgame::game::{AgentId, Kinematics};
     use pgame::planner::decider::Decider;
     use pgame::planner::intentions::Intentions;
-    use pgame::sim::planner::Observed;
+    use pgame::planner::Observed;
     use pgame::sim::PlannerConfig;
     if args.vehicles == 0 {
         bail!("--vehicles must be >= 1");

@@ -68,9 +68,9 @@ use crate::game::{
     advance_1d_capped, highway_point, highway_step, Action, ActionSpace, AgentId, BoxDims,
     GameConfig, Kinematics,
 };
+use crate::planner::scene::Observed;
 use crate::road::geometry::heading_vector;
 use crate::road::Highway;
-use crate::sim::planner::Observed;
 use crate::vehicle::{LaneChoice, LaneDriver, VehicleState};
 
 /// The RSS safe longitudinal distance (m, between the rear of the front vehicle and the front

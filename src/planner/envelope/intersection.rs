@@ -73,10 +73,10 @@
 
 use super::{Binding, EnvelopeParams, Restriction, Rule};
 use crate::game::{Action, ActionSpace, GameConfig, Kinematics};
+use crate::planner::scene::Observed;
 use crate::road::geometry::length;
+use crate::road::{BoxDims, OrientedBox};
 use crate::road::{Intersection, Route};
-use crate::sim::collision::{BoxDims, OrientedBox};
-use crate::sim::planner::Observed;
 
 /// Padding added to each footprint's length and width when computing conflict zones, m: it
 /// covers the 0.25 m station sampling of [`crossing_zone`].

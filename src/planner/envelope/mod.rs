@@ -12,7 +12,7 @@ pub mod highway;
 pub mod intersection;
 
 use crate::game::{ActionSpace, AgentId, Environment, GameConfig};
-use crate::sim::planner::Observed;
+use crate::planner::scene::Observed;
 use serde::{Deserialize, Serialize};
 
 /// The default and largest [`EnvelopeParams::others_accel_time`], s: longer than any approach
@@ -75,7 +75,7 @@ impl Default for EnvelopeParams {
 }
 
 impl EnvelopeParams {
-    /// Highway RSS parameters (what [`crate::sim::PlannerConfig::highway_safe`] uses), chosen
+    /// Highway RSS parameters (what [`crate::planner::PlannerConfig::highway_safe`] uses), chosen
     /// from physics and the literature rather than from the study's outcomes:
     ///
     /// - `response_time` 0.5 s: the planner decides every 0.5 s and holds the decision, so

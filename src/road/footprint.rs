@@ -1,7 +1,37 @@
-//! Collision detection between oriented vehicle boxes (separating-axis test).
+//! Vehicle footprints: the rectangle of a vehicle's body ([`BoxDims`]) and its placement in
+//! the plane ([`OrientedBox`]), with the separating-axis overlap test the simulator's
+//! collision detection and the safety envelope share.
 
-pub use crate::game::BoxDims;
-use crate::road::geometry::{heading_vector, left_normal, Isometry2, Point2};
+use super::geometry::{heading_vector, left_normal, Isometry2, Point2};
+use serde::{Deserialize, Serialize};
+
+/// Footprint of a vehicle: a rectangle centred on the centre of mass, aligned with the body axis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BoxDims {
+    /// Length along the body axis, m (default 4.5; the paper's axle distances are
+    /// `l_f = l_r = 1.5 m`, so 4.5 m leaves 0.75 m of overhang at each end).
+    pub length: f64,
+    /// Width, m (default 2.0).
+    pub width: f64,
+}
+
+impl Default for BoxDims {
+    fn default() -> Self {
+        Self {
+            length: 4.5,
+            width: 2.0,
+        }
+    }
+}
+
+impl BoxDims {
+    /// Radius of each of the three discs that cover the box along its axis.
+    pub fn disc_radius(&self) -> f64 {
+        let (a, b) = (self.length / 6.0, self.width / 2.0);
+        (a * a + b * b).sqrt()
+    }
+}
 
 /// An oriented box in the plane: centre (m), heading of the length axis (rad) and dimensions.
 #[derive(Debug, Clone, Copy, PartialEq)]
