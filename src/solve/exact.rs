@@ -70,6 +70,29 @@ use crate::error::SolveError;
 use crate::game::Game;
 use std::time::{Duration, Instant};
 
+/// Relative rounding slack of the search's comparisons between a bound and a value `v`:
+/// `ROUNDING * (1 + |v|)`. A bound and a value add up the same table entries in different
+/// orders, so two that are equal on paper can differ by about this much. The branch-and-bound
+/// prunes a branch whose bound is within it of the incumbent (it cannot be better by more than
+/// rounding), and the tie pass keeps a branch whose bound is within it above the threshold.
+/// Far below [`tie_tolerance`] (`1e-10`), which decides what counts as a tie.
+const ROUNDING: f64 = 1e-12;
+
+/// The rounding slack around `v`: `ROUNDING * (1 + |v|)`.
+fn rounding_slack(v: f64) -> f64 {
+    ROUNDING * (1.0 + v.abs())
+}
+
+/// Bound at or above which a branch cannot beat `incumbent` by more than rounding, so the
+/// branch-and-bound prunes it.
+fn prune_level(incumbent: f64) -> f64 {
+    incumbent - rounding_slack(incumbent)
+}
+
+/// Min-sum diffusion stops when a round raises its LP bound `b` by at most
+/// `DIFFUSION_MIN_GAIN * (1 + |b|)`. A convergence test, not a rounding slack.
+const DIFFUSION_MIN_GAIN: f64 = 1e-7;
+
 /// Exact finite potential minimiser; see the module documentation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExactPfo {
@@ -671,7 +694,7 @@ impl<'t> Search<'t> {
         let last = depth + 1 == self.m();
         let ebase = depth * self.total + self.off[depth];
         for (k, &s) in kids.iter().enumerate() {
-            let prune = self.best_val - 1e-12 * (1.0 + self.best_val.abs());
+            let prune = prune_level(self.best_val);
             if lb[s] >= prune {
                 break;
             }
@@ -763,7 +786,7 @@ impl<'t> Search<'t> {
             .iter()
             .map(|part| part.iter().map(|&q| self.cmin[depth * m + q]).sum())
             .collect();
-        let prune = self.best_val - 1e-12 * (1.0 + self.best_val.abs());
+        let prune = prune_level(self.best_val);
         let mut total = g;
         let mut picks: Vec<(usize, usize)> = Vec::new();
         for (k, part) in parts.iter().enumerate() {
@@ -832,7 +855,7 @@ impl<'t> Search<'t> {
     /// First profile in lexicographic order (this search's order, values ascending) whose
     /// value is at most `threshold`; None when the clock ran out first.
     fn first_within(&mut self, threshold: f64, clock: &mut Clock) -> Option<Vec<usize>> {
-        let margin = 1e-12 * (1.0 + threshold.abs());
+        let margin = rounding_slack(threshold);
         if self.lex(0, 0.0, threshold, margin, clock) == Lex::Found {
             Some(self.assign.clone())
         } else {
@@ -879,8 +902,8 @@ impl<'t> Search<'t> {
 /// The row-minimum charges of the branch-and-bound then see costs that the original tables
 /// hide inside pairs (a collision one of two vehicles must pay for). Returns light tables
 /// (no actions or trajectories) holding the reparametrised energy; agents outside `comp` keep
-/// their rows. Stops when the LP bound `sum min U + sum min P` gains less than `1e-7`
-/// relative in a round, after `rounds` rounds, or at the deadline.
+/// their rows. Stops when the LP bound `sum min U + sum min P` gains less than
+/// [`DIFFUSION_MIN_GAIN`] relative in a round, after `rounds` rounds, or at the deadline.
 fn diffused(t: &FiniteTables, comp: &[usize], rounds: usize, clock: &mut Clock) -> FiniteTables {
     let mut unary = t.unary.clone();
     let mut pairs = t.pairs.clone();
@@ -961,7 +984,7 @@ fn diffused(t: &FiniteTables, comp: &[usize], rounds: usize, clock: &mut Clock) 
             }
         }
         let b = bound(&unary, &pairs);
-        let done = b - last <= 1e-7 * (1.0 + b.abs());
+        let done = b - last <= DIFFUSION_MIN_GAIN * (1.0 + b.abs());
         last = b;
         if done || clock.expired() {
             break;
