@@ -406,46 +406,73 @@ fn max_cardinality_order(t: &FiniteTables, comp: &[usize]) -> Vec<usize> {
     order
 }
 
-/// A pair seen from the earlier agent of a search order: the later agent's position and the
-/// pair table oriented `m[s_earlier * d_later + s_later]`.
+/// A pair seen from the earlier agent of a search order.
 struct Link {
-    q: usize,
-    m: Vec<f64>,
+    /// Position of the later agent.
+    later: usize,
+    /// The pair table oriented from the earlier agent:
+    /// `table[s_earlier * size[later] + s_later]`.
+    table: Vec<f64>,
 }
 
+/// What a search (or the heuristic standing in for one) found in a component.
 struct Outcome {
+    /// Best profile found, by position in the search order.
     best: Vec<usize>,
+    /// Its value.
     value: f64,
+    /// Proven lower bound on the component's minimum.
     lower: f64,
+    /// Whether `best` is proven optimal (then `lower` is not used).
     proven: bool,
 }
 
-/// Branch-and-bound over one component in a fixed agent order (positions `0..m`).
+/// Branch-and-bound over one component in a fixed agent order (positions `0..len`). The
+/// agent at depth `d` is the one at position `d`; the search assigns positions in order, so
+/// at depth `d` the assigned agents are positions `0..d`.
+///
+/// Per-strategy values of all positions are kept in flat arrays: position `q`'s strategies
+/// occupy `offset[q]..offset[q] + size[q]`, `stride` entries in all.
 struct Search<'t> {
     t: &'t FiniteTables,
     /// Unary rows by position (reparametrised when diffusion ran).
     unary: Vec<Vec<f64>>,
+    /// Agent (index into `t`) at each position.
     order: Vec<usize>,
-    d: Vec<usize>,
-    off: Vec<usize>,
-    total: usize,
+    /// Number of strategies of the agent at each position.
+    size: Vec<usize>,
+    /// Start of each position's strategies in the flat arrays.
+    offset: Vec<usize>,
+    /// Strategies over all positions: the length of `charge` and of one depth of `forward`.
+    stride: usize,
+    /// For each position, its pairs with later positions.
     later: Vec<Vec<Link>>,
     /// For each position, for each later position: index into `later[p]` or usize::MAX.
     link_of: Vec<Vec<usize>>,
-    /// Directional row-minimum charges `r_q`, flat by `off`.
-    r: Vec<f64>,
-    /// `e` per depth, flat: `e[depth * total + off[q] + s]`.
-    e: Vec<f64>,
-    /// `cmin[depth * m + q] = min_s e_q(s) + r_q(s)` at that depth.
-    cmin: Vec<f64>,
+    /// Directional row-minimum charges `r_q(s) = sum_{x later than q} min_s' P_qx(s, s')`,
+    /// flat: each pair among unassigned agents is charged once, to its earlier agent, so the
+    /// bound can count it without knowing the later agent's strategy.
+    charge: Vec<f64>,
+    /// Forward-checked costs `e_q(s)` at each depth: the unary row plus the pair rows with the
+    /// agents assigned above that depth, `forward[depth * stride + offset[q] + s]`. Depth 0
+    /// holds the unary rows; [`descend`](Self::descend) writes depth `d + 1` from depth `d`.
+    forward: Vec<f64>,
+    /// `floor[depth * len + q] = min_s e_q(s) + r_q(s)` at that depth: the least that the
+    /// unassigned agent `q` and its charged pairs can add to a bound there.
+    floor: Vec<f64>,
+    /// The current partial profile, by position (positions `0..depth` are assigned).
     assign: Vec<usize>,
+    /// Nodes expanded so far (branch-and-bound and tie pass, parts included).
     nodes: u64,
     /// Branch-and-bound gives up (unproven) after this many nodes.
     node_limit: u64,
-    // Branch-and-bound state.
-    best: Vec<usize>,
-    best_val: f64,
-    open_min: f64,
+    /// Branch-and-bound: the best complete profile so far (positions), which every branch
+    /// must beat to be explored.
+    incumbent: Vec<usize>,
+    /// Value of `incumbent` (or the cutoff when that is lower).
+    incumbent_value: f64,
+    /// Branch-and-bound: least bound among the branches left unexplored when it stopped early.
+    open_bound: f64,
     /// For each depth: the connected components (position lists) of the unassigned agents
     /// when they fall apart into two or more, else None. Static, because the assigned set at a
     /// depth is always the prefix of the order.
@@ -454,118 +481,157 @@ struct Search<'t> {
     split_solver: Option<ExactPfo>,
 }
 
+/// Start of each strategy list in a flat array of them all, and the array's length.
+fn offsets(size: &[usize]) -> (Vec<usize>, usize) {
+    let mut offset = Vec::with_capacity(size.len());
+    let mut total = 0;
+    for &n in size {
+        offset.push(total);
+        total += n;
+    }
+    (offset, total)
+}
+
+/// Each position's pairs with later positions in `order`, oriented from the earlier agent,
+/// and the index of each pair in its earlier position's list (`link_of[p][q]`).
+fn links(t: &FiniteTables, order: &[usize], size: &[usize]) -> (Vec<Vec<Link>>, Vec<Vec<usize>>) {
+    let len = order.len();
+    let mut pos = vec![usize::MAX; t.n()];
+    for (p, &g) in order.iter().enumerate() {
+        pos[g] = p;
+    }
+    let mut later: Vec<Vec<Link>> = (0..len).map(|_| Vec::new()).collect();
+    let mut link_of = vec![vec![usize::MAX; len]; len];
+    for (p, &g) in order.iter().enumerate() {
+        for &(w, pi) in &t.neighbors[g] {
+            let q = pos[w];
+            if q == usize::MAX || q <= p {
+                continue;
+            }
+            let pair = &t.pairs[pi];
+            let mut table = Vec::with_capacity(size[p] * size[q]);
+            for s in 0..size[p] {
+                for s2 in 0..size[q] {
+                    table.push(pair.get_for(g, s, s2));
+                }
+            }
+            link_of[p][q] = later[p].len();
+            later[p].push(Link { later: q, table });
+        }
+    }
+    (later, link_of)
+}
+
+/// The directional row-minimum charges `r` (see [`Search::charge`]).
+fn directional_charges(
+    later: &[Vec<Link>],
+    size: &[usize],
+    offset: &[usize],
+    stride: usize,
+) -> Vec<f64> {
+    let mut charge = vec![0.0; stride];
+    for p in 0..later.len() {
+        for link in &later[p] {
+            let nq = size[link.later];
+            for s in 0..size[p] {
+                let row = &link.table[s * nq..(s + 1) * nq];
+                charge[offset[p] + s] += row.iter().copied().fold(f64::INFINITY, f64::min);
+            }
+        }
+    }
+    charge
+}
+
+/// Strategies in best-bound-first order (ties: lower index first).
+fn best_first(bounds: &[f64]) -> Vec<usize> {
+    let mut children: Vec<usize> = (0..bounds.len()).collect();
+    children.sort_by(|&a, &b| bounds[a].total_cmp(&bounds[b]).then(a.cmp(&b)));
+    children
+}
+
 impl<'t> Search<'t> {
     fn new(t: &'t FiniteTables, order: Vec<usize>) -> Self {
-        let m = order.len();
-        let mut pos = vec![usize::MAX; t.n()];
-        for (p, &g) in order.iter().enumerate() {
-            pos[g] = p;
-        }
-        let d: Vec<usize> = order.iter().map(|&g| t.unary[g].len()).collect();
-        let mut off = Vec::with_capacity(m);
-        let mut total = 0;
-        for &dv in &d {
-            off.push(total);
-            total += dv;
-        }
+        let len = order.len();
+        let size: Vec<usize> = order.iter().map(|&g| t.unary[g].len()).collect();
+        let (offset, stride) = offsets(&size);
         let unary: Vec<Vec<f64>> = order.iter().map(|&g| t.unary[g].clone()).collect();
-        let mut later: Vec<Vec<Link>> = (0..m).map(|_| Vec::new()).collect();
-        let mut link_of = vec![vec![usize::MAX; m]; m];
-        for (p, &g) in order.iter().enumerate() {
-            for &(w, pi) in &t.neighbors[g] {
-                let q = pos[w];
-                if q == usize::MAX || q <= p {
-                    continue;
-                }
-                let table = &t.pairs[pi];
-                let (dp, dq) = (d[p], d[q]);
-                let mut mat = Vec::with_capacity(dp * dq);
-                for s in 0..dp {
-                    for s2 in 0..dq {
-                        mat.push(table.get_for(g, s, s2));
-                    }
-                }
-                link_of[p][q] = later[p].len();
-                later[p].push(Link { q, m: mat });
-            }
-        }
-        let mut r = vec![0.0; total];
-        for p in 0..m {
-            for link in &later[p] {
-                let dq = d[link.q];
-                for s in 0..d[p] {
-                    let row = &link.m[s * dq..(s + 1) * dq];
-                    r[off[p] + s] += row.iter().copied().fold(f64::INFINITY, f64::min);
-                }
-            }
-        }
-        let mut e = vec![0.0; (m + 1) * total];
-        for p in 0..m {
-            e[off[p]..off[p] + d[p]].copy_from_slice(&unary[p]);
+        let (later, link_of) = links(t, &order, &size);
+        let charge = directional_charges(&later, &size, &offset, stride);
+        let mut forward = vec![0.0; (len + 1) * stride];
+        for p in 0..len {
+            forward[offset[p]..offset[p] + size[p]].copy_from_slice(&unary[p]);
         }
         let mut s = Self {
             t,
             unary,
             order,
-            d,
-            off,
-            total,
+            size,
+            offset,
+            stride,
             later,
             link_of,
-            r,
-            e,
-            cmin: vec![0.0; (m + 1) * m],
-            assign: vec![0; m],
+            charge,
+            forward,
+            floor: vec![0.0; (len + 1) * len],
+            assign: vec![0; len],
             nodes: 0,
             node_limit: u64::MAX,
-            best: Vec::new(),
-            best_val: f64::INFINITY,
-            open_min: f64::INFINITY,
+            incumbent: Vec::new(),
+            incumbent_value: f64::INFINITY,
+            open_bound: f64::INFINITY,
             splits: Vec::new(),
             split_solver: None,
         };
-        for q in 0..m {
-            s.cmin[q] = s.hmin(0, q);
+        for q in 0..len {
+            s.floor[q] = s.floor_at(0, q);
         }
         s
     }
 
-    fn m(&self) -> usize {
+    /// Number of positions (agents in the component).
+    fn len(&self) -> usize {
         self.order.len()
     }
 
-    /// `min_s e_q(s) + r_q(s)` at `depth`.
-    fn hmin(&self, depth: usize, q: usize) -> f64 {
-        let base = depth * self.total + self.off[q];
+    /// `min_s e_q(s) + r_q(s)` at `depth`, computed from `forward` and `charge`.
+    fn floor_at(&self, depth: usize, q: usize) -> f64 {
+        let base = depth * self.stride + self.offset[q];
         let mut best = f64::INFINITY;
-        for s in 0..self.d[q] {
-            best = best.min(self.e[base + s] + self.r[self.off[q] + s]);
+        for s in 0..self.size[q] {
+            best = best.min(self.forward[base + s] + self.charge[self.offset[q] + s]);
         }
         best
+    }
+
+    /// `e_p(s)` at `depth` for the agent at position `p`, strategies `s` in order.
+    fn forward_row(&self, depth: usize, p: usize) -> &[f64] {
+        let base = depth * self.stride + self.offset[p];
+        &self.forward[base..base + self.size[p]]
     }
 
     /// Exact component value of a full assignment (positions order).
     fn value(&self, a: &[usize]) -> f64 {
         let mut f = 0.0;
-        for p in 0..self.m() {
+        for p in 0..self.len() {
             f += self.unary[p][a[p]];
             for l in &self.later[p] {
-                f += l.m[a[p] * self.d[l.q] + a[l.q]];
+                f += l.table[a[p] * self.size[l.later] + a[l.later]];
             }
         }
         f
     }
 
+    /// Lower bound before anything is assigned: every agent's floor at depth 0.
     fn root_bound(&self) -> f64 {
-        (0..self.m()).map(|q| self.cmin[q]).sum()
+        (0..self.len()).map(|q| self.floor[q]).sum()
     }
 
     /// Iterated conditional modes (best-response sweeps, lowest index among ties) from
     /// `start`, or from the unary minimisers.
     fn icm(&self, start: Option<Vec<usize>>) -> (Vec<usize>, f64) {
-        let m = self.m();
+        let len = self.len();
         let mut a: Vec<usize> = start.unwrap_or_else(|| {
-            (0..m)
+            (0..len)
                 .map(|p| argmin(&self.t.unary[self.order[p]]))
                 .collect()
         });
@@ -575,7 +641,7 @@ impl<'t> Search<'t> {
         }
         for _ in 0..50 {
             let mut moved = false;
-            for p in 0..m {
+            for p in 0..len {
                 let g = self.order[p];
                 let now = self.t.agent_cost_with(g, global[g], &global);
                 let (s, c) = self.t.best_response(g, &global);
@@ -593,73 +659,82 @@ impl<'t> Search<'t> {
         (a, v)
     }
 
-    /// Bounds of every value of the agent at `depth` (all earlier agents assigned), and the
-    /// per-neighbour minima they were made of (`terms[s * links + l]`).
-    fn child_bounds(&self, depth: usize, g: f64, lb: &mut Vec<f64>, terms: &mut Vec<f64>) {
-        let m = self.m();
+    /// Bounds of every value of the agent at `depth` (all earlier agents assigned, their cost
+    /// `g`), and the per-link minima they were made of (`link_minima[s * links + l]`, which
+    /// are the linked agents' floors one depth down if `s` is chosen).
+    fn child_bounds(
+        &self,
+        depth: usize,
+        g: f64,
+        bounds: &mut Vec<f64>,
+        link_minima: &mut Vec<f64>,
+    ) {
+        let len = self.len();
         let p = depth;
         let links = &self.later[p];
+        // Unlinked later agents add their floor whatever `p` plays.
         let mut base = g;
-        for q in (p + 1)..m {
+        for q in (p + 1)..len {
             if self.link_of[p][q] == usize::MAX {
-                base += self.cmin[depth * m + q];
+                base += self.floor[depth * len + q];
             }
         }
-        let dp = self.d[p];
-        lb.clear();
-        terms.clear();
-        terms.resize(dp * links.len(), 0.0);
-        let ebase = depth * self.total;
-        // h_q = e_q + r_q for every linked later agent, once per node.
-        let mut h: Vec<f64> = Vec::with_capacity(links.iter().map(|l| self.d[l.q]).sum());
+        let np = self.size[p];
+        bounds.clear();
+        link_minima.clear();
+        link_minima.resize(np * links.len(), 0.0);
+        // e_q + r_q for every linked later agent, once per node.
+        let mut charged: Vec<f64> = Vec::with_capacity(links.iter().map(|l| self.size[l.later]).sum());
         for link in links {
-            let q = link.q;
-            let dq = self.d[q];
-            let eq = &self.e[ebase + self.off[q]..ebase + self.off[q] + dq];
-            let rq = &self.r[self.off[q]..self.off[q] + dq];
-            h.extend(eq.iter().zip(rq).map(|(a, b)| a + b));
+            let q = link.later;
+            let eq = self.forward_row(depth, q);
+            let rq = &self.charge[self.offset[q]..self.offset[q] + self.size[q]];
+            charged.extend(eq.iter().zip(rq).map(|(a, b)| a + b));
         }
-        for s in 0..dp {
-            let mut v = base + self.e[ebase + self.off[p] + s];
+        let ep = self.forward_row(depth, p);
+        for s in 0..np {
+            let mut v = base + ep[s];
             let mut at = 0;
             for (l, link) in links.iter().enumerate() {
-                let dq = self.d[link.q];
-                let hq = &h[at..at + dq];
-                at += dq;
-                let row = &link.m[s * dq..(s + 1) * dq];
+                let nq = self.size[link.later];
+                let hq = &charged[at..at + nq];
+                at += nq;
+                let row = &link.table[s * nq..(s + 1) * nq];
                 let mut mn = f64::INFINITY;
-                for k in 0..dq {
+                for k in 0..nq {
                     let x = hq[k] + row[k];
                     mn = if x < mn { x } else { mn };
                 }
-                terms[s * links.len() + l] = mn;
+                link_minima[s * links.len() + l] = mn;
                 v += mn;
             }
-            lb.push(v);
+            bounds.push(v);
         }
     }
 
-    /// Sets up depth `depth + 1` after assigning `s` at `depth`.
-    fn descend(&mut self, depth: usize, s: usize, terms: &[f64]) {
-        let m = self.m();
+    /// Sets up depth `depth + 1` after assigning `s` at `depth`: the later agents' forward
+    /// costs gain their pair rows with `s`, and their floors follow (`link_minima` from
+    /// [`child_bounds`](Self::child_bounds)).
+    fn descend(&mut self, depth: usize, s: usize, link_minima: &[f64]) {
+        let len = self.len();
         let p = depth;
-        let (lo, hi) = (depth * self.total, (depth + 1) * self.total);
+        let (lo, hi) = (depth * self.stride, (depth + 1) * self.stride);
         let nl = self.later[p].len();
-        for q in (p + 1)..m {
-            let (oq, dq) = (self.off[q], self.d[q]);
-            let (src, dst) = self.e.split_at_mut(hi);
-            let src = &src[lo + oq..lo + oq + dq];
-            let dst = &mut dst[oq..oq + dq];
+        for q in (p + 1)..len {
+            let (oq, nq) = (self.offset[q], self.size[q]);
+            let (src, dst) = self.forward.split_at_mut(hi);
+            let src = &src[lo + oq..lo + oq + nq];
+            let dst = &mut dst[oq..oq + nq];
             let l = self.link_of[p][q];
             if l == usize::MAX {
                 dst.copy_from_slice(src);
-                self.cmin[(depth + 1) * m + q] = self.cmin[depth * m + q];
+                self.floor[(depth + 1) * len + q] = self.floor[depth * len + q];
             } else {
-                let row = &self.later[p][l].m[s * dq..(s + 1) * dq];
-                for k in 0..dq {
+                let row = &self.later[p][l].table[s * nq..(s + 1) * nq];
+                for k in 0..nq {
                     dst[k] = src[k] + row[k];
                 }
-                self.cmin[(depth + 1) * m + q] = terms[s * nl + l];
+                self.floor[(depth + 1) * len + q] = link_minima[s * nl + l];
             }
         }
         self.assign[p] = s;
@@ -667,17 +742,35 @@ impl<'t> Search<'t> {
 
     /// Best-first depth-first branch-and-bound from an incumbent.
     fn branch_and_bound(&mut self, inc: Vec<usize>, inc_val: f64, clock: &mut Clock) -> Outcome {
-        self.best = inc;
-        self.best_val = inc_val;
-        self.open_min = f64::INFINITY;
+        self.incumbent = inc;
+        self.incumbent_value = inc_val;
+        self.open_bound = f64::INFINITY;
         let aborted = !self.dfs(0, 0.0, clock);
-        let value = self.best_val;
+        let value = self.incumbent_value;
         Outcome {
-            best: std::mem::take(&mut self.best),
+            best: std::mem::take(&mut self.incumbent),
             value,
-            lower: self.open_min.min(value),
+            lower: self.open_bound.min(value),
             proven: !aborted,
         }
+    }
+
+    /// The current assignment, of value `value`, is the new incumbent.
+    fn record_incumbent(&mut self, value: f64) {
+        self.incumbent_value = value;
+        self.incumbent.clone_from(&self.assign);
+    }
+
+    /// The search stops before exploring `children`: their bounds join the open bound.
+    fn leave_open(&mut self, children: &[usize], bounds: &[f64]) {
+        for &s in children {
+            self.open_bound = self.open_bound.min(bounds[s]);
+        }
+    }
+
+    /// Whether the clock or the node budget has run out (ticks the clock).
+    fn out_of_budget(&mut self, clock: &mut Clock) -> bool {
+        clock.tick() || self.nodes >= self.node_limit
     }
 
     /// Returns false when the clock ran out (after recording the bounds of open branches).
@@ -686,36 +779,29 @@ impl<'t> Search<'t> {
         if self.split_solver.is_some() && self.splits.get(depth).is_some_and(Option::is_some) {
             return self.solve_parts(depth, g, clock);
         }
-        let mut lb = Vec::new();
-        let mut terms = Vec::new();
-        self.child_bounds(depth, g, &mut lb, &mut terms);
-        let mut kids: Vec<usize> = (0..lb.len()).collect();
-        kids.sort_by(|&a, &b| lb[a].total_cmp(&lb[b]).then(a.cmp(&b)));
-        let last = depth + 1 == self.m();
-        let ebase = depth * self.total + self.off[depth];
-        for (k, &s) in kids.iter().enumerate() {
-            let prune = prune_level(self.best_val);
-            if lb[s] >= prune {
-                break;
+        let mut bounds = Vec::new();
+        let mut link_minima = Vec::new();
+        self.child_bounds(depth, g, &mut bounds, &mut link_minima);
+        let children = best_first(&bounds);
+        let last = depth + 1 == self.len();
+        for (k, &s) in children.iter().enumerate() {
+            if bounds[s] >= prune_level(self.incumbent_value) {
+                break; // best first: the rest are no better
             }
             if last {
+                // A leaf's bound is its exact value.
                 self.assign[depth] = s;
-                self.best_val = lb[s];
-                self.best.clone_from(&self.assign);
+                self.record_incumbent(bounds[s]);
                 continue;
             }
-            if clock.tick() || self.nodes >= self.node_limit {
-                for &s2 in &kids[k..] {
-                    self.open_min = self.open_min.min(lb[s2]);
-                }
+            if self.out_of_budget(clock) {
+                self.leave_open(&children[k..], &bounds);
                 return false;
             }
-            let gs = g + self.e[ebase + s];
-            self.descend(depth, s, &terms);
+            let gs = g + self.forward_row(depth, depth)[s];
+            self.descend(depth, s, &link_minima);
             if !self.dfs(depth + 1, gs, clock) {
-                for &s2 in &kids[k + 1..] {
-                    self.open_min = self.open_min.min(lb[s2]);
-                }
+                self.leave_open(&children[k + 1..], &bounds);
                 return false;
             }
         }
@@ -726,19 +812,19 @@ impl<'t> Search<'t> {
     /// independent groups (AND/OR search): the proof then costs the sum, not the product, of
     /// the parts' proofs. Each part is minimised by `solver` (no tie pass, no diffusion).
     fn enable_splitting(&mut self, solver: ExactPfo) {
-        let m = self.m();
-        let mut adj = vec![Vec::new(); m];
-        for p in 0..m {
+        let len = self.len();
+        let mut adj = vec![Vec::new(); len];
+        for p in 0..len {
             for l in &self.later[p] {
-                adj[p].push(l.q);
-                adj[l.q].push(p);
+                adj[p].push(l.later);
+                adj[l.later].push(p);
             }
         }
-        self.splits = (0..m)
+        self.splits = (0..len)
             .map(|depth| {
-                let mut seen = vec![false; m];
+                let mut seen = vec![false; len];
                 let mut parts = Vec::new();
-                for root in depth..m {
+                for root in depth..len {
                     if seen[root] {
                         continue;
                     }
@@ -769,6 +855,44 @@ impl<'t> Search<'t> {
         });
     }
 
+    /// Light tables of one independent part at `depth`: its agents' forward costs there as
+    /// unary rows (the assigned agents' pair rows folded in) and the pairs among them.
+    fn part_tables(&self, depth: usize, part: &[usize]) -> FiniteTables {
+        let mut local = vec![usize::MAX; self.len()];
+        for (k, &p) in part.iter().enumerate() {
+            local[p] = k;
+        }
+        let unary: Vec<Vec<f64>> = part
+            .iter()
+            .map(|&p| self.forward_row(depth, p).to_vec())
+            .collect();
+        let mut pairs = Vec::new();
+        let mut neighbors = vec![Vec::new(); part.len()];
+        for &p in part {
+            for l in &self.later[p] {
+                if local[l.later] == usize::MAX {
+                    continue;
+                }
+                let (i, j) = (local[p], local[l.later]);
+                neighbors[i].push((j, pairs.len()));
+                neighbors[j].push((i, pairs.len()));
+                pairs.push(PairTable {
+                    i,
+                    j,
+                    nj: self.size[l.later],
+                    values: l.table.clone(),
+                });
+            }
+        }
+        FiniteTables {
+            actions: Vec::new(),
+            trajectories: Vec::new(),
+            unary,
+            pairs,
+            neighbors,
+        }
+    }
+
     /// At a depth where the unassigned agents split: minimise each part on its own, with the
     /// assigned agents' pair rows folded into the part's unary rows, and treat the sum as a
     /// leaf. Returns false when the clock ran out (the parts' bounds are then recorded).
@@ -779,14 +903,13 @@ impl<'t> Search<'t> {
         let Some(solver) = self.split_solver else {
             return true;
         };
-        let ebase = depth * self.total;
-        let m = self.m();
-        // Root bound of each part (its agents' charges at this depth; parts share no pairs).
+        let len = self.len();
+        // Root bound of each part (its agents' floors at this depth; parts share no pairs).
         let part_lb: Vec<f64> = parts
             .iter()
-            .map(|part| part.iter().map(|&q| self.cmin[depth * m + q]).sum())
+            .map(|part| part.iter().map(|&q| self.floor[depth * len + q]).sum())
             .collect();
-        let prune = prune_level(self.best_val);
+        let prune = prune_level(self.incumbent_value);
         let mut total = g;
         let mut picks: Vec<(usize, usize)> = Vec::new();
         for (k, part) in parts.iter().enumerate() {
@@ -796,46 +919,14 @@ impl<'t> Search<'t> {
             if part_lb[k] >= cutoff {
                 return true;
             }
-            let mut local = vec![usize::MAX; m];
-            for (k, &p) in part.iter().enumerate() {
-                local[p] = k;
-            }
-            let unary: Vec<Vec<f64>> = part
-                .iter()
-                .map(|&p| self.e[ebase + self.off[p]..ebase + self.off[p] + self.d[p]].to_vec())
-                .collect();
-            let mut pairs = Vec::new();
-            let mut neighbors = vec![Vec::new(); part.len()];
-            for &p in part {
-                for l in &self.later[p] {
-                    if local[l.q] == usize::MAX {
-                        continue;
-                    }
-                    let (i, j) = (local[p], local[l.q]);
-                    neighbors[i].push((j, pairs.len()));
-                    neighbors[j].push((i, pairs.len()));
-                    pairs.push(PairTable {
-                        i,
-                        j,
-                        nj: self.d[l.q],
-                        values: l.m.clone(),
-                    });
-                }
-            }
-            let sub = FiniteTables {
-                actions: Vec::new(),
-                trajectories: Vec::new(),
-                unary,
-                pairs,
-                neighbors,
-            };
+            let sub = self.part_tables(depth, part);
             let (r, cut) = solver.minimise_below(&sub, clock.deadline, cutoff);
             self.nodes += r.nodes;
             if cut {
                 return true;
             }
             if !r.proven {
-                self.open_min = self.open_min.min(total + r.lower_bound + rest);
+                self.open_bound = self.open_bound.min(total + r.lower_bound + rest);
                 clock.expired = true;
                 return false;
             }
@@ -846,8 +937,7 @@ impl<'t> Search<'t> {
             for &(p, s) in &picks {
                 self.assign[p] = s;
             }
-            self.best_val = total;
-            self.best.clone_from(&self.assign);
+            self.record_incumbent(total);
         }
         true
     }
@@ -863,29 +953,30 @@ impl<'t> Search<'t> {
         }
     }
 
+    /// Depth-first in lexicographic order: skips a branch whose bound exceeds `thr` by more
+    /// than `margin` (rounding), stops at the first leaf of value at most `thr`.
     fn lex(&mut self, depth: usize, g: f64, thr: f64, margin: f64, clock: &mut Clock) -> Lex {
         self.nodes += 1;
-        let mut lb = Vec::new();
-        let mut terms = Vec::new();
-        self.child_bounds(depth, g, &mut lb, &mut terms);
-        let last = depth + 1 == self.m();
-        let ebase = depth * self.total + self.off[depth];
-        for s in 0..lb.len() {
+        let mut bounds = Vec::new();
+        let mut link_minima = Vec::new();
+        self.child_bounds(depth, g, &mut bounds, &mut link_minima);
+        let last = depth + 1 == self.len();
+        for s in 0..bounds.len() {
             if last {
-                if lb[s] <= thr {
+                if bounds[s] <= thr {
                     self.assign[depth] = s;
                     return Lex::Found;
                 }
                 continue;
             }
-            if lb[s] > thr + margin {
+            if bounds[s] > thr + margin {
                 continue;
             }
-            if clock.tick() || self.nodes >= self.node_limit {
+            if self.out_of_budget(clock) {
                 return Lex::OutOfTime;
             }
-            let gs = g + self.e[ebase + s];
-            self.descend(depth, s, &terms);
+            let gs = g + self.forward_row(depth, depth)[s];
+            self.descend(depth, s, &link_minima);
             match self.lex(depth + 1, gs, thr, margin, clock) {
                 Lex::NotFound => {}
                 other => return other,
