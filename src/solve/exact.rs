@@ -172,117 +172,208 @@ impl ExactPfo {
         deadline: Option<Instant>,
         cutoff: f64,
     ) -> (Minimum, bool) {
-        let n = t.n();
-        let mut cut = false;
-        let mut idx = vec![0usize; n];
-        let mut lower = 0.0;
-        let mut proven = true;
-        let mut nodes = 0u64;
         let mut clock = Clock::new(deadline);
         let comps = components(t);
+        // `F` is a sum over the components: only a single one can be held to the cutoff.
         let cutoff = if comps.len() == 1 {
             cutoff
         } else {
             f64::INFINITY
         };
-        for comp in comps {
-            let order = max_cardinality_order(t, &comp);
-            let big = comp.len() > self.diffuse_above;
-            let mut reparam = big.then(|| diffused(t, &comp, self.diffusion_rounds, &mut clock));
-            let mut r = {
-                let e = reparam.as_ref().unwrap_or(t);
-                let mut s = Search::new(e, order.clone());
-                if comp.len() > self.split_above {
-                    s.enable_splitting(*self);
-                }
-                let (mut inc, mut inc_val) = s.icm(None);
-                if big {
-                    // Second start: the reparametrised rows' minimisers (an LP rounding).
-                    let start: Vec<usize> = s.unary.iter().map(|u| argmin(u)).collect();
-                    let (a, v) = s.icm(Some(start));
-                    if v < inc_val {
-                        (inc, inc_val) = (a, v);
-                    }
-                }
-                let r = if clock.expired() {
-                    // Out of time before starting: keep the heuristic, bound from the root.
-                    Outcome {
-                        best: inc,
-                        value: inc_val,
-                        lower: s.root_bound().min(inc_val),
-                        proven: false,
-                    }
-                } else {
-                    if !big {
-                        s.node_limit = self.diffusion_after_nodes;
-                    }
-                    let mut r = s.branch_and_bound(inc.clone(), inc_val.min(cutoff), &mut clock);
-                    if r.proven && r.value >= cutoff && inc_val >= cutoff {
-                        // Nothing below the cutoff: report the heuristic profile honestly.
-                        cut = true;
-                        r = Outcome {
-                            best: inc,
-                            value: inc_val,
-                            lower: cutoff,
-                            proven: false,
-                        };
-                    }
-                    r
-                };
-                nodes += s.nodes;
-                r
-            };
-            if !r.proven && !cut && !big && !clock.expired() {
-                // Hard small component: reparametrise (tighter bounds) and search again from
-                // the best profile so far. Both searches' bounds are valid; keep the larger.
-                let e = diffused(t, &comp, self.diffusion_rounds, &mut clock);
-                let mut s2 = Search::new(&e, order.clone());
-                if comp.len() > self.split_above {
-                    s2.enable_splitting(*self);
-                }
-                let v = s2.value(&r.best);
-                let r2 = s2.branch_and_bound(r.best.clone(), v, &mut clock);
-                nodes += s2.nodes;
-                r = Outcome {
-                    lower: r.lower.max(r2.lower),
-                    ..r2
-                };
-                reparam = Some(e);
-            }
-            let energy = reparam.as_ref().unwrap_or(t);
-            if !r.proven && !cut {
-                // Whatever the budget left us, hand back an equilibrium: best-response sweeps
-                // only lower F.
-                let (a, v) = Search::new(energy, order.clone()).icm(Some(r.best.clone()));
-                r.best = a;
-                r.value = v;
-            }
-            for (p, &g) in order.iter().enumerate() {
-                idx[g] = r.best[p];
-            }
-            if r.proven && self.lexicographic_ties {
-                let mut lex = Search::new(energy, comp.clone());
-                lex.node_limit = self.tie_pass_nodes;
-                if let Some(first) = lex.first_within(r.value + tie_tolerance(r.value), &mut clock)
-                {
-                    for (p, &g) in comp.iter().enumerate() {
-                        idx[g] = first[p];
-                    }
-                }
-                nodes += lex.nodes;
-            }
-            lower += if r.proven { r.value } else { r.lower };
-            proven &= r.proven;
+        let mut so_far = Progress::new(t.n());
+        for comp in &comps {
+            self.minimise_component(t, comp, cutoff, &mut clock, &mut so_far);
         }
-        let value = t.potential(&idx);
-        let m = Minimum {
-            lower_bound: if proven { value } else { lower.min(value) },
-            idx,
-            value,
-            proven,
-            nodes,
+        so_far.finish(t)
+    }
+
+    /// Minimises `F` over one component and adds the result to `so_far`, in four steps:
+    /// 1. the first search, on diffused tables if the component is large;
+    /// 2. if a small component's first search ran out of nodes, a second one on diffused
+    ///    tables from its best profile;
+    /// 3. if still unproven, best-response polishing of the best profile;
+    /// 4. if proven, the tie pass for the lowest-index optimal profile.
+    fn minimise_component(
+        &self,
+        t: &FiniteTables,
+        comp: &[usize],
+        cutoff: f64,
+        clock: &mut Clock,
+        so_far: &mut Progress,
+    ) {
+        let order = max_cardinality_order(t, comp);
+        let large = comp.len() > self.diffuse_above;
+        let mut reparam = large.then(|| diffused(t, comp, self.diffusion_rounds, clock));
+        let energy = reparam.as_ref().unwrap_or(t);
+        let mut found = self.first_search(energy, &order, large, cutoff, clock, so_far);
+        if !found.proven && !so_far.cut && !large && !clock.expired() {
+            let e = diffused(t, comp, self.diffusion_rounds, clock);
+            found = self.search_again(&e, &order, found, clock, so_far);
+            reparam = Some(e);
+        }
+        let energy = reparam.as_ref().unwrap_or(t);
+        if !found.proven && !so_far.cut {
+            found = polish(energy, &order, found);
+        }
+        place(&mut so_far.idx, &order, &found.best);
+        if found.proven && self.lexicographic_ties {
+            self.break_ties(energy, comp, found.value, clock, so_far);
+        }
+        so_far.lower += if found.proven {
+            found.value
+        } else {
+            found.lower
         };
-        (m, cut)
+        so_far.proven &= found.proven;
+    }
+
+    /// A search over `energy` in `order`, splitting into independent parts if the component
+    /// is large enough for that to pay.
+    fn search<'t>(&self, energy: &'t FiniteTables, order: &[usize]) -> Search<'t> {
+        let mut s = Search::new(energy, order.to_vec());
+        if order.len() > self.split_above {
+            s.enable_splitting(*self);
+        }
+        s
+    }
+
+    /// Step 1: incumbents by best response, then branch-and-bound below the better of the
+    /// incumbent and the cutoff (on a small component's original tables, for at most
+    /// `diffusion_after_nodes` nodes). Out of time before it starts, the incumbent stands with
+    /// the root bound; proved that nothing beats the cutoff, it stands with the cutoff as its
+    /// bound and `so_far.cut` is set.
+    fn first_search(
+        &self,
+        energy: &FiniteTables,
+        order: &[usize],
+        large: bool,
+        cutoff: f64,
+        clock: &mut Clock,
+        so_far: &mut Progress,
+    ) -> Outcome {
+        let mut s = self.search(energy, order);
+        let (inc, inc_val) = s.incumbent(large);
+        let found = if clock.expired() {
+            let lower = s.root_bound().min(inc_val);
+            Outcome::unproven(inc, inc_val, lower)
+        } else {
+            if !large {
+                s.node_limit = self.diffusion_after_nodes;
+            }
+            let r = s.branch_and_bound(inc.clone(), inc_val.min(cutoff), clock);
+            if r.proven && r.value >= cutoff && inc_val >= cutoff {
+                // Nothing below the cutoff: report the heuristic profile honestly.
+                so_far.cut = true;
+                Outcome::unproven(inc, inc_val, cutoff)
+            } else {
+                r
+            }
+        };
+        so_far.nodes += s.nodes;
+        found
+    }
+
+    /// Step 2, for a hard small component: search again on the reparametrised tables
+    /// `energy` (tighter bounds) from the best profile so far. Both searches' bounds are
+    /// valid; the larger is kept.
+    fn search_again(
+        &self,
+        energy: &FiniteTables,
+        order: &[usize],
+        first: Outcome,
+        clock: &mut Clock,
+        so_far: &mut Progress,
+    ) -> Outcome {
+        let mut s = self.search(energy, order);
+        let v = s.value(&first.best);
+        let again = s.branch_and_bound(first.best, v, clock);
+        so_far.nodes += s.nodes;
+        Outcome {
+            lower: first.lower.max(again.lower),
+            ..again
+        }
+    }
+
+    /// Step 4: a depth-first pass in agent-index order for the first profile within the tie
+    /// tolerance of the proven `optimum`, which replaces the component's profile in
+    /// `so_far` if found within `tie_pass_nodes`.
+    fn break_ties(
+        &self,
+        energy: &FiniteTables,
+        comp: &[usize],
+        optimum: f64,
+        clock: &mut Clock,
+        so_far: &mut Progress,
+    ) {
+        let mut lex = Search::new(energy, comp.to_vec());
+        lex.node_limit = self.tie_pass_nodes;
+        if let Some(first) = lex.first_within(optimum + tie_tolerance(optimum), clock) {
+            place(&mut so_far.idx, comp, &first);
+        }
+        so_far.nodes += lex.nodes;
+    }
+}
+
+/// The minimisation of a whole table, component by component.
+struct Progress {
+    /// The profile (strategy index of every agent); components not yet minimised hold 0.
+    idx: Vec<usize>,
+    /// Sum over the components done of their optimum, or of their lower bound if unproven.
+    lower: f64,
+    /// Every component done is proven optimal.
+    proven: bool,
+    /// Nodes of every search so far (tie passes and independent parts included).
+    nodes: u64,
+    /// A search proved that nothing is below the cutoff. Once set it also skips steps 2 and 3
+    /// of every later component (the cutoff is finite only for a single component, so later
+    /// components see it only when a component's every profile is infinite).
+    cut: bool,
+}
+
+impl Progress {
+    fn new(n: usize) -> Self {
+        Self {
+            idx: vec![0usize; n],
+            lower: 0.0,
+            proven: true,
+            nodes: 0,
+            cut: false,
+        }
+    }
+
+    /// The result: `F` of the profile recomputed on the whole table, and whether it was cut.
+    fn finish(self, t: &FiniteTables) -> (Minimum, bool) {
+        let value = t.potential(&self.idx);
+        let m = Minimum {
+            lower_bound: if self.proven {
+                value
+            } else {
+                self.lower.min(value)
+            },
+            idx: self.idx,
+            value,
+            proven: self.proven,
+            nodes: self.nodes,
+        };
+        (m, self.cut)
+    }
+}
+
+/// Writes a component's profile `best` (by position in `order`) into the table's profile.
+fn place(idx: &mut [usize], order: &[usize], best: &[usize]) {
+    for (p, &g) in order.iter().enumerate() {
+        idx[g] = best[p];
+    }
+}
+
+/// Step 3: whatever the budget left us, hand back an equilibrium: best-response sweeps from
+/// the best profile found only lower `F`. The bound stays.
+fn polish(energy: &FiniteTables, order: &[usize], found: Outcome) -> Outcome {
+    let (best, value) = Search::new(energy, order.to_vec()).icm(Some(found.best));
+    Outcome {
+        best,
+        value,
+        ..found
     }
 }
 
@@ -425,6 +516,18 @@ struct Outcome {
     lower: f64,
     /// Whether `best` is proven optimal (then `lower` is not used).
     proven: bool,
+}
+
+impl Outcome {
+    /// A heuristic profile with a lower bound proved some other way.
+    fn unproven(best: Vec<usize>, value: f64, lower: f64) -> Self {
+        Self {
+            best,
+            value,
+            lower,
+            proven: false,
+        }
+    }
 }
 
 /// Branch-and-bound over one component in a fixed agent order (positions `0..len`). The
@@ -626,6 +729,22 @@ impl<'t> Search<'t> {
         (0..self.len()).map(|q| self.floor[q]).sum()
     }
 
+    /// Starting incumbent: best-response sweeps from the unary minimisers and, with
+    /// `second_start`, also from those of `unary` (the better is kept, the first on a tie).
+    fn incumbent(&self, second_start: bool) -> (Vec<usize>, f64) {
+        let (mut inc, mut inc_val) = self.icm(None);
+        if second_start {
+            // Second start: the reparametrised rows' minimisers (an LP rounding). As this
+            // search is built on the reparametrised tables, it is the first start again.
+            let start: Vec<usize> = self.unary.iter().map(|u| argmin(u)).collect();
+            let (a, v) = self.icm(Some(start));
+            if v < inc_val {
+                (inc, inc_val) = (a, v);
+            }
+        }
+        (inc, inc_val)
+    }
+
     /// Iterated conditional modes (best-response sweeps, lowest index among ties) from
     /// `start`, or from the unary minimisers.
     fn icm(&self, start: Option<Vec<usize>>) -> (Vec<usize>, f64) {
@@ -684,7 +803,8 @@ impl<'t> Search<'t> {
         link_minima.clear();
         link_minima.resize(np * links.len(), 0.0);
         // e_q + r_q for every linked later agent, once per node.
-        let mut charged: Vec<f64> = Vec::with_capacity(links.iter().map(|l| self.size[l.later]).sum());
+        let mut charged: Vec<f64> =
+            Vec::with_capacity(links.iter().map(|l| self.size[l.later]).sum());
         for link in links {
             let q = link.later;
             let eq = self.forward_row(depth, q);
