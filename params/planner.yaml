@@ -12,7 +12,7 @@
     time_budget: 0.2             # (live) [s] build + solve budget (< decision_period); past it the best
                                  # solution found so far is published, flagged budget_exceeded
     state_timeout: 1.0           # (live) [s] ego state / traffic older than this -> fallback brake
-    fallback_deceleration: 3.0   # (live) [m/s^2] firm but bounded brake of the fallback, in (0, 3]
+    fallback_deceleration: 3.0   # (live) [m/s^2] fallback brake, in [2, 3] (at 2: stops from 130 km/h in 324 m)
     solver: ""                   # (live) "" = the scenario's, else pfo (potential minimisation); "pfo" | "brd"
     scenario: ""                 # plan with this scenario file's road (highway or intersection), game,
                                  # weights, range and solver (as pgame simulate)
@@ -20,7 +20,7 @@
     max_agents: 5                # (live) ego + nearest others put into one game
     default_desired_speed: 25.0  # (live) [m/s] for vehicles that do not state theirs
     ego_desired_speed: 30.0      # (live) [m/s] when /ego/state does not state it
-    max_speed: 80.0              # (live) [m/s] faster incoming vehicles are rejected as implausible
+    max_speed: 80.0              # (live) [m/s] faster incoming vehicles are rejected as implausible, in [50, 150]
     route_tolerance: 2.0         # (live) [m] intersection: vehicles farther from their route are rejected
     frame_id: ""                 # (live) outgoing header frame ("" = copy the ego state's)
     stats_file: ""               # timing statistics (JSON) written at shutdown

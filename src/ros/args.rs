@@ -751,8 +751,14 @@ impl Params {
                 ),
             })?;
         if let Some(d) = decls.iter().find(|d| d.name == name) {
+            // A value out of range also carries the declaration's own reason, when it has
+            // one (why the bound is where it is).
             d.range
                 .check(&value)
+                .map_err(|out| match (d.check)(&value) {
+                    Err(why) => format!("{out}: {why}"),
+                    Ok(()) => out,
+                })
                 .and_then(|()| (d.check)(&value))
                 .map_err(|reason| ArgsError::BadParameter {
                     name: name.to_string(),

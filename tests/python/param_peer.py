@@ -99,13 +99,14 @@ def main():
     t_bad = time.monotonic()
     out["bad"] = client.set([
         ("time_budget", 0.7),            # not shorter than decision_period
-        ("fallback_deceleration", 5.0),  # outside (0, 3]
+        ("fallback_deceleration", 0.01), # a brake that cannot stop the car: below [2, 3]
         ("max_agents", "many"),          # wrong type
         ("solver", "magic"),             # unknown solver
         ("decision_period", 0.3),        # read-only
         ("use_sim_time", True),          # read-only
         ("no_such_param", 1.0),          # not declared
         ("weights.pair", 9),             # integer for a double: rclcpp refuses it too
+        ("max_speed", 5e-324),           # would reject every real vehicle: below [50, 150]
     ])
     out["atomic_bad"] = client.set_atomically([("max_agents", 3), ("time_budget", 0.9)])
     out["atomic_ok"] = client.set_atomically([("max_agents", 3), ("time_budget", 0.1)])

@@ -171,8 +171,8 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
     ParamDecl {
         name: "fallback_deceleration",
         default: ParamValue::Double(3.0),
-        description: "[m/s^2] firm but bounded brake of the fallback command, in (0, 3]",
-        range: Range::above_zero(3.0),
+        description: "[m/s^2] firm but bounded brake of the fallback command, in [2, 3]: at the floor the fallback still stops from 36 m/s (130 km/h) within 324 m (18 s); the ceiling is the action set's bound",
+        range: Range::closed(MIN_FALLBACK_DECELERATION, 3.0),
         check: check_decel,
         read_only: false,
     },
@@ -243,9 +243,9 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
     ParamDecl {
         name: "max_speed",
         default: ParamValue::Double(80.0),
-        description: "[m/s] incoming vehicles faster than this are rejected",
-        range: Range::above_zero(150.0),
-        check: checks::positive,
+        description: "[m/s] incoming vehicles faster than this are rejected as implausible, in [50, 150]: the floor (180 km/h) is above every posted speed limit, so the bound never rejects a vehicle that drives as real traffic does",
+        range: Range::closed(MIN_PLAUSIBLE_SPEED_BOUND, 150.0),
+        check: check_max_speed,
         read_only: false,
     },
     ParamDecl {
@@ -506,12 +506,28 @@ fn check_max_steer(v: &ParamValue) -> Result<(), String> {
     }
 }
 
+/// \[m/s^2\] the weakest fallback brake accepted: from 36 m/s (130 km/h) it stops within
+/// v^2 / 2a = 324 m, in 18 s. A weaker brake would leave a car with stale inputs rolling at
+/// speed for most of a kilometre, which no stack calls a fallback.
+pub const MIN_FALLBACK_DECELERATION: f64 = 2.0;
+
+/// \[m/s\] the lowest accepted plausibility bound on incoming speeds: 180 km/h, above every
+/// posted limit, so that the bound rejects sensor glitches, not real traffic.
+pub const MIN_PLAUSIBLE_SPEED_BOUND: f64 = 50.0;
+
 fn check_decel(v: &ParamValue) -> Result<(), String> {
     match v.as_f64() {
-        Some(x) if x.is_finite() && x > 0.0 && x <= 3.0 => Ok(()),
-        _ => Err(format!(
-            "must be in (0, 3] m/s^2 (the action bounds), got {v}"
-        )),
+        Some(x) if (MIN_FALLBACK_DECELERATION..=3.0).contains(&x) => Ok(()),
+        Some(x) if x > 3.0 => Err("above 3 m/s^2 the fallback leaves the action bounds".into()),
+        _ => Err("below 2 m/s^2 the fallback needs more than 324 m to stop from 130 km/h".into()),
+    }
+}
+
+fn check_max_speed(v: &ParamValue) -> Result<(), String> {
+    match v.as_f64() {
+        Some(x) if (MIN_PLAUSIBLE_SPEED_BOUND..=150.0).contains(&x) => Ok(()),
+        Some(x) if x > 150.0 => Err("above 150 m/s (540 km/h) the bound screens nothing".into()),
+        _ => Err("below 50 m/s (180 km/h) the bound would reject real vehicles".into()),
     }
 }
 

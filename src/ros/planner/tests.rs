@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::planner::envelope::EnvelopeParams;
-use crate::ros::args::{parse_ros_args, Params};
+use crate::ros::args::{parse_ros_args, ParamValue, Params};
 
 fn cfg_with(args: &[&str]) -> PlannerConfig {
     let mut a = vec!["--ros-args", "-p", "max_vehicles:=4"];
@@ -120,6 +120,49 @@ fn shipped_params_file_states_the_defaults() {
     )
     .expect("defaults");
     assert_eq!(from_file, defaults);
+}
+
+#[test]
+fn safety_parameters_have_physical_floors_at_start_up_and_live() {
+    let refused = [
+        ("fallback_deceleration", 0.01, "324 m"),
+        ("fallback_deceleration", 1e-300, "324 m"),
+        ("fallback_deceleration", 5e-324, "324 m"),
+        ("fallback_deceleration", 3.5, "action bounds"),
+        ("max_speed", 0.001, "reject real vehicles"),
+        ("max_speed", 5e-324, "reject real vehicles"),
+        ("max_speed", 49.9, "reject real vehicles"),
+    ];
+    for (name, value, why) in refused {
+        let arg = format!("{name}:={value:e}");
+        let args = parse_ros_args(["--ros-args", "-p", &arg]).expect("args");
+        let e = Params::resolve(PLANNER_PARAMS, &args, "/", "n").expect_err(&arg);
+        let e = e.to_string();
+        assert!(e.contains(&format!("`{name}`")) && e.contains(why), "{e}");
+
+        let mut live = Params::resolve(
+            PLANNER_PARAMS,
+            &parse_ros_args(Vec::<String>::new()).expect("none"),
+            "/",
+            "n",
+        )
+        .expect("defaults");
+        let before = live.clone();
+        let e = live
+            .set_checked(PLANNER_PARAMS, name, ParamValue::Double(value), "set")
+            .expect_err(&arg)
+            .to_string();
+        assert!(e.contains(why), "{e}");
+        assert_eq!(live, before, "a refused write leaves the values");
+    }
+    let floors = cfg_with(&["-p", "fallback_deceleration:=2.0", "-p", "max_speed:=50.0"]);
+    assert_eq!(
+        (floors.fallback_deceleration, floors.max_speed),
+        (MIN_FALLBACK_DECELERATION, MIN_PLAUSIBLE_SPEED_BOUND)
+    );
+    // The floor's promise: from 130 km/h the fallback stops within 324 m.
+    let v: f64 = 130.0 / 3.6;
+    assert!(v * v / (2.0 * MIN_FALLBACK_DECELERATION) <= 326.0);
 }
 
 #[test]
