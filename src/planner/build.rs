@@ -46,6 +46,19 @@ pub fn build_restricted_game(
     vehicles: &[Observed],
     cfg: &PlannerConfig,
 ) -> Result<(Game, Option<Restriction>), PlanError> {
+    build_game_holding(env, me, vehicles, cfg, &cfg.predicted)
+}
+
+/// [`build_restricted_game`], with the vehicles in `held` held to their predicted actions
+/// instead of [`PlannerConfig::predicted`] (the decision core adds its beliefs'
+/// predictions to the configured ones without copying the configuration).
+pub fn build_game_holding(
+    env: &Environment,
+    me: AgentId,
+    vehicles: &[Observed],
+    cfg: &PlannerConfig,
+    held: &[(AgentId, Action)],
+) -> Result<(Game, Option<Restriction>), PlanError> {
     let mine = vehicles
         .iter()
         .find(|v| v.id == me)
@@ -75,7 +88,7 @@ pub fn build_restricted_game(
                 restriction
                     .as_ref()
                     .map_or_else(|| actions.clone(), |r| r.actions.clone())
-            } else if let Some((_, a)) = cfg.predicted.iter().find(|(id, _)| *id == v.id) {
+            } else if let Some((_, a)) = held.iter().find(|(id, _)| *id == v.id) {
                 match actions {
                     ActionSpace::Finite(_) => ActionSpace::Finite(vec![*a]),
                     ActionSpace::Interval { .. } => ActionSpace::Interval {

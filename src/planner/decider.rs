@@ -1,6 +1,6 @@
 //! The decision core: one deciding vehicle's pipeline from observed states to its plan,
 //! shared by the simulator's `ne` behaviour with intentions and the ROS planner node, so
-//! every stage is testable without DDS (DESIGN.md, "Layers and data flow"):
+//! every stage is testable without DDS (docs/architecture.md, "Data flow"):
 //!
 //! observed states ─► tracks per id ─► beliefs ─► game (non-players held to their
 //! predictions, the deciding vehicle's set restricted by the safety envelope) ─► solve ─►
@@ -16,9 +16,9 @@
 //! The edges differ only in what they do around it: the simulator feeds it the world's
 //! states at decision instants; the node feeds it every accepted state as it arrives
 //! ([`Decider::observe`]) and shapes the game with its lane-change hold
-//! ([`Decider::decide`]'s `shape`).
+//! ([`DecideRequest::shape`]).
 
-use super::build::{build_restricted_game, solve_for, Plan, PlanError};
+use super::build::{build_game_holding, solve_for, Plan, PlanError};
 use super::config::PlannerConfig;
 use super::intentions::{BeliefReport, Intentions};
 use super::scene::Observed;
@@ -88,26 +88,23 @@ impl Decider {
         }
     }
 
-    /// One decision of `me` at time `now` (s) among `vehicles` (`me` included): update the
-    /// beliefs from what each vehicle did since the last decision, build the game with the
-    /// envelope and the predictions (`cfg.predicted` is extended with this decision's),
-    /// let `shape` adjust it (e.g. the node's lane-change hold), solve with `solver`, and
-    /// record what each hypothesis predicts for the next decision. `given(id)` says that
-    /// `id`'s desired speed came with its state and is kept instead of the estimate.
-    #[allow(clippy::too_many_arguments)]
-    pub fn decide(
-        &mut self,
-        env: &Environment,
-        cfg: &PlannerConfig,
-        now: f64,
-        me: AgentId,
-        vehicles: &[Observed],
-        given: &dyn Fn(AgentId) -> bool,
-        shape: &dyn Fn(Game) -> Result<Game, PlanError>,
-        solver: &dyn Solver,
-    ) -> Result<Decided, PlanError> {
+    /// One decision (see [`DecideRequest`]): update the beliefs from what each vehicle did
+    /// since the last decision, build the game with the envelope and the predictions (the
+    /// configured ones and this decision's), let `shape` adjust it, solve, and record what
+    /// each hypothesis predicts for the next decision.
+    pub fn decide(&mut self, req: &DecideRequest<'_>) -> Result<Decided, PlanError> {
+        let DecideRequest {
+            env,
+            cfg,
+            now,
+            me,
+            vehicles,
+            given,
+            shape,
+            solver,
+        } = *req;
         let Some(intentions) = &mut self.intentions else {
-            let (game, restriction) = build_restricted_game(env, me, vehicles, cfg)?;
+            let (game, restriction) = build_game_holding(env, me, vehicles, cfg, &cfg.predicted)?;
             let game = shape(game)?;
             let mut plan = solve_for(&game, me, solver)?;
             plan.envelope = restriction;
@@ -126,11 +123,7 @@ impl Decider {
                 predicted.push(*p);
             }
         }
-        let cfg = PlannerConfig {
-            predicted,
-            ..cfg.clone()
-        };
-        let (game, restriction) = build_restricted_game(env, me, &prepared.vehicles, &cfg)?;
+        let (game, restriction) = build_game_holding(env, me, &prepared.vehicles, cfg, &predicted)?;
         let game = shape(game)?;
         let mut plan = solve_for(&game, me, solver)?;
         plan.envelope = restriction;
@@ -141,15 +134,232 @@ impl Decider {
             &prepared.vehicles,
             &game,
             &plan.solution.profile,
-            &cfg.predicted,
+            &predicted,
             &cfg.actions.space(env),
         );
         Ok(Decided {
             game,
             plan,
             vehicles: prepared.vehicles,
-            predicted: cfg.predicted,
+            predicted,
             beliefs: intentions.reports(me),
         })
+    }
+}
+
+/// What one decision is asked: who decides, when, among whom, with what.
+#[derive(Clone, Copy)]
+pub struct DecideRequest<'a> {
+    pub env: &'a Environment,
+    pub cfg: &'a PlannerConfig,
+    /// \[s\] the decision's time (tracks and beliefs are stamped with it).
+    pub now: f64,
+    /// The deciding vehicle.
+    pub me: AgentId,
+    /// Every vehicle of the scene, `me` included.
+    pub vehicles: &'a [Observed],
+    /// Whether a vehicle's desired speed came with its state and is kept instead of the
+    /// beliefs' estimate ([`everyone`]: all of them, as in the simulator).
+    pub given: &'a dyn Fn(AgentId) -> bool,
+    /// Adjusts the built game before the solve (the ego's stitched start and lane-change
+    /// hold; [`unshaped`]: none).
+    pub shape: &'a dyn Fn(Game) -> Result<Game, PlanError>,
+    pub solver: &'a dyn Solver,
+}
+
+impl<'a> DecideRequest<'a> {
+    /// `me` deciding at `now` among `vehicles`, every desired speed given, the game unshaped.
+    pub fn new(
+        env: &'a Environment,
+        cfg: &'a PlannerConfig,
+        now: f64,
+        me: AgentId,
+        vehicles: &'a [Observed],
+        solver: &'a dyn Solver,
+    ) -> Self {
+        Self {
+            env,
+            cfg,
+            now,
+            me,
+            vehicles,
+            given: &everyone,
+            shape: &unshaped,
+            solver,
+        }
+    }
+}
+
+/// Every vehicle's desired speed came with its state.
+pub fn everyone(_: AgentId) -> bool {
+    true
+}
+
+/// The built game, solved as it is.
+pub fn unshaped(game: Game) -> Result<Game, PlanError> {
+    Ok(game)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::game::{ActionSpace, BoxDims, Kinematics, Weights};
+    use crate::planner::beliefs::BeliefParams;
+    use crate::planner::build::plan;
+    use crate::planner::manoeuvre::with_own_actions;
+    use crate::planner::tracks::TrackParams;
+    use crate::road::Highway;
+    use crate::solve::ExactPfo;
+    use crate::vehicle::VehicleState;
+
+    const EGO: AgentId = AgentId(0);
+    const CAR: AgentId = AgentId(1);
+
+    fn road() -> Environment {
+        Environment::Highway(Highway::straight(3, 5.0, 10_000.0).expect("road"))
+    }
+
+    fn vehicle(id: AgentId, x: f64, lane: usize, speed: f64, desired: f64) -> Observed {
+        Observed {
+            id,
+            kinematics: Kinematics::Highway(VehicleState {
+                x,
+                y: (lane as f64 + 0.5) * 5.0,
+                v: speed,
+                phi: 0.0,
+                beta: 0.0,
+            }),
+            desired_speed: desired,
+            weights: Weights::default(),
+            dims: BoxDims::default(),
+            believed_player: false,
+        }
+    }
+
+    /// The ego at 25 m/s in lane 0 and, at time `t`, a car that keeps 20 m/s in lane 1 while
+    /// announcing 25 m/s (the paper's game asks it to speed up).
+    fn scene(t: f64) -> Vec<Observed> {
+        vec![
+            vehicle(EGO, 25.0 * t, 0, 25.0, 25.0),
+            vehicle(CAR, 30.0 + 20.0 * t, 1, 20.0, 25.0),
+        ]
+    }
+
+    fn tracking() -> Decider {
+        Decider::new(Some(Intentions::new(
+            TrackParams::default(),
+            BeliefParams::default(),
+        )))
+    }
+
+    #[test]
+    fn without_intentions_a_decision_is_the_plain_plan() {
+        let (env, cfg, solver) = (road(), PlannerConfig::paper(), ExactPfo::default());
+        let vehicles = scene(0.0);
+        let decided = Decider::new(None)
+            .decide(&DecideRequest::new(
+                &env, &cfg, 0.0, EGO, &vehicles, &solver,
+            ))
+            .expect("decision");
+        let planned = plan(&env, EGO, &vehicles, &cfg, &solver).expect("plan");
+        assert_eq!(decided.plan.action, planned.action);
+        assert_eq!(decided.plan.players, planned.players);
+        assert_eq!(decided.plan.solution.profile, planned.solution.profile);
+        assert_eq!(decided.vehicles, vehicles);
+        assert!(decided.predicted.is_empty() && decided.beliefs.is_empty());
+    }
+
+    #[test]
+    fn the_shape_hook_adjusts_the_game_that_is_solved() {
+        let (env, cfg, solver) = (road(), PlannerConfig::paper(), ExactPfo::default());
+        let vehicles = scene(0.0);
+        let only = Action::keep(-2.0);
+        let shape = |g: Game| -> Result<Game, PlanError> {
+            with_own_actions(&g, EGO, ActionSpace::Finite(vec![only]))
+                .map_err(|source| PlanError::Game { id: EGO.0, source })
+        };
+        for mut decider in [Decider::new(None), tracking()] {
+            let decided = decider
+                .decide(&DecideRequest {
+                    shape: &shape,
+                    ..DecideRequest::new(&env, &cfg, 0.0, EGO, &vehicles, &solver)
+                })
+                .expect("decision");
+            let k = decided.game.index_of(EGO).expect("ego plays");
+            assert_eq!(
+                decided.game.agents()[k].actions,
+                ActionSpace::Finite(vec![only])
+            );
+            assert_eq!(decided.plan.action, only);
+        }
+    }
+
+    /// Decisions every 0.5 s over `decisions` periods, with the states observed at 20 Hz in
+    /// between; `given` as in the request.
+    fn run(decider: &mut Decider, decisions: usize, given: &dyn Fn(AgentId) -> bool) -> Decided {
+        let (env, cfg, solver) = (road(), PlannerConfig::paper(), ExactPfo::default());
+        let mut last = None;
+        for k in 0..decisions {
+            for s in 0..10 {
+                let t = 0.5 * k as f64 + 0.05 * s as f64;
+                for v in scene(t) {
+                    decider.observe(t, &env, &v).expect("time advances");
+                }
+            }
+            let now = 0.5 * k as f64 + 0.45;
+            let vehicles = scene(now);
+            let decided = decider
+                .decide(&DecideRequest {
+                    given,
+                    ..DecideRequest::new(&env, &cfg, now, EGO, &vehicles, &solver)
+                })
+                .expect("decision");
+            if k == 0 {
+                assert!(!decided.is_predicted(CAR), "the prior leans to a player");
+            }
+            last = Some(decided);
+        }
+        last.expect("at least one decision")
+    }
+
+    #[test]
+    fn intentions_hold_a_car_that_keeps_its_speed_to_its_prediction() {
+        let decided = run(&mut tracking(), 8, &everyone);
+        assert!(decided.is_predicted(CAR), "{:?}", decided.beliefs);
+        assert!(decided.predicted.contains(&(CAR, Action::keep(0.0))));
+        let k = decided.game.index_of(CAR).expect("in the game");
+        assert_eq!(
+            decided.game.agents()[k].actions,
+            ActionSpace::Finite(vec![Action::keep(0.0)]),
+            "held to one action"
+        );
+        let belief = decided
+            .beliefs
+            .iter()
+            .find(|b| b.id == CAR)
+            .expect("belief");
+        assert_eq!(
+            belief.most_likely,
+            crate::planner::beliefs::DriverKind::ConstantSpeed
+        );
+    }
+
+    #[test]
+    fn an_announced_desired_speed_is_kept_only_where_given() {
+        let desired = |d: &Decided| {
+            d.vehicles
+                .iter()
+                .find(|v| v.id == CAR)
+                .expect("car")
+                .desired_speed
+        };
+        let kept = run(&mut tracking(), 4, &everyone);
+        assert_eq!(desired(&kept), 25.0);
+        let estimated = run(&mut tracking(), 4, &|id| id != CAR);
+        assert!(
+            (desired(&estimated) - 25.0).abs() > 0.5,
+            "the estimate replaces what was not given: {}",
+            desired(&estimated)
+        );
     }
 }

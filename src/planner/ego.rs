@@ -20,7 +20,7 @@
 
 use super::build::PlanError;
 use super::config::PlannerConfig;
-use super::decider::{Decided, Decider};
+use super::decider::{DecideRequest, Decided, Decider};
 use super::manoeuvre::{self, LaneChangeHold};
 use super::scene::Observed;
 use super::stitch::{Start, StitchTolerance, Stitcher};
@@ -206,20 +206,15 @@ impl EgoPlanner {
         req: DecisionRequest<'_>,
     ) -> Result<EgoDecided, PlanError> {
         let start = self.start(req.env, req.now, &req.measured);
-        let decided = decider.decide(
-            req.env,
-            req.cfg,
-            req.now,
-            req.me,
-            req.vehicles,
-            req.given,
-            &|game| {
+        let decided = decider.decide(&DecideRequest {
+            given: req.given,
+            shape: &|game| {
                 Ok(self
                     .shape(req.env, req.me, start.as_ref(), &game)?
                     .unwrap_or(game))
             },
-            req.solver,
-        )?;
+            ..DecideRequest::new(req.env, req.cfg, req.now, req.me, req.vehicles, req.solver)
+        })?;
         let from = start.map_or(req.measured, |s| s.state);
         self.record(
             req.env,

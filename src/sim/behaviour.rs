@@ -9,7 +9,7 @@
 use super::world::{Motion, PlanInfo, World};
 use super::SimError;
 use crate::game::{Action, AgentId, Environment};
-use crate::planner::decider::Decider;
+use crate::planner::decider::{DecideRequest, Decider};
 use crate::planner::intentions::Intentions;
 use crate::planner::{build_restricted_game, solve_for};
 use crate::road::geometry::length;
@@ -262,18 +262,12 @@ impl Behaviour {
                     ..world.config().planner.clone()
                 };
                 // Every desired speed is common knowledge in the simulator, as in the paper.
-                let decided = decider.decide(
-                    env,
-                    &cfg,
-                    now,
-                    v.id,
-                    &observed,
-                    &|_| true,
+                let decided = decider.decide(&DecideRequest {
                     // The ego starts from its stitched state, and a command-driven ego holds
                     // its lane change in progress.
-                    &|g| Ok(world.shape_ego_game(v.id, &g)?.unwrap_or(g)),
-                    solver.as_ref(),
-                )?;
+                    shape: &|g| Ok(world.shape_ego_game(v.id, &g)?.unwrap_or(g)),
+                    ..DecideRequest::new(env, &cfg, now, v.id, &observed, solver.as_ref())
+                })?;
                 let mut plan = PlanInfo::of(decided.plan.solution, decided.plan.players);
                 plan.envelope = decided.plan.envelope;
                 plan.beliefs = decided
