@@ -177,8 +177,7 @@ fn scenario_3_with_a_command_driven_ego() {
 /// vehicle instead, scenario 3 gives 5 steering sign changes for its 2 lane changes: the
 /// same decisions at the same times, plus the tracking law's correction of its overshoot
 /// after each turn-out (1.0-1.1 mrad against the 1 mrad dead band at 4.85-5.15 s and
-/// 10.35-10.65 s): a planner told the wrong vehicle is outside the issue's criteria and is
-/// a known limit (README).
+/// 10.35-10.65 s): a planner told the wrong vehicle is a known limit (docs/known-issues.md).
 #[test]
 fn scenario_3_with_a_long_wheelbase_the_game_models_and_latency() {
     let mut sc = scenario("lane_change_3");

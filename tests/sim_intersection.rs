@@ -66,7 +66,7 @@ fn ne_traffic_with_best_response_no_collision_and_traces() {
 }
 
 /// Among drivers that ignore the game, the paper's ego (which assumes the others play the
-/// equilibrium and may yield to it) is not safe in every situation (README, Studies); the
+/// equilibrium and may yield to it) is not safe in every situation (docs/safety-envelope.md); the
 /// cautious ego of `intersection_cautious.yaml` is the one for such traffic.
 #[test]
 fn constant_speed_traffic_no_collision_with_cautious_ego() {

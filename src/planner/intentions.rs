@@ -1,6 +1,6 @@
 //! Tracks and beliefs around one deciding vehicle's decisions: the stage between what it
-//! observes and the game it plays (DESIGN.md: "observed states ─► tracks per id ─► beliefs
-//! ─► game with non-players as predictions").
+//! observes and the game it plays (docs/architecture.md, "Data flow": observed states ─►
+//! tracks per id ─► beliefs ─► game with non-players as predictions).
 //!
 //! The caller (the simulator's `ne` behaviour, or the ROS planner node) calls
 //! - [`Intentions::observe`] for every state it receives (any rate);

@@ -187,7 +187,7 @@ pub struct VehicleSpec {
     /// Speed-tracking weight this vehicle's `ne` planner assumes for every other vehicle
     /// (absent: their true weights). A larger value models the others as less willing to
     /// yield: the vehicle still plays an exact potential game, but a more cautious one, which
-    /// keeps it safe among traffic that does not play the equilibrium (see README, Studies).
+    /// keeps it safe among traffic that does not play the equilibrium (docs/safety-envelope.md).
     #[serde(default)]
     pub assumed_others_speed_weight: Option<f64>,
     /// Safety envelope this vehicle's `ne` planner applies to its own strategy set (absent:

@@ -1,5 +1,5 @@
 //! The potential of a finite game as a pairwise energy: unary tables `U_i(s)` and pair
-//! tables `P_ij(s, s')` (DESIGN.md section 2).
+//! tables `P_ij(s, s')`.
 //!
 //! Each agent's trajectory depends only on its own strategy, so one rollout per agent and
 //! strategy suffices; pairs that cannot come near each other within the horizon (checked on

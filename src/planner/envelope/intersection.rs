@@ -17,8 +17,8 @@
 //!   within the acceleration bounds; a value near the response time is RSS's "reasonable"
 //!   other (it may do anything within its limits over its response time, then respond),
 //!   weaker than RSS's, which brakes: here it only stops gaining speed, so a driver who never
-//!   reacts and holds its speed stays covered (README, "Safety among traffic that does not
-//!   play the game", gives the speeds and collisions of both). A vehicle the decision core
+//!   reacts and holds its speed stays covered (docs/safety-envelope.md, "Results at the
+//!   intersection", gives the speeds and collisions of both). A vehicle the decision core
 //!   believes, from what it did, to play the game ([`Observed::believed_player`]) gets the
 //!   shorter `players_accel_time` (default: the response time): trust that is earned by
 //!   observed play, and lost as soon as the beliefs stop explaining it by the equilibrium;

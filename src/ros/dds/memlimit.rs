@@ -2,7 +2,8 @@
 //!
 //! Why: one 120-byte RTPS DATA_FRAG announcing a sample of 2^32-1 bytes makes rustdds
 //! (0.15.1) allocate and zero a 4 GiB reassembly buffer before any of our code sees a
-//! sample (README, "Known limits"). We do not patch the library; with a ceiling the
+//! sample (docs/known-issues.md, "One datagram allocates 4 GiB"). The library is used
+//! unpatched; with a ceiling the
 //! allocation fails at once, the process aborts ("memory allocation of N bytes failed")
 //! instead of swapping the machine, and the supervisor (`respawn` in the launch file, the
 //! restart loop in `demo.sh`) starts it again within a second.

@@ -338,7 +338,7 @@ impl RosNode {
 /// vendor: RustDDS 0.15.1 renews a lease only on SPDP announcements and re-discovers a
 /// dropped participant only from an announcement with a new sequence number, which Cyclone
 /// DDS never sends, so a Cyclone peer dropped after lost announcements stays dropped for
-/// minutes (README "Known limits", "Loss on the link"). Nothing else reads the participant's
+/// minutes (docs/known-issues.md, "A Cyclone DDS peer is not safe on a lossy link"). Nothing else reads the participant's
 /// status events (ros2-client's spinner would, but it is not run, see [`RosNode::start`]).
 fn watch_participants(participant: ros2_client::dds::rustdds::DomainParticipant) {
     use ros2_client::dds::rustdds::{

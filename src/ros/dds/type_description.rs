@@ -18,8 +18,8 @@
 //!   types (every nested type reached, transitively) sorted by name.
 //!
 //! The hashes are what `ros2 topic info -v` would show and what REP 2011 puts in USER_DATA
-//! (`typehash=RIHS01_...;`); RustDDS 0.15.1 cannot announce USER_DATA (README, "Known
-//! limits"), so here they are served by the service only.
+//! (`typehash=RIHS01_...;`); RustDDS 0.15.1 cannot announce USER_DATA (docs/known-issues.md,
+//! "Type hashes are served, not announced"), so here they are served by the service only.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::OnceLock;
