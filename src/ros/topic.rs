@@ -1,6 +1,6 @@
-//! `pgame topic list|echo|relay`: inspect our topics without a ROS installation.
+//! `pgame topic list|echo|relay`: inspect pgame's topics without a ROS installation.
 //!
-//! RustDDS publishes no XTypes type information, so generic DDS tools cannot decode our
+//! RustDDS publishes no XTypes type information, so generic DDS tools cannot decode pgame's
 //! topics; this tool knows the types of [`super::msgs`] and prints them as YAML, like
 //! `ros2 topic echo`.
 
@@ -33,11 +33,11 @@ pub enum TopicCommand {
         #[arg(short, long)]
         verbose: bool,
     },
-    /// Print the messages of a topic as YAML (our topics and the standard ones we use).
+    /// Print the messages of a topic as YAML (pgame's topics and the standard ones it uses).
     Echo {
         /// Topic name, e.g. /planner/status.
         topic: String,
-        /// Message type (e.g. pgame_msgs/msg/PlannerStatus); default: known for our
+        /// Message type (e.g. pgame_msgs/msg/PlannerStatus); default: known for pgame's
         /// topics, else discovered.
         #[arg(long = "type")]
         msg_type: Option<String>,
@@ -94,7 +94,7 @@ pub const KNOWN_TYPES: &[&str] = &[
     "visualization_msgs/msg/Marker",
 ];
 
-/// The type of our well-known topics.
+/// The type of pgame's well-known topics.
 pub fn default_type_of(topic: &str) -> Option<&'static str> {
     Some(match topic {
         "/ego/state" => "pgame_msgs/msg/VehicleState",

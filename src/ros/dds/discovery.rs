@@ -6,10 +6,10 @@
 //! registered" at most). Every ROS 2 participant (rclcpp, rclpy, ros2-client) announces its
 //! nodes on the DDS topic `ros_discovery_info` (`rmw_dds_common/msg/ParticipantEntitiesInfo`,
 //! no `rt/` prefix), transient-local, so a node started later still sees the earlier ones'
-//! announcements. `ros2-client` reads that topic only in its spinner, which our nodes do
+//! announcements. `ros2-client` reads that topic only in its spinner, which pgame's nodes do
 //! not run, and keeps what it learns private; so this module reads the topic itself through
 //! the context's rustdds participant, and compares the node names announced by *other*
-//! participants (another GUID prefix) with ours.
+//! participants (another GUID prefix) with the node's own.
 
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
@@ -87,7 +87,7 @@ impl NameCheck {
     }
 
     /// Takes one announcement (`gid` the announcing participant's); logs an ERROR when
-    /// the set of other participants using our name changes to a non-empty one, INFO
+    /// the set of other participants using the node's name changes to a non-empty one, INFO
     /// when it empties.
     pub fn offer(&self, gid: Gid, nodes: Vec<String>) {
         let who = participant_text(GUID::from(gid));
@@ -111,12 +111,13 @@ impl NameCheck {
         }
     }
 
-    /// The other participants using our name now.
+    /// The other participants using the node's name now.
     pub fn clashes(&self) -> Vec<String> {
         lock(&self.seen).1.clone()
     }
 
-    /// The check as a `/diagnostics` status: ERROR while another participant uses our name.
+    /// The check as a `/diagnostics` status: ERROR while another participant uses the node's
+    /// name.
     pub fn status(&self) -> DiagnosticStatus {
         let clashes = self.clashes();
         let (level, message) = if clashes.is_empty() {
@@ -149,7 +150,7 @@ impl NameCheck {
 }
 
 /// Starts the check for the node `name` of `participant`: a reader of `ros_discovery_info`
-/// (transient local, so announcements made before we started arrive too) whose samples go
+/// (transient local, so announcements made before the node started arrive too) whose samples go
 /// to the returned [`NameCheck`]. Undecodable announcements (e.g. a node name ros2-client
 /// refuses) are skipped. Runs on the current tokio runtime until the process ends.
 pub fn watch(participant: &DomainParticipant, name: &str) -> Result<NameCheck, NodeError> {
@@ -216,7 +217,7 @@ mod tests {
     fn another_participant_with_our_name_is_a_clash_and_ours_is_not() {
         let own = GUID::from(gid(1));
         let check = NameCheck::new("/pgame_planner", own);
-        // Our own announcement.
+        // The node's own announcement.
         check.offer(gid(1), vec!["/pgame_planner".into()]);
         assert!(check.clashes().is_empty());
         assert_eq!(check.status().level, DiagnosticStatus::LEVEL_OK);
@@ -226,7 +227,7 @@ mod tests {
             vec!["/pgame_traffic".into(), "/a/pgame_planner".into()],
         );
         assert!(check.clashes().is_empty());
-        // One with ours.
+        // One with the node's name.
         check.offer(gid(3), vec!["/x".into(), "/pgame_planner".into()]);
         assert_eq!(check.clashes().len(), 1);
         let st = check.status();

@@ -6,8 +6,8 @@
 //! `poll`. Linux makes `epoll_wait` fail with `EINTR` after a process is stopped and
 //! continued (SIGSTOP/SIGCONT: a debugger, `docker pause`, a suspended laptop), even
 //! without a signal handler (signal(7)), so a 0.3 s pause leaves a process that decides
-//! and "publishes" into a channel nobody drains, forever. We do not patch or vendor the
-//! library, so the containment is here: a thread looks for the two threads in
+//! and "publishes" into a channel nobody drains, forever. pgame does not patch or vendor
+//! the library, so the containment is here: a thread looks for the two threads in
 //! `/proc/self/task/*/comm` every [`CHECK_PERIOD`]; when one is gone for two checks in a
 //! row (not during shutdown) it logs an ERROR and re-executes the process with the same
 //! arguments and environment: same PID (a supervisor, a test, `kill` keep tracking it),

@@ -64,13 +64,12 @@ pub fn quiet_transport() {
     QUIET_TRANSPORT.store(true, std::sync::atomic::Ordering::Relaxed);
 }
 
-/// The default log filter: our messages at `info`, the DDS transport's only when they are
+/// The default log filter: pgame's messages at `info`, the DDS transport's only when they are
 /// errors (RustDDS warns a lot, harmlessly, at start and stop). RustDDS's discovery database
 /// is silenced: ros2-client still creates a local `/clock` topic of type
-/// `builtin_interfaces/Time` for its spinner (which is not run, see
-/// `RosNode::start` in node.rs) while ROS (and we) use `rosgraph_msgs/Clock`, which it reports as an
-/// "inconsistent topic" error. `RUST_LOG` or
-/// `--ros-args --log-level FILTER` replace it.
+/// `builtin_interfaces/Time` for its spinner (which is not run, see `RosNode::start` in
+/// node.rs) while ROS (and pgame) use `rosgraph_msgs/Clock`, which it reports as an
+/// "inconsistent topic" error. `RUST_LOG` or `--ros-args --log-level FILTER` replace it.
 pub const DEFAULT_LOG_FILTER: &str =
     "warn,pgame=info,rustdds=error,rustdds::discovery::discovery_db=off,ros2_client=error";
 
@@ -98,7 +97,7 @@ pub fn init_logging(filter: Option<&str>) {
     }
 }
 
-/// ROS log levels (`DEBUG`, `info`, ...) as filters for our crate, transport kept quiet.
+/// ROS log levels (`DEBUG`, `info`, ...) as filters for the pgame crate, transport kept quiet.
 fn normalise_level(f: &str) -> String {
     let l = f.trim().to_ascii_lowercase();
     match l.as_str() {

@@ -1,7 +1,7 @@
 //! A memory ceiling the node sets for itself (`setrlimit(RLIMIT_DATA)`).
 //!
 //! Why: one 120-byte RTPS DATA_FRAG announcing a sample of 2^32-1 bytes makes rustdds
-//! (0.15.1) allocate and zero a 4 GiB reassembly buffer before any of our code sees a
+//! (0.15.1) allocate and zero a 4 GiB reassembly buffer before any of pgame's code sees a
 //! sample (docs/known-issues.md, "One datagram allocates 4 GiB"). The library is used
 //! unpatched; with a ceiling the
 //! allocation fails at once, the process aborts ("memory allocation of N bytes failed")
@@ -12,7 +12,7 @@
 //! `mmap`s, thread stacks; not the binary's text, shared libraries, or address space that
 //! glibc reserves per malloc arena without using it, which `RLIMIT_AS` would count (a few
 //! hundred MB of reservations on a node with a dozen threads). The node itself needs tens
-//! of MB; [`DEFAULT_LIMIT_MB`] leaves room for the largest games we solve.
+//! of MB; [`DEFAULT_LIMIT_MB`] leaves room for the largest games the planner solves.
 
 /// Environment variable with the ceiling in MiB (`0` or `off`: no ceiling).
 pub const LIMIT_ENV: &str = "PGAME_MEMORY_LIMIT_MB";

@@ -92,7 +92,7 @@ impl RosNode {
             name: format!("{namespace}/{name}"),
             reason: e.to_string(),
         })?;
-        // We serve the parameter services ourselves (see params_srv.rs), so that the
+        // The node serves the parameter services itself (see params_srv.rs), so that the
         // request/reply mapping matches the user's RMW.
         let options = NodeOptions::new()
             .enable_rosout(ros_args.rosout)
@@ -270,7 +270,7 @@ impl RosNode {
         Ok(clock)
     }
 
-    /// Starts the node's background work on the current tokio runtime: our parameter
+    /// Starts the node's background work on the current tokio runtime: its parameter
     /// services (and announces the node on the ROS graph).
     pub fn start(&mut self) -> Result<(), NodeError> {
         if self.spinning {
@@ -288,11 +288,12 @@ impl RosNode {
         // `~/get_type_description` (REP 2016), as rclcpp nodes serve it.
         super::type_description::serve(&mut self.node, &participant, self.mapping)?;
         // The spinner is created, not run: creating it announces the node on the ROS graph
-        // (`ros_discovery_info`), and running it would add what we do not use (ros2-client's
-        // own parameter services are off, we track no graph) plus its simulated-clock
-        // reader: a best-effort `rt/clock` subscription of type `builtin_interfaces/msg/Time`
-        // next to our `rosgraph_msgs/msg/Clock` one, which makes `ros2 topic echo /clock`
-        // refuse ("more than one type"). Kept so that the node's drop can signal it.
+        // (`ros_discovery_info`), and running it would add what the node does not use
+        // (ros2-client's own parameter services are off, the node tracks no graph) plus its
+        // simulated-clock reader: a best-effort `rt/clock` subscription of type
+        // `builtin_interfaces/msg/Time` next to the node's `rosgraph_msgs/msg/Clock` one, which
+        // makes `ros2 topic echo /clock` refuse ("more than one type"). Kept so that the node's
+        // drop can signal it.
         self.spinner = Some(
             self.node
                 .spinner()

@@ -1,14 +1,14 @@
 //! The six standard parameter services (`~/list_parameters`, `~/get_parameters`,
 //! `~/get_parameter_types`, `~/describe_parameters`, `~/set_parameters`,
-//! `~/set_parameters_atomically`) and `/parameter_events`, served from our validated
-//! [`Params`] in a [`ParamStore`].
+//! `~/set_parameters_atomically`) and `/parameter_events`, served from the node's
+//! validated [`Params`] in a [`ParamStore`].
 //!
-//! `ros2-client` 0.12.1 serves them itself only in the "Enhanced" request/reply mapping
-//! (Fast DDS style), which an `rmw_cyclonedds_cpp` client cannot use: the request arrives,
-//! the reply never matches. We serve them with [`DualServer`], which answers each request
-//! in the mapping it came in (Cyclone's header or Fast DDS's related sample identity), so
-//! `ros2 param` works whichever RMW the user runs; `RMW_IMPLEMENTATION`, when set, pins
-//! one mapping.
+//! `ros2-client` 0.12.1 serves them itself only in the "Enhanced" request/reply mapping (Fast
+//! DDS style), which an `rmw_cyclonedds_cpp` client cannot use: the request arrives, the reply
+//! never matches. This module serves them with [`DualServer`], which answers each request in
+//! the mapping it came in (Cyclone's header or Fast DDS's related sample identity), so
+//! `ros2 param` works whichever RMW the user runs; `RMW_IMPLEMENTATION`, when set, pins one
+//! mapping.
 //!
 //! Writes follow rclcpp: `set_parameters` applies each parameter on its own (one result
 //! each), `set_parameters_atomically` all or none. A value passes the same checks as at
@@ -299,7 +299,8 @@ fn to_raw(v: Option<&ParamValue>) -> raw::ParameterValue {
     r
 }
 
-/// A wire value as ours; `None` for `NOT_SET`, byte arrays and unknown type codes.
+/// A wire value as pgame's `ParamValue`; `None` for `NOT_SET`, byte arrays and unknown type
+/// codes.
 pub fn from_raw(r: &raw::ParameterValue) -> Option<ParamValue> {
     Some(match r.ptype {
         raw::ParameterType::BOOL => ParamValue::Bool(r.boolean_value),
@@ -422,7 +423,7 @@ fn ranges(r: &Range) -> (Vec<raw::FloatingPointRange>, Vec<raw::IntegerRange>) {
 const EVENT_READERS_WAIT: std::time::Duration = std::time::Duration::from_secs(2);
 
 /// Waits until every `/parameter_events` reader discovery has seen so far has had time to
-/// match our writer, or `limit` passes with none seen.
+/// match the node's writer, or `limit` passes with none seen.
 async fn wait_for_event_readers(
     participant: &ros2_client::dds::rustdds::DomainParticipant,
     limit: std::time::Duration,

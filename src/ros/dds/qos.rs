@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use ros2_client::qos::{Durability, History, QosProfile, Reliability, WhenFull};
 
-/// QoS for our topics: the ROS 2 default (reliable, volatile, keep last 10).
+/// QoS for pgame's topics: the ROS 2 default (reliable, volatile, keep last 10).
 ///
 /// Reliability and durability are announced in discovery as set here; the history depth
 /// is not: RustDDS 0.15.1 keeps no history in its publication/subscription data and never
@@ -21,9 +21,9 @@ pub fn default_qos() -> QosProfile {
         .history(History::KeepLast { depth: 10 })
 }
 
-/// QoS of our `/clock` subscription: best effort, keep last 1 (rclcpp's and rclpy's
+/// QoS of the nodes' `/clock` subscription: best effort, keep last 1 (rclcpp's and rclpy's
 /// `ClockQoS`). A best-effort reader matches reliable and best-effort publishers alike
-/// (`ros2 bag play --clock`, Gazebo, our traffic node); a reliable one would refuse the
+/// (`ros2 bag play --clock`, Gazebo, pgame's traffic node); a reliable one would refuse the
 /// best-effort ones, and then nothing is ever decided.
 pub fn clock_qos() -> QosProfile {
     QosProfile::publisher_default()

@@ -1,6 +1,6 @@
-//! DDS Security (SROS2) for our nodes, set up from the environment exactly as `rcl` and the
+//! DDS Security (SROS2) for pgame's nodes, set up from the environment exactly as `rcl` and the
 //! ROS 2 RMWs do, so a keystore made by `ros2 security create_keystore` / `create_enclave`
-//! (or `launch_scripts/create_keystore.sh`) secures our nodes and rclcpp/rclpy ones alike.
+//! (or `launch_scripts/create_keystore.sh`) secures pgame's nodes and rclcpp/rclpy ones alike.
 //!
 //! - `ROS_SECURITY_ENABLE`: security is on only when it is exactly `true`.
 //! - `ROS_SECURITY_STRATEGY`: `Enforce` (exactly) refuses to start when the enclave's files

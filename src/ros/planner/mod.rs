@@ -252,7 +252,7 @@ impl Planner {
             })?;
         if cfg.scenario.is_empty() {
             sim_cfg.game.horizon.steps = cfg.horizon_steps;
-            // Without a scenario the node is our highway planner (the study's `pfo`,
+            // Without a scenario the node is the highway planner (the study's `pfo`,
             // `SimPlannerConfig::highway_safe`) whenever its envelope is on: real footprints
             // checked between samples, and accelerations that stop at the desired speed. With
             // `envelope.enabled: false` it is the paper's method (the fixed box at the
