@@ -2,7 +2,7 @@
 //!
 //! The paper (section V) writes the slip angle as an integrator,
 //! `beta(t+1) = beta(t) + atan(l_r/(l_r+l_f) tan delta) dt`, which is dimensionally odd and
-//! would let the slip grow without bound under constant steering. We use the standard
+//! would let the slip grow without bound under constant steering. pgame uses the standard
 //! kinematic bicycle (Rajamani; Kong et al. 2015), where the slip is an algebraic function
 //! of the current steering, `beta = atan(l_r/(l_f+l_r) tan delta_f)`, and integrate
 //! position, heading and speed by forward Euler as the paper does.

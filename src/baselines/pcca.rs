@@ -27,8 +27,8 @@
 //! # Deviations from the source, stated
 //! **Footprint barrier (default).** The source's agents are points (or discs) separated by a
 //! centre distance `D`. Cars are 4.5 x 2 m boxes: a centre distance cannot tell a car passing
-//! alongside from one about to hit a corner, so a centre barrier must use a large `D` (9 m
-//! in our tuning), which brakes the ego early and often, and still missed the corner of a
+//! alongside from one about to hit a corner, so a centre barrier must use a large `D` (9 m as
+//! tuned for the study), which brakes the ego early and often, and still missed the corner of a
 //! left-turner sweeping across the ego's lane (8 of 5000 study situations with NE traffic).
 //! With `footprint` set, each body is covered by three discs at `-L/3, 0, L/3` along its axis
 //! (the game's footprint cost uses the same cover) and every pair of discs of two vehicles is
@@ -38,10 +38,11 @@
 //! sharing one slack. `footprint: None` restores the centre barrier.
 //!
 //! The paper's driving setting bounds every input to `[-3, 3]` m/s^2, which PCCA does not
-//! model (it assumes unbounded inputs for recursive feasibility). We keep the bounds inside
-//! the QP for every agent and relax each barrier constraint with a non-negative slack
-//! penalised by `slack_weight`, so the QP is always feasible and its answer always respects
-//! the bounds; the host's input is clipped as well (a no-op up to solver tolerance).
+//! model (it assumes unbounded inputs for recursive feasibility). This implementation keeps
+//! the bounds inside the QP for every agent and relaxes each barrier constraint with a
+//! non-negative slack penalised by `slack_weight`, so the QP is always feasible and its answer
+//! always respects the bounds; the host's input is clipped as well (a no-op up to solver
+//! tolerance).
 
 use super::BaselineError;
 use crate::game::BoxDims;
@@ -237,7 +238,7 @@ impl Pcca {
             .ok_or_else(|| {
                 BaselineError::BadInput(format!("host {} not among the vehicles", self.host))
             })?;
-        // Corrector: e_j = observed - predicted, for the vehicles we predicted last time.
+        // Corrector: e_j = observed - predicted, for the vehicles predicted last time.
         for (veh, obs) in vehicles.iter().zip(observed) {
             if veh.id == self.host {
                 continue;

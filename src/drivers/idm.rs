@@ -29,7 +29,7 @@ impl Default for IdmModel {
 /// The vehicle ahead as a driver sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Leader {
-    /// Gap between my front bumper and its rear bumper, m.
+    /// Gap between the driver's front bumper and the leader's rear bumper, m.
     pub gap: f64,
     /// Its speed, m/s.
     pub speed: f64,

@@ -104,7 +104,7 @@ impl PlannerConfig {
         Self::default()
     }
 
-    /// Our highway planner (the `pfo` column), the paper's game with three changes:
+    /// The highway planner (the `pfo` column), the paper's game with three changes:
     ///
     /// - the safety envelope ([`crate::planner::envelope::highway`]) restricts the deciding
     ///   vehicle's actions to those that are RSS-safe (`envelope:`

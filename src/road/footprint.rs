@@ -115,7 +115,8 @@ mod tests {
 
     #[test]
     fn rotated_boxes_use_their_own_axes() {
-        // A crossing car at right angles: its half length reaches 2.25 m, ours half width 1.0.
+        // A crossing car at right angles: its half length reaches 2.25 m, the first car's half
+        // width 1.0.
         assert!(car(0.0, 0.0, 0.0).overlaps(&car(0.0, 3.2, std::f64::consts::FRAC_PI_2)));
         assert!(!car(0.0, 0.0, 0.0).overlaps(&car(0.0, 3.3, std::f64::consts::FRAC_PI_2)));
         // Diagonal neighbours whose axis-aligned bounds overlap but the boxes do not.

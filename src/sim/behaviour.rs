@@ -375,7 +375,7 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
         a -= p.max_accel * (s_star / gap.max(0.1)).powi(2);
     }
     // Yielding rule (paper, section V-D): for a threatening vehicle on a conflicting route,
-    // brake if my time to the conflict is not the smaller one, else accelerate.
+    // brake if its own time to the conflict is not the smaller one, else accelerate.
     if let (Environment::Intersection(ix), Motion::Route { route, s, .. }) =
         (world.env(), &ego.motion)
     {

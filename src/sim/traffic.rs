@@ -4,8 +4,9 @@
 //!
 //! # What a driver sees
 //! Every vehicle occupies the lanes its footprint covers laterally, and while a lane change is
-//! under way ([`LaneDriver::changing`](crate::vehicle::LaneDriver::changing)) also its target lane: a vehicle moving into my lane is
-//! a leader or follower there from the moment it starts, as a signalling driver would be.
+//! under way ([`LaneDriver::changing`](crate::vehicle::LaneDriver::changing)) also its target
+//! lane: a vehicle moving into a driver's lane is a leader or follower there from the moment it
+//! starts, as a signalling driver would be.
 //! A driver judges the others with its own IDM parameters (it cannot know theirs) and their
 //! desired speeds. A vehicle does not start a new change while one is in progress; during a
 //! change it follows the nearer-constraining leader of the lanes it occupies.
@@ -141,7 +142,7 @@ pub fn idm_mobil_decide(world: &World, me: usize, p: &IdmMobilParams) -> Action 
         .map(|l| idm_behind(&cars, m, me, leader_now(l)))
         .fold(f64::INFINITY, f64::min);
     let old_follower = follower_in(&cars, me, current, me);
-    // The old follower's gain once I leave: it follows my leader instead of me.
+    // The old follower's gain once `me` leaves: it follows `me`'s leader instead of `me`.
     let old_gain = old_follower.map_or(0.0, |o| {
         idm_behind(&cars, m, o, leader_in(&cars, o, current, me))
             - idm_behind(&cars, m, o, Some(me))
@@ -154,9 +155,9 @@ pub fn idm_mobil_decide(world: &World, me: usize, p: &IdmMobilParams) -> Action 
         }
         let new_leader = leader_in(&cars, me, target, me);
         let new_follower = follower_in(&cars, me, target, me);
-        // Safety criterion: neither the new follower nor I brake harder than b_safe, and both
-        // new gaps are positive. Every driver decides from the same snapshot, so a vehicle two
-        // lanes over may pick the same target at the same instant: for safety (not for the
+        // Safety criterion: neither the new follower nor `me` brakes harder than b_safe, and
+        // both new gaps are positive. Every driver decides from the same snapshot, so a vehicle
+        // two lanes over may pick the same target at the same instant: for safety (not for the
         // incentive) its lane counts as the target lane too.
         let far = target + choice.delta();
         let lanes_checked = if (0..road.lanes() as i64).contains(&far) {

@@ -366,7 +366,7 @@ fn place(idx: &mut [usize], order: &[usize], best: &[usize]) {
     }
 }
 
-/// Step 3: whatever the budget left us, hand back an equilibrium: best-response sweeps from
+/// Step 3: whatever the budget left, hand back an equilibrium: best-response sweeps from
 /// the best profile found only lower `F`. The bound stays.
 fn polish(energy: &FiniteTables, order: &[usize], found: Outcome) -> Outcome {
     let (best, value) = Search::new(energy, order.to_vec()).icm(Some(found.best));

@@ -27,8 +27,8 @@
 //! whatever `--jobs`, and the same situation for every method.
 //!
 //! # Methods (the ego's decision-maker)
-//! - `pfo`: our planner, [`our_planner`]: the finite game with the safety envelope, the traffic
-//!   marked non-strategic (it does not play the game: predicted at constant speed).
+//! - `pfo`: pgame's planner, [`our_planner`]: the finite game with the safety envelope, the
+//!   traffic marked non-strategic (it does not play the game: predicted at constant speed).
 //! - `pfo_paper`: the paper's method, [`paper_planner`]: every vehicle in range a player, no
 //!   envelope.
 //! - `idm_mobil`: the ego drives the traffic's own car model (the baseline a user would pick).
@@ -76,9 +76,9 @@ use std::fmt::Write as _;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-/// Our planner's settings in the study: [`PlannerConfig::highway_safe`] (the RSS envelope on
-/// the ego's strategy set, footprint pair terms checked between samples, strategies that
-/// stop at the desired speed) within a 100 m planning range.
+/// The settings of pgame's planner in the study: [`PlannerConfig::highway_safe`] (the RSS
+/// envelope on the ego's strategy set, footprint pair terms checked between samples, strategies
+/// that stop at the desired speed) within a 100 m planning range.
 pub fn our_planner() -> PlannerConfig {
     PlannerConfig {
         range: Some(PLANNING_RANGE),
@@ -574,7 +574,7 @@ impl HighwayStudy {
             k,
             sc.duration,
             &kinds,
-            // Blame by the same limits our highway envelope assumes, for every column alike.
+            // Blame by the same limits the highway envelope assumes, for every column alike.
             &EnvelopeParams::highway(),
         )?;
         let s = lock(&stats);

@@ -1,8 +1,8 @@
 //! Writers of a table's outputs (pure: they return text; the CLI writes the files).
 //!
-//! `table.md` has the paper's layout with the paper's value beside ours in every cell
-//! (`ours (paper)`), `table.csv` and `table.json` one record per column, `collisions.csv` one
-//! row per ego collision, `episodes.csv` one row per situation and column.
+//! `table.md` has the paper's layout with pgame's value (bold) beside the paper's (in
+//! parentheses) in every cell, `table.csv` and `table.json` one record per column,
+//! `collisions.csv` one row per ego collision, `episodes.csv` one row per situation and column.
 
 use super::metrics::AvgMax;
 use super::runner::{Column, Method, Surrounding, TableId, TableResult};
@@ -112,10 +112,11 @@ fn paper_avgmax(a: Option<(f64, f64)>) -> String {
     a.map_or("N/A".into(), |(x, y)| format!("{x:.2}/{y:.2}"))
 }
 
-/// Renders one cell from our column and the paper's.
+/// Renders one cell from pgame's column and the paper's.
 type CellFn = dyn Fn(&super::runner::ColumnResult, Option<PaperColumn>) -> String;
 
-/// `table.md`: the paper's layout, `ours (paper)` in every cell.
+/// `table.md`: the paper's layout, pgame's value (bold) and the paper's (in parentheses) in
+/// every cell.
 pub fn markdown(r: &TableResult) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# {}\n", title(r.table));

@@ -3,13 +3,13 @@
 //! call (tables, search, certificate); generating the situation is not timed.
 //!
 //! `--decision` times a whole highway decision of one vehicle instead, through the decision
-//! core the node and the simulator use (`pgame::planner::decider::Decider::decide`): with our
-//! planner (`PlannerConfig::highway_safe`) the belief update from tracks, the safety envelope,
-//! building the restricted game with the vehicles believed not to play held to their
-//! predictions, solving it, and recording each hypothesis's prediction (best responses for
-//! the held vehicles); with `--paper-planner`, the paper's (no tracks, no envelope). Each
-//! sample is a second decision: the scene 0.5 s earlier (every vehicle at its speed) was
-//! observed and decided first, untimed, so the beliefs have something to update.
+//! core the node and the simulator use (`pgame::planner::decider::Decider::decide`): with
+//! pgame's planner (`PlannerConfig::highway_safe`) the belief update from tracks, the safety
+//! envelope, building the restricted game with the vehicles believed not to play held to their
+//! predictions, solving it, and recording each hypothesis's prediction (best responses for the
+//! held vehicles); with `--paper-planner`, the paper's (no tracks, no envelope). Each sample is
+//! a second decision: the scene 0.5 s earlier (every vehicle at its speed) was observed and
+//! decided first, untimed, so the beliefs have something to update.
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
@@ -80,7 +80,7 @@ fn thread_cpu_seconds() -> f64 {
         tv_sec: 0,
         tv_nsec: 0,
     };
-    // SAFETY: clock_gettime only writes the timespec we pass, which lives on this frame.
+    // SAFETY: clock_gettime only writes the timespec passed to it, which lives on this frame.
     let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     if rc == 0 {
         ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9

@@ -41,7 +41,7 @@ enum Command {
 
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
-    // `pgame topic` installs the ROS edge's logger (our messages, not the DDS transport's).
+    // `pgame topic` installs the ROS edge's logger (pgame's messages, not the DDS transport's).
     #[cfg(feature = "ros")]
     let own_logger = matches!(cli.command, Command::Topic(_));
     #[cfg(not(feature = "ros"))]

@@ -98,8 +98,8 @@ impl EnvelopeParams {
     ///   0.2 m/s^2 lateral acceleration gives only 0.16 m; 0.5 m covers lane-keeping wobble);
     ///   `lateral_motion` 0.5 m/s (a lane change with the paper's steering reaches 3-4 m/s).
     ///
-    /// I could not check these against the text of Naumann et al. 2021 here; the values
-    /// above are argued from the physical and model bounds named.
+    /// These values are not checked against the text of Naumann et al. 2021; they are argued
+    /// from the physical and model bounds named above.
     pub fn highway() -> Self {
         Self {
             response_time: 0.5,

@@ -53,7 +53,7 @@ pub struct StudyArgs {
     #[arg(long)]
     pub pcca_safe_distance: Option<f64>,
     /// PCCA: constrain the vehicles' centre distance, as the source does, instead of their
-    /// footprints (then pass --pcca-safe-distance too: our tuning was 9 m).
+    /// footprints (then pass --pcca-safe-distance too: the study's tuning was 9 m).
     #[arg(long)]
     pub pcca_centres: bool,
     /// PCCA: pole lambda of the exponential barrier, 1/s (default: the library's).
