@@ -1,7 +1,7 @@
 //! Fuzz target (proptest over raw CDR bytes) for everything the nodes take from the DDS
 //! domain: the serialized payload of each incoming sample goes through the same decoding
 //! the nodes' readers use (rustdds' `SerializedPayload` + `CDRDeserializerAdapter`, as
-//! `ros2_client::Subscription` does) and then through our validation:
+//! `ros2_client::Subscription` does) and then through the nodes' validation:
 //! - `/ego/state` (`VehicleState`): `Planner::check` and `Planner::locate`, and the
 //!   decision (`Planner::decide`, or the fallback) when it passes;
 //! - `/traffic/vehicles` (`VehicleStateArray`): `Planner::screen`;

@@ -156,7 +156,7 @@ fn a_kept_cut_in_leaves_the_new_follower_its_rss_distance_when_the_ego_enters() 
 }
 
 /// Closed loop on a one-lane road: the leader, 40 m ahead at the ego's 27 m/s, brakes at
-/// 5 m/s^2 to a standstill after 1 s. The ego, planning every 0.5 s with our planner (the
+/// 5 m/s^2 to a standstill after 1 s. The ego, planning every 0.5 s with pgame's planner (the
 /// leader predicted at constant speed, as a non-player), must never touch it.
 #[test]
 fn envelope_refuses_catching_up_on_a_braking_leader() {
@@ -366,7 +366,7 @@ proptest! {
     }
 }
 
-/// A dense random 3-lane scene: the ego (our planner, desired 30 m/s) among IDM followers
+/// A dense random 3-lane scene: the ego (pgame's planner, desired 30 m/s) among IDM followers
 /// (which never make room for it), slow constant-speed trucks and cars. Returns the
 /// collisions the ego is to blame for.
 fn dense_scene_collisions(seed: u64, ours: bool) -> Vec<(f64, u32, u32)> {
@@ -451,7 +451,7 @@ fn dense_scene_collisions(seed: u64, ours: bool) -> Vec<(f64, u32, u32)> {
         .collect()
 }
 
-/// Among traffic that does not play the game, our planner is never to blame for a collision
+/// Among traffic that does not play the game, pgame's planner is never to blame for a collision
 /// in these seeded dense scenes (the paper's planner, run on the same scenes, is reported but
 /// not asserted).
 #[test]

@@ -157,7 +157,7 @@ fn rejects_non_potential_designs() {
     assert!(!r.is_potential, "worst violation {}", r.worst_violation);
 }
 
-/// Our highway design (pair term sized by both footprints, with the check between samples,
+/// The highway design (pair term sized by both footprints, with the check between samples,
 /// trucks among the cars, strategies that saturate at the desired speed) is still an exact
 /// potential game, and the checker's potential is the library's F up to a constant.
 #[test]

@@ -121,8 +121,9 @@ fn scenario_4_is_scenario_1_on_a_curved_road() {
     assert!((d - 7.5).abs() < 0.2, "d = {d}");
 }
 
-/// Scenarios 1-4 driven by our highway planner (`PlannerConfig::highway_safe`: speed-tracking
-/// strategies, footprint pair term with the check between samples, the ego's RSS envelope).
+/// Scenarios 1-4 driven by pgame's highway planner (`PlannerConfig::highway_safe`:
+/// speed-tracking strategies, footprint pair term with the check between samples, the ego's RSS
+/// envelope).
 fn run_ours(name: &str) -> (Scenario, Episode) {
     let path = format!(
         "{}/params/scenarios/{name}.yaml",

@@ -101,7 +101,7 @@ proptest! {
         assert_matches_brute_force(&game);
     }
 
-    /// ... and on our highway design: footprint pair terms checked between samples, trucks
+    /// ... and on pgame's highway design: footprint pair terms checked between samples, trucks
     /// among the cars, strategies that saturate at the desired speed.
     #[test]
     fn exact_equals_brute_force_with_footprints(seed in 0u64..1_000_000, n in 1usize..4) {

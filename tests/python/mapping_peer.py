@@ -6,7 +6,7 @@ the other, against a node started without RMW_IMPLEMENTATION:
   header in the payload. Cyclone DDS cannot send a related_sample_identity inline QoS, so
   this client is the "identity nowhere" case, which the enhanced mapping answers with the
   request's own sample identity. The reply must come without a header and carry, in its
-  RTPS inline QoS, related_sample_identity = (our request writer's GUID, the request's
+  RTPS inline QoS, related_sample_identity = (this client's request writer's GUID, the request's
   sequence number): read from the wire with a packet socket on lo (root, as the tests run).
 - Cyclone (rmw_cyclonedds_cpp): the {guid, seq} header before the request, echoed back.
 
@@ -131,7 +131,7 @@ class BareService:
         request's sequence number."""
         if not (p.wait_matched(self.w, 20) and p.wait_matched(self.r, 20)):
             return None, 0
-        time.sleep(0.3)  # the server's reply writer matches our reader a little later
+        time.sleep(0.3)  # the server's reply writer matches this peer's reader a little later
         self.w.write(self.req_t(**fields))
         self.writes += 1
         got = p.take_within(self.r, 5.0, 1)

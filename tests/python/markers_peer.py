@@ -5,7 +5,7 @@ on `/planner/status` (types generated from the .msg files by pgame_dds) and
 `/planner/markers`, read with the `visualization_msgs/msg/MarkerArray` type written out
 below by hand from the upstream Jazzy definitions (ros2/common_interfaces, branch jazzy:
 visualization_msgs/msg/Marker.msg and the messages it uses), not from this repository's
-.msg copies or the Rust structs: a field out of place on our side garbles what follows it.
+.msg copies or the Rust structs: a field out of place on pgame's side garbles what follows it.
 
     markers_peer.py SCENE SECONDS     SCENE: plain | envelope
 

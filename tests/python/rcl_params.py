@@ -8,13 +8,14 @@ As a module: `ParamClient(peer, node)` (list/get/describe/set/set_atomically) an
 The rcl_interfaces types are hand-mirrored from the upstream .srv/.msg definitions.
 Each request carries rmw_cyclonedds' header {uint64 guid; int64 seq}.
 
-Discovery is not symmetric in time: our reply reader may have matched the server's reply
-writer before that writer has matched our reader (a reply sent then is lost: volatile
-durability), and our request writer may match before the server's request reader has
-matched it (the request is lost). Like `ros2 param`, the client first waits until both of
-its endpoints are matched; every call then gets a fresh sequence number and is resent
-with a new one when no reply comes within a second. Each service's endpoints are created
-once and reused, so discovery happens once per service, not once per call.
+Discovery is not symmetric in time: the client's reply reader may have matched the
+server's reply writer before that writer has matched the client's reader (a reply sent
+then is lost: volatile durability), and the client's request writer may match before the
+server's request reader has matched it (the request is lost). Like `ros2 param`, the
+client first waits until both of its endpoints are matched; every call then gets a fresh
+sequence number and is resent with a new one when no reply comes within a second. Each
+service's endpoints are created once and reused, so discovery happens once per service,
+not once per call.
 """
 
 import itertools

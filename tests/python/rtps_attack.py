@@ -1,10 +1,10 @@
 """Hand-built RTPS datagrams for the reliability tests (no DDS library involved).
 
-`huge_data_frag()` is the one-datagram memory attack of issue 12: an RTPS message with a
-single DATA_FRAG submessage (RTPS 2.x, section 9.4.5.16) announcing a sample of
-2^32-1 bytes, addressed to the SPDP built-in reader every participant has. A receiver
-that allocates the whole sample when the first fragment arrives (rustdds 0.15.1 does)
-asks for 4 GiB at once.
+`huge_data_frag()` is the one-datagram memory attack (docs/known-issues.md, "One datagram
+allocates 4 GiB"): an RTPS message with a single DATA_FRAG submessage (RTPS 2.x, section
+9.4.5.16) announcing a sample of 2^32-1 bytes, addressed to the SPDP built-in reader every
+participant has. A receiver that allocates the whole sample when the first fragment
+arrives (rustdds 0.15.1 does) asks for 4 GiB at once.
 
 `unicast_ports(ns, pid)` finds the UDP ports a process of a NetNs has bound (with `ss`),
 minus the domain's shared multicast ones: the process's own unicast locators.

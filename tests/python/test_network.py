@@ -23,7 +23,7 @@ received, and re-discovers it only from an SPDP sample with a new sequence numbe
 Cyclone never sends (its periodic SPDP is the same sample, sequence number 1). With the
 default lease, one lost announcement makes the planner drop the measuring peer for minutes,
 so the measurement would be of that (docs/known-issues.md; reproduced
-by `test_outage_longer_than_a_cyclone_lease`). Our two nodes are both RustDDS (50 s lease,
+by `test_outage_longer_than_a_cyclone_lease`). pgame's two nodes are both RustDDS (50 s lease,
 a new SPDP sample every 10 s) and do not meet it.
 """
 
@@ -192,7 +192,7 @@ def test_outage_longer_than_a_cyclone_lease(two_hosts, bin_dir):
     rmw_cyclonedds_cpp nodes use) publishes the ego state and the traffic on host B; the
     planner on host A plans with them. The link dies for OUTAGE seconds and returns.
     Asserted: the planner warns that it dropped the peer (its lease expired). Then, if the
-    planner plans normally again within 3 s (as it does with our traffic node, a RustDDS
+    planner plans normally again within 3 s (as it does with pgame's traffic node, a RustDDS
     participant, in the test above), the limit is gone and this test fails so that the
     docs/known-issues.md is updated; while it stays in its fallback, an expected failure."""
     a, b = two_hosts

@@ -222,9 +222,9 @@ def test_inputs_before_the_first_clock_are_not_stale(ns, bin_dir):
 
 
 def test_only_rosgraph_clock_is_on_rt_clock(ns, bin_dir):
-    """One type on /clock (issue 13, "clean /clock"): our participants subscribe
-    `rosgraph_msgs/msg/Clock` best effort, and nothing else there (ros2-client's spinner
-    used to add a `builtin_interfaces/msg/Time` reader)."""
+    """One type on /clock: pgame's participants subscribe `rosgraph_msgs/msg/Clock` best
+    effort, and nothing else there (ros2-client's spinner, which the nodes do not run, would
+    add a `builtin_interfaces/msg/Time` reader)."""
     start_planner(ns, bin_dir, "-p", "use_sim_time:=true")
     ns.popen([bin_dir / "pgame_traffic", "--ros-args", "--params-file", REPO / "params" / "traffic.yaml",
               "-p", f"scenario:={SCENARIO}"], stdout=subprocess.DEVNULL)

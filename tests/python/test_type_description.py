@@ -17,7 +17,7 @@ import rep2016
 
 
 def all_types():
-    """Every type the nodes use: ours, the standard messages and the services we serve."""
+    """Every type the nodes use: their own, the standard messages, the services they serve."""
     names = [f"pgame_msgs/msg/{f.stem}" for f in sorted((REPO / "msg" / "msg").glob("*.msg"))]
     for f in sorted(rep2016.STD.glob("*/*")):
         if f.suffix in (".msg", ".srv"):

@@ -1,5 +1,5 @@
 """Wire compatibility: every Rust message type round-trips unchanged through an
-independent Cyclone DDS peer whose types are generated from our .msg files."""
+independent Cyclone DDS peer whose types are generated from pgame's .msg files."""
 
 from conftest import HERE
 

@@ -136,7 +136,7 @@ def endpoints(peer, node, req_t, resp_t):
     rr = Topic(peer.dp, f"rr/{node}/get_type_descriptionReply", resp_t, qos=peer.qos)
     w, r = DataWriter(peer.dp, rq, qos=peer.qos), DataReader(peer.dp, rr, qos=peer.qos)
     ok = p.wait_matched(w, 20) and p.wait_matched(r, 20)
-    time.sleep(0.3)  # the server's reply writer matches our reader a little later
+    time.sleep(0.3)  # the server's reply writer matches this peer's reader a little later
     return ok, w, r
 
 

@@ -76,8 +76,8 @@ def main():
         if not (p.wait_matched(w, 20) and p.wait_matched(r, 20)):
             results[ty] = "relay not discovered within 20 s"
             continue
-        # Discovery is asymmetric: our side can see the relay matched before the relay's
-        # side has matched us, and a sample sent then is lost (volatile durability). So first
+        # Discovery is asymmetric: this peer can see the relay matched before the relay has
+        # matched this peer, and a sample sent then is lost (volatile durability). So first
         # send warm-up samples until one comes back, drain the stragglers, then test.
         warm = False
         for _ in range(40):
