@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # An SROS2 keystore for the pgame nodes with openssl only (no ROS installation): the layout
-# `ros2 security create_keystore` and `create_enclave` make, so rcl-style nodes (ours, or
+# `ros2 security create_keystore` and `create_enclave` make, so rcl-style nodes (pgame's, or
 # rclcpp/rclpy ones over Fast DDS) find their files the same way.
 #
 #   bash launch_scripts/create_keystore.sh KEYSTORE
@@ -174,7 +174,7 @@ if [ $# -eq 4 ]; then
 fi
 
 create_keystore
-# What every ROS 2 node of ours publishes and reads besides its own topics: the node graph,
+# What every pgame ROS 2 node publishes and reads besides its own topics: the node graph,
 # /rosout and /parameter_events.
 COMMON_PUB="ros_discovery_info,rt/rosout,rt/parameter_events"
 COMMON_SUB="ros_discovery_info,rt/parameter_events"

@@ -2,7 +2,7 @@
 
 Used by the helper scripts when rclpy is absent, and by the test suite as an independent
 DDS peer. Types follow ROS 2's DDS naming (`pkg::msg::dds_::Type_`, topics `rt/...`), so
-the same traffic reaches a real ROS 2 node or ours.
+the same traffic reaches a real ROS 2 node or pgame's.
 
 The definitions are read from `msg/msg/*.msg` (pgame_msgs) and `launch_scripts/msg_std/`
 (copies of the upstream standard ones), never typed in by hand here.
