@@ -20,10 +20,8 @@ ego: 1
 # The paper gives no weights for the intersection game (cost_2), and measures the distance in
 # its inverse-distance cost between centres. With 4.5 x 2 m bodies that measure hardly tells a
 # crossing from a collision (a right-angle touch is at a centre distance of 3.25 m), so this
-# scenario measures the clearance between the footprints (`inverse_distance.body`) and uses a
-# common pair weight of 10: over 2000 study situations with NE traffic neither game collides,
-# and the ego's mean speeds come within 0.2 m/s of the paper's Table I (see
-# docs/reproducing-the-paper.md).
+# scenario measures the clearance between the footprints (`inverse_distance.body`), as
+# `intersection.yaml` does; its common pair weight is 3 instead of that file's 10 (see above).
 weights: {speed: 1.0, off_road: 1.0, pair: 3.0}
 inverse_distance:
   delta: 0.01

@@ -216,7 +216,7 @@ mod tests {
     const CAR: AgentId = AgentId(1);
 
     fn road() -> Environment {
-        Environment::Highway(Highway::straight(3, 5.0, 10_000.0).expect("road"))
+        Environment::Highway(Highway::straight(3, 5.0, 10_000.0).expect("road").into())
     }
 
     fn vehicle(id: AgentId, x: f64, lane: usize, speed: f64, desired: f64) -> Observed {
