@@ -285,7 +285,7 @@ fn scaling(args: &BenchArgs) -> Result<()> {
 /// `--decision`: the deciding vehicle's whole decision, timed end to end.
 fn decision(args: &BenchArgs) -> Result<()> {
     use pgame::game::{AgentId, Kinematics};
-    use pgame::planner::decider::Decider;
+    use pgame::planner::decider::{DecideRequest, Decider};
     use pgame::planner::intentions::Intentions;
     use pgame::planner::Observed;
     use pgame::sim::PlannerConfig;
@@ -343,7 +343,6 @@ fn decision(args: &BenchArgs) -> Result<()> {
         let env = scene.env();
         let mut decider = Decider::new((!args.paper_planner).then(Intentions::default));
         let announced = |_| false;
-        let as_is = |g| Ok(g);
         let observe = |decider: &mut Decider, t: f64, scene_at: &[Observed]| -> Result<()> {
             for v in scene_at {
                 decider
@@ -354,15 +353,19 @@ fn decision(args: &BenchArgs) -> Result<()> {
         };
         observe(&mut decider, 0.0, &earlier)?;
         decider
-            .decide(env, &cfg, 0.0, me, &earlier, &announced, &as_is, &solver)
+            .decide(&DecideRequest {
+                given: &announced,
+                ..DecideRequest::new(env, &cfg, 0.0, me, &earlier, &solver)
+            })
             .with_context(|| format!("first decision of sample {k}"))?;
         observe(&mut decider, period, &vehicles)?;
         let cpu0 = thread_cpu_seconds();
         let start = std::time::Instant::now();
         let decided = decider
-            .decide(
-                env, &cfg, period, me, &vehicles, &announced, &as_is, &solver,
-            )
+            .decide(&DecideRequest {
+                given: &announced,
+                ..DecideRequest::new(env, &cfg, period, me, &vehicles, &solver)
+            })
             .with_context(|| format!("deciding sample {k}"))?;
         let (plan, restriction) = (&decided.plan, decided.plan.envelope.clone());
         held += decided.predicted.len();
