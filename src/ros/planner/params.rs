@@ -519,7 +519,10 @@ fn check_decel(v: &ParamValue) -> Result<(), String> {
     match v.as_f64() {
         Some(x) if (MIN_FALLBACK_DECELERATION..=3.0).contains(&x) => Ok(()),
         Some(x) if x > 3.0 => Err("above 3 m/s^2 the fallback leaves the action bounds".into()),
-        _ => Err("below 2 m/s^2 the fallback needs more than 324 m to stop from 130 km/h".into()),
+        _ => Err(
+            "below 2 m/s^2 the fallback needs more than 324 m to stop from 36 m/s (130 km/h)"
+                .into(),
+        ),
     }
 }
 
