@@ -24,6 +24,7 @@ pub mod brd;
 pub mod brute;
 pub mod certificate;
 pub mod continuous;
+mod diffusion;
 pub mod exact;
 pub mod line;
 pub mod reference;
