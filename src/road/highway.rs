@@ -204,6 +204,12 @@ impl Highway {
         (p.position() + left_normal(&dir) * d, p.heading)
     }
 
+    /// Curvature of the right edge at station `s`, 1/m (0 beyond the ends, where the road is
+    /// extended straight): what turns a station rate into a speed along an offset lane.
+    pub fn curvature_at(&self, s: f64) -> f64 {
+        self.edge.pose(s).curvature
+    }
+
     /// Curvature of the path at offset `d` from the edge, where the edge has curvature `k`:
     /// a lane further left on a left curve is tighter (`k / (1 - k d)`).
     pub fn curvature_at_offset(k: f64, d: f64) -> f64 {
