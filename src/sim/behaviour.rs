@@ -3,9 +3,11 @@
 //! Built in: `ne` (solve the game from the shared information, apply the own component),
 //! `constant_speed`, `random_acceleration` (seeded), `idm` (intelligent driver model plus the
 //! paper's simplified yielding rule), `idm_mobil` (highway IDM with MOBIL lane changes and
-//! published parameters, [`super::traffic`]) and `scripted`. Anything else — the study's baselines,
+//! published parameters, [`super::traffic`]), `scripted` and `replay` (a given trajectory,
+//! [`super::replay`]). Anything else — the study's baselines,
 //! a learned policy — plugs in as [`Behaviour::Custom`] through the [`Controller`] trait.
 
+use super::replay::Trajectory;
 use super::world::{Motion, PlanInfo, World};
 use super::SimError;
 use crate::game::{Action, AgentId, Environment};
@@ -128,6 +130,10 @@ pub enum Behaviour {
     /// command set by [`World::set_external_command`] is applied at every step; until one
     /// arrives the vehicle holds its speed and lane.
     External,
+    /// Follows a given trajectory ([`Trajectory`]): the world sets its state from it at every
+    /// step instead of integrating an action, so it reacts to nothing (recorded traffic).
+    /// It "decides" the trajectory's acceleration and lane choice, for the record.
+    Replay(Trajectory),
 }
 
 impl std::fmt::Debug for Behaviour {
@@ -159,6 +165,7 @@ impl Behaviour {
             Behaviour::Scripted(_) => "scripted".into(),
             Behaviour::Custom(c) => c.name().to_string(),
             Behaviour::External => "external".into(),
+            Behaviour::Replay(_) => "replay".into(),
         }
     }
 
@@ -319,6 +326,12 @@ impl Behaviour {
                 v.external
                     .map_or(Action::keep(0.0), |(accel, _)| Action::keep(accel)),
             )),
+            Behaviour::Replay(track) => Ok(Decision::action(track.action(
+                world.env(),
+                v.speed(),
+                world.time(),
+                world.config().sim_dt,
+            ))),
         }
     }
 }

@@ -7,11 +7,14 @@
 //!   oriented boxes.
 //! - [`planner::plan`] is "decide for one vehicle": build the game from its point of view,
 //!   solve, take its own component. The `ne` behaviour and the ROS planner node both use it.
+//! - [`Behaviour::Replay`] drives a vehicle along a given trajectory ([`replay`]): recorded
+//!   traffic that does not react, and [`replay::tracks_from_log`] records a run's for it.
 //! - [`Scenario`] parses and validates a scenario file and builds the world;
 //!   [`run_episode`] runs it and [`Episode`] produces `summary.json` and `log.csv`.
 
 pub mod behaviour;
 pub mod log;
+pub mod replay;
 pub mod scenario;
 pub mod traffic;
 pub mod world;
@@ -22,6 +25,7 @@ pub use crate::planner::{
 pub use crate::road::{BoxDims, OrientedBox};
 pub use behaviour::{Behaviour, Controller, Decision, IdmParams, ScriptedAction};
 pub use log::{run_episode, Episode, LaneChange, Summary, Timing};
+pub use replay::{ReplayError, ReplaySample, ReplaySpec, Trajectory};
 pub use scenario::{Scenario, ScenarioError, SolverKind};
 pub use traffic::{IdmMobilParams, IdmModel, MobilParams};
 pub use world::{

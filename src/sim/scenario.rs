@@ -5,6 +5,8 @@
 //! Lanes are numbered as in the paper: `lane: 1` is the rightmost lane.
 
 use super::behaviour::{Behaviour, IdmParams, ScriptedAction};
+use super::replay::{Frame, ReplayError, Trajectory};
+pub use super::replay::{ReplaySample, ReplaySpec};
 use super::world::{Motion, SimVehicle, World, WorldConfig};
 use super::SimError;
 use crate::drivers::IdmMobilParams;
@@ -43,6 +45,13 @@ pub enum ScenarioError {
     Io { path: String, reason: String },
     #[error(transparent)]
     Sim(#[from] SimError),
+    /// A replayed trajectory was refused (`origin`: its `samples` or its `file`).
+    #[error("vehicle {id}: replay {origin}: {source}")]
+    Replay {
+        id: u32,
+        origin: String,
+        source: ReplayError,
+    },
 }
 
 /// Which equilibrium seeker the `ne` behaviours use.
@@ -157,6 +166,10 @@ pub enum BehaviourSpec {
     Scripted(Vec<ScriptedAction>),
     /// Commanded from outside ([`World::set_external_command`]), e.g. by the ROS planner.
     External,
+    /// Follows a given trajectory and reacts to nothing (recorded traffic,
+    /// [`super::replay`]): `replay: {samples: [{t, s, d, v}, ...]}` or `replay: {file: CSV}`.
+    /// The vehicle's `s`, `speed` and `lane` must be where the trajectory is at t = 0.
+    Replay(ReplaySpec),
 }
 
 /// One vehicle of a scenario file.
@@ -309,22 +322,51 @@ pub struct RunOptions {
 }
 
 impl Scenario {
-    /// Parses and validates a scenario from YAML text.
+    /// Parses and validates a scenario from YAML text; replay files it names are read
+    /// relative to the working directory (the text has no directory of its own).
     pub fn parse(text: &str) -> Result<Self, ScenarioError> {
-        let sc: Scenario =
-            serde_saphyr::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
-        sc.validate()?;
-        Ok(sc)
+        Self::parse_in(text, None)
     }
 
-    /// Reads and parses a scenario file (the only file access of this module).
+    /// Reads and parses a scenario file; replay files it names are read relative to its
+    /// directory, so that a scenario and its recorded traffic move together.
     pub fn load(path: impl AsRef<std::path::Path>) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
             path: path.display().to_string(),
             reason: e.to_string(),
         })?;
-        Self::parse(&text)
+        Self::parse_in(&text, path.parent())
+    }
+
+    /// [`Scenario::parse`] with replay files relative to `base` (None: the working
+    /// directory).
+    pub fn parse_in(text: &str, base: Option<&std::path::Path>) -> Result<Self, ScenarioError> {
+        let mut sc: Scenario =
+            serde_saphyr::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
+        sc.read_replay_files(base)?;
+        sc.validate()?;
+        Ok(sc)
+    }
+
+    /// Reads the CSV files of the `replay` vehicles (relative to `base`, else to the working
+    /// directory): a scenario built in code with [`ReplaySpec::from_file`] calls this before
+    /// validating. The only file access of this module besides [`Scenario::load`].
+    pub fn read_replay_files(
+        &mut self,
+        base: Option<&std::path::Path>,
+    ) -> Result<(), ScenarioError> {
+        for v in &mut self.vehicles {
+            if let BehaviourSpec::Replay(spec) = &mut v.behaviour {
+                spec.read_file(base)
+                    .map_err(|source| ScenarioError::Replay {
+                        id: v.id,
+                        origin: spec.origin(),
+                        source,
+                    })?;
+            }
+        }
+        Ok(())
     }
 
     /// The road as a game environment.
@@ -576,6 +618,9 @@ impl Scenario {
                     ))
                 }
             }
+            if let BehaviourSpec::Replay(spec) = &v.behaviour {
+                check_replay_start(v, &replay_track(spec, v, &env)?, &env, f)?;
+            }
         }
         if !self.vehicles.iter().any(|v| v.id == self.ego) {
             return Err(invalid(
@@ -602,7 +647,7 @@ impl Scenario {
         self.vehicles
             .iter()
             .map(|v| {
-                let motion = match env {
+                let mut motion = match env {
                     Environment::Highway(road) => {
                         let lane = v.lane.unwrap_or(1) - 1;
                         let (x, y, heading) = road.to_global(v.s, road.lane_center(lane));
@@ -630,6 +675,9 @@ impl Scenario {
                         }
                     }
                 };
+                if let BehaviourSpec::Replay(spec) = &v.behaviour {
+                    motion.place_on(env, &replay_track(spec, v, env)?, 0.0);
+                }
                 Ok(SimVehicle {
                     id: AgentId(v.id),
                     motion,
@@ -710,6 +758,7 @@ impl Scenario {
                 }
                 BehaviourSpec::Scripted(list) => Behaviour::Scripted(list.clone()),
                 BehaviourSpec::External => Behaviour::External,
+                BehaviourSpec::Replay(spec) => Behaviour::Replay(replay_track(spec, v, &env)?),
             });
         }
         let config = WorldConfig {
@@ -725,4 +774,72 @@ impl Scenario {
             AgentId(self.ego),
         )?)
     }
+}
+
+/// Tolerance of a replayed vehicle's `s` (m) and `speed` (m/s) against its trajectory at
+/// t = 0: the 6 decimals of a `log.csv` pass, a file meant for another vehicle does not.
+const REPLAY_START_TOLERANCE: f64 = 1e-3;
+
+/// The validated trajectory of vehicle `v` (whose lane or route is valid) in `env`.
+fn replay_track(
+    spec: &ReplaySpec,
+    v: &VehicleSpec,
+    env: &Environment,
+) -> Result<Trajectory, ScenarioError> {
+    let frame = match env {
+        Environment::Highway(road) => Frame::Highway {
+            default_d: road.lane_center(v.lane.unwrap_or(1) - 1),
+            length: road.length(),
+        },
+        Environment::Intersection(ix) => Frame::Route {
+            length: ix
+                .route_by_name(v.route.as_deref().unwrap_or_default())?
+                .path
+                .length(),
+        },
+    };
+    spec.trajectory(frame)
+        .map_err(|source| ScenarioError::Replay {
+            id: v.id,
+            origin: spec.origin(),
+            source,
+        })
+}
+
+/// A replayed vehicle's `s`, `speed` and `lane` must be where its trajectory starts: fields
+/// every vehicle has may not contradict what the world does with it.
+fn check_replay_start(
+    v: &VehicleSpec,
+    track: &Trajectory,
+    env: &Environment,
+    f: impl Fn(&str) -> String,
+) -> Result<(), ScenarioError> {
+    let start = track.at(0.0);
+    for (name, given, expected, unit) in
+        [("s", v.s, start.s, "m"), ("speed", v.speed, start.v, "m/s")]
+    {
+        if (given - expected).abs() > REPLAY_START_TOLERANCE {
+            return Err(invalid(
+                f(name),
+                format!(
+                    "{given} {unit}, but the replayed trajectory is at {expected} {unit} at \
+                     t = 0 (a replayed vehicle starts where its trajectory is)"
+                ),
+            ));
+        }
+    }
+    if let (Environment::Highway(road), Some(lane)) = (env, v.lane) {
+        let expected = road.lane_of(start.d) + 1;
+        if expected != lane {
+            return Err(invalid(
+                f("lane"),
+                format!(
+                    "{lane}, but the replayed trajectory starts in lane {expected} \
+                     (d = {} m at t = 0)",
+                    start.d
+                ),
+            ));
+        }
+    }
+    Ok(())
 }

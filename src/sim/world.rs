@@ -2,6 +2,7 @@
 //! a fine step, re-deciding at every decision period (receding horizon).
 
 use super::behaviour::{Behaviour, Decision, SolveCache};
+use super::replay::{equivalent_steer, Trajectory};
 use super::SimError;
 use crate::game::{advance_1d, Action, AgentId, Environment, Game, Kinematics, Weights};
 use crate::planner::control::{self, Actuator, PathPoint, PurePursuitParams};
@@ -12,7 +13,7 @@ use crate::road::geometry::{self, Point2, Vector2};
 use crate::road::Route;
 use crate::road::{BoxDims, OrientedBox};
 use crate::solve::Status;
-use crate::vehicle::{BicycleParams, LaneChoice, LaneDriver, VehicleState};
+use crate::vehicle::{wrap_angle, BicycleParams, LaneChoice, LaneDriver, VehicleState};
 use std::sync::Arc;
 
 /// The ego driven only by commands: a kinematic bicycle (its own geometry and steering
@@ -86,6 +87,23 @@ pub enum Motion {
     },
     /// 1-D motion along a fixed route: station `s` (m), speed `v` (m/s).
     Route { route: Arc<Route>, s: f64, v: f64 },
+}
+
+impl Motion {
+    /// Puts the motion where replayed `track` is at `t` (a highway motion in an intersection
+    /// world is left as it is; the world's step refuses it).
+    pub fn place_on(&mut self, env: &Environment, track: &Trajectory, t: f64) {
+        match (env, self) {
+            (Environment::Highway(road), Motion::Highway { state, driver }) => {
+                (*state, *driver) = track.highway_state(road, t);
+            }
+            (_, Motion::Route { s, v, .. }) => {
+                let q = track.at(t);
+                (*s, *v) = (q.s, q.v);
+            }
+            (Environment::Intersection(_), Motion::Highway { .. }) => {}
+        }
+    }
 }
 
 /// One vehicle of the world.
@@ -350,7 +368,7 @@ impl World {
     pub fn new(
         env: Environment,
         config: WorldConfig,
-        vehicles: Vec<SimVehicle>,
+        mut vehicles: Vec<SimVehicle>,
         behaviours: Vec<Behaviour>,
         ego: AgentId,
     ) -> Result<Self, SimError> {
@@ -369,6 +387,12 @@ impl World {
                 "invalid timing: sim_dt {} s, {} steps per decision",
                 config.sim_dt, config.steps_per_decision
             )));
+        }
+        // A replayed vehicle starts where its trajectory is at t = 0, whatever it was given.
+        for (v, b) in vehicles.iter_mut().zip(&behaviours) {
+            if let Behaviour::Replay(track) = b {
+                v.motion.place_on(&env, track, 0.0);
+            }
         }
         let n = vehicles.len();
         Ok(Self {
@@ -415,11 +439,17 @@ impl World {
     pub fn behaviour(&self, id: AgentId) -> Option<&Behaviour> {
         self.index_of(id).map(|i| &self.behaviours[i])
     }
-    /// Replaces the behaviour of vehicle `id` (e.g. to plug in a baseline controller).
+    /// Replaces the behaviour of vehicle `id` (e.g. to plug in a baseline controller). A
+    /// replay moves the vehicle to where its trajectory is now, so that its log stays the
+    /// trajectory's.
     pub fn set_behaviour(&mut self, id: AgentId, behaviour: Behaviour) -> Result<(), SimError> {
         let i = self
             .index_of(id)
             .ok_or(SimError::UnknownVehicle { id: id.0 })?;
+        if let Behaviour::Replay(track) = &behaviour {
+            let t = self.time();
+            self.vehicles[i].motion.place_on(&self.env, track, t);
+        }
         self.behaviours[i] = behaviour;
         Ok(())
     }
@@ -622,6 +652,21 @@ impl World {
         let step = self.step;
         for k in 0..self.vehicles.len() {
             let off_road = self.off_road(&self.vehicles[k]);
+            // A replayed vehicle's state is its trajectory's, not an integrated action's
+            // (ego plant or not).
+            if let Behaviour::Replay(track) = &self.behaviours[k] {
+                let v = &mut self.vehicles[k];
+                rows.push(replay_step(
+                    &self.env,
+                    track,
+                    v,
+                    time,
+                    dt,
+                    &game.bicycle,
+                    off_road,
+                )?);
+                continue;
+            }
             let external = matches!(self.behaviours[k], Behaviour::External);
             let is_ego = self.vehicles[k].id == self.ego;
             let v = &mut self.vehicles[k];
@@ -757,4 +802,73 @@ impl World {
     pub fn run(&mut self, steps: u64) -> Result<Vec<StepRecord>, SimError> {
         (0..steps).map(|_| self.step()).collect()
     }
+}
+
+/// One integration step `[time, time + dt]` of the replayed vehicle `v`: the log row of its
+/// state at `time`, with the trajectory's acceleration over the step (a finite difference)
+/// and the steering a bicycle of the game's geometry needs for its turn as the command, then
+/// its state at `time + dt`.
+fn replay_step(
+    env: &Environment,
+    track: &Trajectory,
+    v: &mut SimVehicle,
+    time: f64,
+    dt: f64,
+    bicycle: &BicycleParams,
+    off_road: bool,
+) -> Result<VehicleRecord, SimError> {
+    let next = time + dt;
+    let accel = (track.at(next).v - v.speed()) / dt;
+    let id = v.id;
+    Ok(match (env, &mut v.motion) {
+        (Environment::Highway(road), Motion::Highway { state, driver }) => {
+            let f = road.to_frenet(state.x, state.y);
+            let (after, after_driver) = track.highway_state(road, next);
+            let yaw_rate = wrap_angle(after.phi - state.phi) / dt;
+            let row = VehicleRecord {
+                id,
+                x: state.x,
+                y: state.y,
+                v: state.v,
+                heading: state.phi,
+                beta: state.beta,
+                s: f.s,
+                d: f.d,
+                lane: road.lane_of(f.d),
+                accel,
+                steer: equivalent_steer(bicycle, state.v, yaw_rate),
+                lane_choice: track.lane_choice(road, time),
+                off_road,
+            };
+            (*state, *driver) = (after, after_driver);
+            row
+        }
+        (_, Motion::Route { route, s, v: speed }) => {
+            let p = route.path.pose(*s);
+            let row = VehicleRecord {
+                id,
+                x: p.x,
+                y: p.y,
+                v: *speed,
+                heading: p.heading,
+                beta: 0.0,
+                s: *s,
+                d: 0.0,
+                lane: -1,
+                accel,
+                steer: 0.0,
+                lane_choice: LaneChoice::Keep,
+                off_road,
+            };
+            let q = track.at(next);
+            (*s, *speed) = (q.s, q.v);
+            row
+        }
+        (Environment::Intersection(_), Motion::Highway { .. }) => {
+            return Err(SimError::Setup(format!(
+                "vehicle {} is a highway vehicle in an intersection world",
+                id.0
+            )))
+        }
+    })
 }
