@@ -244,48 +244,7 @@ impl Pubs {
     fn publish_world(&self, world: &World) {
         let stamp = self.stamp(world.time());
         let header = Header::new(stamp, "road");
-        let road = match world.env() {
-            Environment::Highway(r) => Some(r.clone()),
-            Environment::Intersection(_) => None,
-        };
-        let mut others = Vec::new();
-        let mut ego = None;
-        for v in world.vehicles() {
-            let (x, y, speed, phi, beta) = match &v.motion {
-                Motion::Highway { state, .. } => (state.x, state.y, state.v, state.phi, state.beta),
-                Motion::Route { .. } => {
-                    let p = v.pose();
-                    (p.x, p.y, v.speed(), p.heading, 0.0)
-                }
-            };
-            let lane = road
-                .as_ref()
-                .map_or(VehicleState::LANE_UNKNOWN, |r| lane_index(r, x, y));
-            let (route, station) = match &v.motion {
-                Motion::Route { route, s, .. } => (route.name().to_string(), *s),
-                Motion::Highway { .. } => (String::new(), f64::NAN),
-            };
-            let m = VehicleState {
-                header: header.clone(),
-                id: v.id.0,
-                x,
-                y,
-                speed,
-                phi,
-                beta,
-                length: v.dims.length,
-                width: v.dims.width,
-                lane,
-                route,
-                station,
-                desired_speed: v.desired_speed,
-            };
-            if v.id == world.ego() {
-                ego = Some(m);
-            } else {
-                others.push(m);
-            }
-        }
+        let (ego, others) = vehicle_states(world, &header);
         if let Err(e) = self.traffic.publish(VehicleStateArray {
             header: header.clone(),
             vehicles: others,
@@ -665,6 +624,55 @@ async fn run(ros: &mut RosNode, cfg: TrafficConfig) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The world's vehicles as published at its current time: the ego's `/ego/state` and the
+/// others' `/traffic/vehicles` entries, each from its state whatever its behaviour (a replayed
+/// vehicle is published as an integrated one).
+fn vehicle_states(world: &World, header: &Header) -> (Option<VehicleState>, Vec<VehicleState>) {
+    let road = match world.env() {
+        Environment::Highway(r) => Some(r.clone()),
+        Environment::Intersection(_) => None,
+    };
+    let mut others = Vec::new();
+    let mut ego = None;
+    for v in world.vehicles() {
+        let (x, y, speed, phi, beta) = match &v.motion {
+            Motion::Highway { state, .. } => (state.x, state.y, state.v, state.phi, state.beta),
+            Motion::Route { .. } => {
+                let p = v.pose();
+                (p.x, p.y, v.speed(), p.heading, 0.0)
+            }
+        };
+        let lane = road
+            .as_ref()
+            .map_or(VehicleState::LANE_UNKNOWN, |r| lane_index(r, x, y));
+        let (route, station) = match &v.motion {
+            Motion::Route { route, s, .. } => (route.name().to_string(), *s),
+            Motion::Highway { .. } => (String::new(), f64::NAN),
+        };
+        let m = VehicleState {
+            header: header.clone(),
+            id: v.id.0,
+            x,
+            y,
+            speed,
+            phi,
+            beta,
+            length: v.dims.length,
+            width: v.dims.width,
+            lane,
+            route,
+            station,
+            desired_speed: v.desired_speed,
+        };
+        if v.id == world.ego() {
+            ego = Some(m);
+        } else {
+            others.push(m);
+        }
+    }
+    (ego, others)
+}
+
 /// `VehicleState.lane` of a position: the lane it lies in, or `LANE_UNKNOWN` off the road
 /// (left or right of it: there is no lane index to give; the planner rejects indices beyond
 /// the road's lanes and derives what it needs from `y`).
@@ -883,6 +891,62 @@ mod tests {
         assert_eq!(lane_index(&road, 10.0, 14.9), 2);
         assert_eq!(lane_index(&road, 10.0, 15.5), VehicleState::LANE_UNKNOWN);
         assert_eq!(lane_index(&road, 10.0, -0.5), VehicleState::LANE_UNKNOWN);
+    }
+
+    /// A replayed vehicle is published like any other, at its samples, with the lane its
+    /// replayed lane change reaches: the node runs the scenario's behaviours as they are, its
+    /// ego driven by commands as `ego_plant:=command` drives it.
+    #[test]
+    fn a_replayed_vehicle_is_published_at_its_samples() {
+        let text = "name: replay\nroad:\n  highway: {}\nvehicles:\n  \
+            - {id: 1, lane: 1, s: 0.0, speed: 25.0, desired_speed: 25.0}\n  \
+            - {id: 2, lane: 1, s: 40.0, speed: 20.0, desired_speed: 25.0, behaviour: {replay: \
+               {samples: [{t: 0.0, s: 40.0, v: 20.0}, {t: 2.0, s: 80.0, d: 2.5, v: 20.0}, \
+               {t: 5.0, s: 150.0, d: 7.5, v: 26.0}]}}}\n";
+        let mut w = Scenario::parse(text)
+            .expect("scenario")
+            .build_world(RunOptions::default())
+            .expect("world");
+        let ego = w.ego();
+        w.set_ego_plant(CommandPlant::external(
+            BicycleParams::default(),
+            ActuatorParams::default(),
+        ));
+        w.set_behaviour(ego, Behaviour::External).expect("ego");
+        // (t, x, y, speed, lane index) on the straight road along +x.
+        let samples = [
+            (0.0, 40.0, 2.5, 20.0, 0),
+            (2.0, 80.0, 2.5, 20.0, 0),
+            (5.0, 150.0, 7.5, 26.0, 1),
+            (6.0, 176.0, 7.5, 26.0, 1),
+        ];
+        let mut seen = 0;
+        loop {
+            let t = w.time();
+            let header = Header::new(Time::from_secs_f64(t), "road");
+            let (ego_state, others) = vehicle_states(&w, &header);
+            assert_eq!(ego_state.map(|m| m.id), Some(1));
+            let m = others
+                .iter()
+                .find(|m| m.id == 2)
+                .expect("vehicle 2 published");
+            if let Some(&(_, x, y, speed, lane)) = samples.iter().find(|p| (p.0 - t).abs() < 1e-9) {
+                assert!((m.x - x).abs() < 1e-9, "{t} s: x {}", m.x);
+                assert!((m.y - y).abs() < 1e-9, "{t} s: y {}", m.y);
+                assert!((m.speed - speed).abs() < 1e-9, "{t} s: speed {}", m.speed);
+                assert_eq!(m.lane, lane, "{t} s");
+                seen += 1;
+            }
+            if t > 2.0 + 1e-9 && t < 5.0 - 1e-9 {
+                // Moving left: a heading off the road's.
+                assert!(m.phi > 0.0, "{t} s: phi {}", m.phi);
+            }
+            if t >= 6.0 - 1e-9 {
+                break;
+            }
+            w.step().expect("step");
+        }
+        assert_eq!(seen, samples.len());
     }
 
     /// An hour of episode (the ego held to its lane as the node's ego is without commands,
