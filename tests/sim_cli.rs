@@ -186,3 +186,97 @@ fn the_command_plant_drives_the_ego() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("latency"));
 }
+
+/// Rows of `log.csv` by (vehicle id, time): `(x, y, v)`.
+fn positions(log: &str) -> std::collections::BTreeMap<(u32, String), (f64, f64, f64)> {
+    log.lines()
+        .skip(1)
+        .map(|l| {
+            let c: Vec<&str> = l.split(',').collect();
+            let num = |k: usize| c[k].parse::<f64>().expect("number");
+            (
+                (c[1].parse().expect("id"), c[0].to_string()),
+                (num(2), num(3), num(4)),
+            )
+        })
+        .collect()
+}
+
+/// `--record-replay DIR`: one replay file per vehicle but the ego; a scenario next to them
+/// (file paths relative to it) replays that traffic with another ego, where it was.
+#[test]
+fn recorded_traffic_replays_with_another_ego() {
+    let (first, files, second) = (
+        out_dir("recorded"),
+        out_dir("replay-files"),
+        out_dir("replayed"),
+    );
+    let o = simulate(&[
+        "--scenario",
+        &scenario("lane_change_1"),
+        "--out",
+        first.to_str().unwrap(),
+        "--duration",
+        "3",
+        "--no-figures",
+        "--record-replay",
+        files.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        !files.join("vehicle_1.csv").exists(),
+        "the ego is not recorded"
+    );
+    for id in 2..=5 {
+        let text = std::fs::read_to_string(files.join(format!("vehicle_{id}.csv"))).expect("file");
+        assert!(text.starts_with("t,s,d,v\n"), "{text}");
+        assert_eq!(text.lines().count(), 1 + 60, "a sample per step");
+    }
+    // The same traffic replayed; the ego keeps its speed instead of playing the game.
+    let yaml: String = std::fs::read_to_string(scenario("lane_change_1"))
+        .expect("scenario")
+        .lines()
+        .map(|l| match l.trim_start().strip_prefix("- {id: ") {
+            Some(rest) if rest.starts_with("1,") => {
+                l.replace("behaviour: ne", "behaviour: constant_speed")
+            }
+            Some(rest) => {
+                let id = rest.split(',').next().expect("id");
+                l.replace(
+                    "behaviour: constant_speed",
+                    &format!("behaviour: {{replay: {{file: vehicle_{id}.csv}}}}"),
+                )
+            }
+            None => l.to_string(),
+        })
+        .map(|l| l + "\n")
+        .collect();
+    assert_eq!(yaml.matches("replay").count(), 4, "{yaml}");
+    let replay = files.join("replay.yaml");
+    std::fs::write(&replay, yaml).expect("write");
+    let o = simulate(&[
+        "--scenario",
+        replay.to_str().unwrap(),
+        "--out",
+        second.to_str().unwrap(),
+        "--duration",
+        "3",
+        "--no-figures",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let read = |d: &Path| positions(&std::fs::read_to_string(d.join("log.csv")).expect("log"));
+    let (a, b) = (read(&first), read(&second));
+    assert_eq!(a.len(), b.len());
+    for ((id, t), p) in a.iter().filter(|((id, _), _)| *id != 1) {
+        let q = b[&(*id, t.clone())];
+        for (x, y) in [(p.0, q.0), (p.1, q.1), (p.2, q.2)] {
+            assert!(
+                (x - y).abs() <= 1e-6,
+                "vehicle {id} at {t} s: {p:?} vs {q:?}"
+            );
+        }
+    }
+    for d in [first, files, second] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}

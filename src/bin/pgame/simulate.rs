@@ -4,10 +4,11 @@ use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use pgame::game::Environment;
 use pgame::planner::control::{ActuatorParams, PurePursuitParams};
+use pgame::sim::replay::{file_name, samples_to_csv, tracks_from_log};
 use pgame::sim::scenario::RunOptions;
 use pgame::sim::world::CommandPlant;
 use pgame::sim::{run_episode, Scenario, SolverKind};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(Clone, Copy, ValueEnum)]
 pub enum SolverArg {
@@ -68,6 +69,11 @@ pub struct SimulateArgs {
     /// Skip the PNG figures.
     #[arg(long)]
     no_figures: bool,
+    /// Also write the run's traffic as replay files into DIR (created if missing): one
+    /// `vehicle_<id>.csv` per vehicle but the ego, for `behaviour: {replay: {file: ...}}`,
+    /// so that the recorded traffic can meet a different ego.
+    #[arg(long, value_name = "DIR")]
+    record_replay: Option<PathBuf>,
     /// Also write the run as an MCAP file (ROS 2 schemas, CDR messages: /clock, /ego/state,
     /// /traffic/vehicles) for `ros2 bag play` and Foxglove.
     #[cfg(feature = "mcap")]
@@ -94,6 +100,21 @@ pub fn command_plant(world: &pgame::sim::World, latency: f64) -> Result<CommandP
         PurePursuitParams::default(),
         steps,
     ))
+}
+
+/// Writes every vehicle of `log` (a `log.csv`) but the ego as a replay file into `dir`;
+/// returns how many.
+fn record_replay(log: &str, ego: u32, dir: &Path) -> Result<usize> {
+    let tracks = tracks_from_log(log).context("converting log.csv to replay files")?;
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut n = 0;
+    for (id, samples) in tracks.iter().filter(|(id, _)| **id != ego) {
+        let p = dir.join(file_name(*id));
+        std::fs::write(&p, samples_to_csv(samples))
+            .with_context(|| format!("writing {}", p.display()))?;
+        n += 1;
+    }
+    Ok(n)
 }
 
 pub fn run(args: SimulateArgs) -> Result<()> {
@@ -148,7 +169,12 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         serde_json::to_string_pretty(&summary)? + "\n",
     )?;
     write("timing.json", serde_json::to_string_pretty(&timing)? + "\n")?;
-    write("log.csv", episode.to_csv())?;
+    let log = episode.to_csv();
+    if let Some(dir) = &args.record_replay {
+        let n = record_replay(&log, episode.ego.0, dir)?;
+        log::info!("wrote {n} replay files to {}", dir.display());
+    }
+    write("log.csv", log)?;
     if episode.has_beliefs() {
         write("beliefs.csv", episode.beliefs_csv())?;
     }
