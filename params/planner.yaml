@@ -17,7 +17,7 @@
     scenario: ""                 # plan with this scenario file's road (highway or intersection), game,
                                  # weights, range and solver (as pgame simulate)
     max_vehicles: 64             # (live) longer /traffic/vehicles arrays are rejected whole
-    max_agents: 5                # (live) ego + nearest others put into one game
+    max_agents: 5                # (live) ego + most relevant others in one game (lane leaders and followers first)
     default_desired_speed: 25.0  # (live) [m/s] for vehicles that do not state theirs
     ego_desired_speed: 30.0      # (live) [m/s] when /ego/state does not state it
     max_speed: 80.0              # (live) [m/s] faster incoming vehicles are rejected as implausible, in [50, 150]

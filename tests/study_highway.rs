@@ -41,6 +41,8 @@ fn a_tiny_study_writes_exactly_the_table_keys_and_loadable_replays() {
     let mut keys = vec![
         "method",
         "density",
+        "lane_width",
+        "inattentive_share",
         "episodes",
         "collisions",
         "ego_at_fault_collisions",
@@ -49,6 +51,9 @@ fn a_tiny_study_writes_exactly_the_table_keys_and_loadable_replays() {
         "avg_decision_ms",
         "max_decision_ms",
         "envelope_bound_fraction",
+        "hard_brakes",
+        "hard_brakes_minimal_risk",
+        "hard_brake_causes",
     ];
     keys.sort_unstable();
     for (c, m) in cols.iter().zip(["pfo", "pfo_paper", "idm_mobil"]) {

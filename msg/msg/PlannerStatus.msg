@@ -4,7 +4,8 @@
 std_msgs/Header header       # stamp: the decision time (ROS time; sim time with use_sim_time)
 uint64 decision              # decision counter since start, from 0
 
-string manoeuvre             # human-readable ego choice, e.g. "keep_lane a=+1.0" or "fallback_brake"
+string manoeuvre             # human-readable ego choice, e.g. "keep_lane a=+1.0", "fallback_brake" or
+                             # "minimal_risk_brake a=-6.0" (no action was safe; causes: envelope_*)
 float64 acceleration         # [m/s^2] commanded ego acceleration
 float64 steering_angle       # [rad] commanded ego front steering angle
 int8 lane_change             # PredictedTrajectory.LANE_CHANGE_*: ego lane choice

@@ -120,7 +120,19 @@ pub struct TanhBox {
     pub margin_y: f64,
     /// Also charge crossings between samples (paper: no).
     pub swept: bool,
+    /// With `footprints`: the road's lane width, m, when known. The lateral extent then
+    /// stays at most `lane_width - LANE_KEEPING_SLACK`, so that a vehicle centred in the
+    /// adjacent lane is no contact on narrow lanes (on 3.5 m lanes two 2 m cars would be at
+    /// 3.5 m, inside the 4 m of `margin_y` alone); the extent never drops below the
+    /// half-width sum (bodies that overlap laterally are a contact). `None`: `margin_y` as
+    /// it is (the 5 m lanes `margin_y` was chosen for are unaffected either way).
+    pub lane_width: Option<f64>,
 }
+
+/// \[m\] how far inside the adjacent lane's centre the lateral extent of the footprint box
+/// ends ([`TanhBox::lane_width`]): a neighbour that keeps its lane within this much of its
+/// centre is no contact.
+pub const LANE_KEEPING_SLACK: f64 = 0.5;
 
 impl Default for TanhBox {
     fn default() -> Self {
@@ -132,6 +144,7 @@ impl Default for TanhBox {
             margin_x: 2.5,
             margin_y: 2.0,
             swept: false,
+            lane_width: None,
         }
     }
 }
@@ -155,9 +168,16 @@ impl TanhBox {
     #[inline]
     pub fn extent(&self, a: &BoxDims, b: &BoxDims) -> (f64, f64) {
         if self.footprints {
+            let bodies = 0.5 * (a.width + b.width);
+            let margin_y = match self.lane_width {
+                Some(w) => self
+                    .margin_y
+                    .min((w - LANE_KEEPING_SLACK - bodies).max(0.0)),
+                None => self.margin_y,
+            };
             (
                 0.5 * (a.length + b.length) + self.margin_x,
-                0.5 * (a.width + b.width) + self.margin_y,
+                bodies + margin_y,
             )
         } else {
             (self.dxc, self.dyc)
@@ -172,6 +192,7 @@ impl TanhBox {
             ("tanh_box.beta", self.beta),
             ("tanh_box.margin_x", self.margin_x),
             ("tanh_box.margin_y", self.margin_y),
+            ("tanh_box.lane_width", self.lane_width.unwrap_or(0.0)),
         ]
         .into_iter()
         .find(|&(_, v)| !(v.is_finite() && v >= 0.0))

@@ -4,7 +4,7 @@
 
 use super::config::PlannerConfig;
 use super::envelope::{self, Restriction};
-use super::scene::{position, Observed};
+use super::scene::{position, relevant_first, Observed};
 use crate::error::{GameError, SolveError};
 use crate::game::{Action, ActionSpace, AgentId, AgentSpec, Environment, Game};
 use crate::solve::{Solution, Solver};
@@ -70,15 +70,22 @@ pub fn build_game_holding(
         envelope::restrict(env, mine, &others, &actions, &cfg.game, p)
     });
     let pair_term = cfg.pair_term(env);
-    let mut agents: Vec<AgentSpec> = vehicles
+    let mut players: Vec<&Observed> = vehicles
         .iter()
         .filter(|v| {
-            v.id == me
-                || cfg.range.is_none_or(|r| {
+            v.id != me
+                && cfg.range.is_none_or(|r| {
                     let p = position(&v.kinematics);
                     (p.0 - origin.0).hypot(p.1 - origin.1) <= r
                 })
         })
+        .collect();
+    if let Some(n) = cfg.max_players {
+        players = relevant_first(env, mine, &players);
+        players.truncate(n.saturating_sub(1));
+    }
+    let mut agents: Vec<AgentSpec> = std::iter::once(mine)
+        .chain(players)
         .map(|v| AgentSpec {
             id: v.id,
             kinematics: v.kinematics.clone(),

@@ -81,6 +81,11 @@ pub struct PlannerConfig {
     /// Only vehicles within this distance (m) of the deciding vehicle take part in its game;
     /// `None` = all of them (the paper's 5-vehicle games).
     pub range: Option<f64>,
+    /// At most this many agents in one game, the deciding vehicle included, chosen by
+    /// relevance ([`crate::planner::scene::relevant_first`]: the leaders and followers in its
+    /// lane and the lanes next to it first); `None` = every vehicle within `range`. The
+    /// safety envelope checks every observed vehicle whatever this is.
+    pub max_players: Option<usize>,
     /// Vehicles that do not play the game (an ego driven by a baseline controller, say): every
     /// other planner predicts them holding their current speed, as a single-strategy agent
     /// (acceleration 0), instead of assuming they play the equilibrium.
@@ -138,6 +143,12 @@ impl PlannerConfig {
     /// The pair term of `env`: the tanh box on highways, inverse distance at intersections.
     pub(super) fn pair_term(&self, env: &Environment) -> PairTerm {
         match env {
+            // Footprint boxes fit the road's lanes (a neighbour centred in the next lane is no
+            // contact, whatever the lane width); the paper's fixed box is left as it is.
+            Environment::Highway(road) if self.tanh_box.footprints => PairTerm::TanhBox(TanhBox {
+                lane_width: Some(road.lane_width()),
+                ..self.tanh_box
+            }),
             Environment::Highway(_) => PairTerm::TanhBox(self.tanh_box),
             Environment::Intersection(_) => PairTerm::InverseDistance(self.inverse_distance),
         }

@@ -7,7 +7,7 @@
 //! (`timing.json`) and are merged into `summary.json` only when asked
 //! ([`Summary::with_timing`]).
 
-use super::world::{Collision, StepRecord, World};
+use super::world::{Collision, DecisionRecord, StepRecord, World};
 use super::SimError;
 use crate::game::AgentId;
 use crate::vehicle::LaneChoice;
@@ -70,6 +70,56 @@ impl From<&Collision> for CollisionSummary {
     }
 }
 
+/// One decision of the ego that brakes harder than [`HARD_BRAKE`], with its cause.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HardBrake {
+    /// s
+    pub time: f64,
+    /// m/s^2 (< -[`HARD_BRAKE`])
+    pub accel: f64,
+    /// The envelope's minimal-risk action: no action of the game's set was safe.
+    pub minimal_risk: bool,
+    /// The vehicles and rules that made the set unsafe (`id:rule`, `;`-separated, nearest
+    /// first; empty without an envelope).
+    pub cause: String,
+}
+
+impl HardBrake {
+    /// The hard brake a decision is, if it is one.
+    pub fn of(d: &DecisionRecord) -> Option<Self> {
+        let envelope = d.plan.as_ref().and_then(|p| p.envelope.as_ref());
+        Self::of_action(d.time, d.action.accel, envelope)
+    }
+
+    /// The hard brake of a decision at `time` (s) to accelerate at `accel` (m/s^2) under the
+    /// envelope's `restriction`, if it is one.
+    pub fn of_action(
+        time: f64,
+        accel: f64,
+        restriction: Option<&crate::planner::envelope::Restriction>,
+    ) -> Option<Self> {
+        (accel < -HARD_BRAKE - 1e-9).then(|| Self {
+            time: round6(time),
+            accel,
+            minimal_risk: restriction.is_some_and(|r| r.minimal_risk),
+            cause: restriction.map(binding_names).unwrap_or_default(),
+        })
+    }
+}
+
+/// \[m/s^2\] decelerations beyond this are hard brakes: the paper's highway strategies brake at
+/// most this hard, so beyond it brakes only the envelope's minimal-risk action.
+pub const HARD_BRAKE: f64 = 3.0;
+
+/// `id:rule;id:rule` of a restriction's binding vehicles, nearest first.
+fn binding_names(r: &crate::planner::envelope::Restriction) -> String {
+    r.binding
+        .iter()
+        .map(|b| format!("{}:{}", b.by.0, b.rule.name()))
+        .collect::<Vec<_>>()
+        .join(";")
+}
+
 /// Wall-clock times of the ego's decisions, ms (not reproducible).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Timing {
@@ -104,6 +154,9 @@ pub struct Summary {
     pub ego_decisions: usize,
     /// Largest equilibrium gap over the ego's decisions.
     pub max_ne_gap: Option<f64>,
+    /// Ego decisions that brake harder than [`HARD_BRAKE`], and each with its cause.
+    pub ego_hard_brakes: usize,
+    pub ego_hard_brake_causes: Vec<HardBrake>,
     /// Median / max ego solve time, ms: null unless merged from [`Timing`] (they change
     /// from run to run, so the reproducible summary leaves them out).
     pub decision_ms_median: Option<f64>,
@@ -205,6 +258,13 @@ impl Episode {
         let collisions = self.collisions();
         let speeds: Vec<f64> = track.iter().map(|(_, r)| r.v).collect();
         let plans = self.ego_plans();
+        let hard: Vec<HardBrake> = self
+            .steps
+            .iter()
+            .flat_map(|s| s.decisions.iter())
+            .filter(|d| d.id == self.ego)
+            .filter_map(HardBrake::of)
+            .collect();
         Summary {
             ego: self.ego.0,
             duration: round6(self.steps.len() as f64 * self.sim_dt),
@@ -233,6 +293,8 @@ impl Episode {
                 .and_then(|(_, r)| (r.lane >= 0).then_some(r.lane + 1)),
             ego_decisions: plans.len(),
             max_ne_gap: plans.iter().map(|(_, p)| p.max_ne_gap).reduce(f64::max),
+            ego_hard_brakes: hard.len(),
+            ego_hard_brake_causes: hard,
             decision_ms_median: None,
             decision_ms_max: None,
         }
@@ -310,6 +372,7 @@ pub struct RunningSummary {
     ego_lane_changes: Vec<LaneChange>,
     ego_decisions: usize,
     max_ne_gap: Option<f64>,
+    ego_hard_brakes: Vec<HardBrake>,
 }
 
 impl RunningSummary {
@@ -330,6 +393,7 @@ impl RunningSummary {
             ego_lane_changes: Vec::new(),
             ego_decisions: 0,
             max_ne_gap: None,
+            ego_hard_brakes: Vec::new(),
         }
     }
 
@@ -360,6 +424,12 @@ impl RunningSummary {
             }
             self.ego_lane = Some(r.lane);
         }
+        self.ego_hard_brakes.extend(
+            st.decisions
+                .iter()
+                .filter(|d| d.id == self.ego)
+                .filter_map(HardBrake::of),
+        );
         for p in st
             .decisions
             .iter()
@@ -377,7 +447,7 @@ impl RunningSummary {
     /// Events kept so far (collisions and ego lane changes): all the summary stores that
     /// grows during an episode.
     pub fn retained_events(&self) -> usize {
-        self.collisions.len() + self.ego_lane_changes.len()
+        self.collisions.len() + self.ego_lane_changes.len() + self.ego_hard_brakes.len()
     }
 
     /// The summary of the steps pushed so far, equal to [`Episode::summary`] of them.
@@ -401,6 +471,8 @@ impl RunningSummary {
             ego_final_lane: self.ego_lane.and_then(|l| (l >= 0).then_some(l + 1)),
             ego_decisions: self.ego_decisions,
             max_ne_gap: self.max_ne_gap,
+            ego_hard_brakes: self.ego_hard_brakes.len(),
+            ego_hard_brake_causes: self.ego_hard_brakes.clone(),
             decision_ms_median: None,
             decision_ms_max: None,
         }
@@ -477,11 +549,6 @@ impl Episode {
                     (lo, hi, a.len().to_string())
                 }
             };
-            let binding: Vec<String> = r
-                .binding
-                .iter()
-                .map(|b| format!("{}:{}", b.by.0, b.rule.name()))
-                .collect();
             // Writing to a String cannot fail.
             let _ = writeln!(
                 out,
@@ -490,7 +557,7 @@ impl Episode {
                 d.id.0,
                 u8::from(r.bound),
                 u8::from(r.minimal_risk),
-                binding.join(";")
+                binding_names(r)
             );
         }
         out

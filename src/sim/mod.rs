@@ -21,7 +21,7 @@ pub use crate::planner::{
 };
 pub use crate::road::{BoxDims, OrientedBox};
 pub use behaviour::{Behaviour, Controller, Decision, IdmParams, ScriptedAction};
-pub use log::{run_episode, Episode, LaneChange, Summary, Timing};
+pub use log::{run_episode, Episode, HardBrake, LaneChange, Summary, Timing, HARD_BRAKE};
 pub use scenario::{Scenario, ScenarioError, SolverKind};
 pub use traffic::{IdmMobilParams, IdmModel, MobilParams};
 pub use world::{

@@ -257,6 +257,11 @@ pub struct Scenario {
     /// Only vehicles within this distance (m) enter a planner's game (null = all).
     #[serde(default)]
     pub planning_range: Option<f64>,
+    /// At most this many agents in a planner's game, chosen by relevance (the leaders and
+    /// followers in the decider's lane and the lanes next to it first; null = every vehicle
+    /// within `planning_range`). The planner node's `max_agents`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_players: Option<usize>,
     /// Ids of vehicles that do not play the game (e.g. an ego under a baseline controller):
     /// the `ne` planners predict them at constant speed instead of as players.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -441,6 +446,12 @@ impl Scenario {
         positive("vehicle_size.width", self.vehicle_size.width)?;
         if let Some(r) = self.planning_range {
             positive("planning_range", r)?;
+        }
+        if self.max_players == Some(0) {
+            return Err(ScenarioError::Invalid {
+                field: "max_players".into(),
+                reason: "must be at least 1 (the deciding vehicle)".into(),
+            });
         }
         if let Some(id) = self
             .non_strategic
@@ -653,6 +664,7 @@ impl Scenario {
             inverse_distance: self.inverse_distance,
             actions: self.actions.clone(),
             range: self.planning_range,
+            max_players: self.max_players,
             non_strategic: self.non_strategic.iter().map(|&id| AgentId(id)).collect(),
             predicted: Vec::new(),
             envelope: None,

@@ -1,7 +1,8 @@
 //! The highway study: an ego among IDM/MOBIL traffic that does not play the game.
 //!
 //! # Road and episodes
-//! A straight 3-lane highway (5 m lanes, 5 km), 60 s episodes (0.05 s integration, 0.5 s
+//! A straight 3-lane highway (5 m lanes by default, `--lane-width` for motorway widths such
+//! as 3.5 or 3.75 m; 5 km), 60 s episodes (0.05 s integration, 0.5 s
 //! decisions), ending early at the ego's first collision. The ego (id 1) starts in the middle
 //! lane at station 1000 m with desired speed 30 m/s.
 //!
@@ -16,8 +17,10 @@
 //!   to [21, 25] (80-90 km/h), the truck IDM of [`crate::sim::traffic`];
 //! - otherwise a **car**: the scenario's default footprint (4.5 m x 2 m), desired speed
 //!   normal(30, 2.5) m/s clipped to [25, 36] (90-130 km/h), the Treiber 2000 car IDM;
-//! - and, car or truck, **inattentive** with probability 0.05: constant speed and lane, no
-//!   reaction to anything (the simulator's `constant_speed`).
+//! - and, car or truck, **inattentive** with probability 0.05 (`--inattentive-share`):
+//!   constant speed and lane, no reaction to anything (the simulator's `constant_speed`). A
+//!   larger share models recorded traffic, whose vehicles replay what they did and do not
+//!   react to the ego: an inattentive follower rear-ends an ego that brakes without cause.
 //!
 //! Every other vehicle drives IDM/MOBIL. A vehicle starts at its desired speed, or at its
 //! leader's speed when it could not brake comfortably (at its IDM `b`) from its desired speed
@@ -32,6 +35,11 @@
 //! - `pfo_paper`: the paper's method, [`paper_planner`]: every vehicle in range a player, no
 //!   envelope.
 //! - `idm_mobil`: the ego drives the traffic's own car model (the baseline a user would pick).
+//!
+//! # Hard brakes
+//! Every ego decision braking harder than [`HARD_BRAKE`](crate::sim::log::HARD_BRAKE) (3 m/s^2, the game's own strongest
+//! braking) is counted with its cause: whether it was the envelope's minimal-risk action (no
+//! action of the game's set was safe) and the vehicles and rules that bound the choice.
 //!
 //! # Blame ([`Blame`], RSS)
 //! Responsibility-Sensitive Safety (Shalev-Shwartz, Shammah, Shashua 2017): in a same-lane
@@ -61,6 +69,7 @@ use super::StudyError;
 use crate::game::{AgentId, Environment, Weights};
 use crate::planner::envelope::EnvelopeParams;
 use crate::road::Highway;
+use crate::sim::log::HardBrake;
 use crate::sim::scenario::{make_solver, BehaviourSpec, HighwaySpec, RoadSpec, VehicleSpec};
 use crate::sim::traffic::{idm_mobil_decide, IdmMobilParams};
 use crate::sim::{
@@ -99,7 +108,8 @@ pub fn paper_planner() -> PlannerConfig {
 pub const PLANNING_RANGE: f64 = 100.0;
 
 const LANES: usize = 3;
-const LANE_WIDTH: f64 = 5.0;
+/// The default lane width, m (the paper's).
+pub const LANE_WIDTH: f64 = 5.0;
 const ROAD_LENGTH: f64 = 5000.0;
 const EGO_ID: u32 = 1;
 const EGO_STATION: f64 = 1000.0;
@@ -181,6 +191,8 @@ pub struct HighwayConfig {
     pub density: f64,
     /// Episode length, s (60).
     pub duration: f64,
+    /// Lane width, m ([`LANE_WIDTH`]).
+    pub lane_width: f64,
     pub mix: TrafficMix,
 }
 
@@ -189,6 +201,7 @@ impl HighwayConfig {
         Self {
             density,
             duration: 60.0,
+            lane_width: LANE_WIDTH,
             mix: TrafficMix::default(),
         }
     }
@@ -249,6 +262,8 @@ pub struct HighwayOutcome {
     pub attentive_traffic_collisions: usize,
     pub decisions: usize,
     pub envelope_bound: usize,
+    /// The ego's decisions braking harder than [`HARD_BRAKE`](crate::sim::log::HARD_BRAKE), with their causes.
+    pub hard_brakes: Vec<HardBrake>,
     pub decision_ms_sum: f64,
     pub decision_ms_max: f64,
 }
@@ -258,6 +273,9 @@ pub struct HighwayOutcome {
 pub struct HighwayColumn {
     pub method: &'static str,
     pub density: f64,
+    /// m
+    pub lane_width: f64,
+    pub inattentive_share: f64,
     pub episodes: usize,
     pub collisions: usize,
     pub ego_at_fault_collisions: usize,
@@ -268,6 +286,11 @@ pub struct HighwayColumn {
     /// Fraction of the ego's decisions in which the envelope removed an action (0 for the
     /// methods without one).
     pub envelope_bound_fraction: f64,
+    /// The ego's decisions braking harder than [`HARD_BRAKE`](crate::sim::log::HARD_BRAKE); of them, the envelope's
+    /// minimal-risk actions; and the count per binding rule of those (the nearest cause).
+    pub hard_brakes: usize,
+    pub hard_brakes_minimal_risk: usize,
+    pub hard_brake_causes: std::collections::BTreeMap<String, usize>,
 }
 
 /// A method's outcomes and their summary.
@@ -282,6 +305,9 @@ pub struct HighwayColumnResult {
 #[derive(Debug, Clone, PartialEq)]
 pub struct HighwayResult {
     pub density: f64,
+    /// m
+    pub lane_width: f64,
+    pub inattentive_share: f64,
     pub seed: u64,
     pub first: u64,
     pub episodes: usize,
@@ -338,6 +364,18 @@ impl HighwayStudy {
                      the {} s minimum",
                     cfg.density, cfg.mix.min_headway
                 ),
+            });
+        }
+        if !(cfg.lane_width.is_finite() && (2.5..=10.0).contains(&cfg.lane_width)) {
+            return Err(StudyError::BadConfig {
+                field: "lane_width",
+                reason: format!("must be in [2.5, 10] m, got {}", cfg.lane_width),
+            });
+        }
+        if !(0.0..=1.0).contains(&cfg.mix.inattentive_share) {
+            return Err(StudyError::BadConfig {
+                field: "inattentive_share",
+                reason: format!("must be in [0, 1], got {}", cfg.mix.inattentive_share),
             });
         }
         if !(cfg.duration.is_finite() && cfg.duration > 0.0) {
@@ -505,10 +543,11 @@ impl HighwayStudy {
             weights: Weights::default(),
             vehicle_size: BoxDims::default(),
             planning_range: cfg.range,
+            max_players: cfg.max_players,
             non_strategic,
             road: RoadSpec::Highway(HighwaySpec {
                 lanes: LANES,
-                lane_width: LANE_WIDTH,
+                lane_width: self.cfg.lane_width,
                 segments: vec![crate::road::Segment {
                     length: ROAD_LENGTH,
                     curvature: 0.0,
@@ -580,6 +619,7 @@ impl HighwayStudy {
         let s = lock(&stats);
         out.decisions = s.n;
         out.envelope_bound = s.bound;
+        out.hard_brakes = s.hard.clone();
         out.decision_ms_sum = s.sum_ms;
         out.decision_ms_max = s.max_ms;
         Ok(out)
@@ -623,12 +663,14 @@ impl HighwayStudy {
             .zip(methods)
             .map(|(chunk, &method)| HighwayColumnResult {
                 method,
-                summary: summarise(method, self.cfg.density, chunk),
+                summary: summarise(method, &self.cfg, chunk),
                 outcomes: chunk.to_vec(),
             })
             .collect();
         Ok(HighwayResult {
             density: self.cfg.density,
+            lane_width: self.cfg.lane_width,
+            inattentive_share: self.cfg.mix.inattentive_share,
             seed,
             first,
             episodes,
@@ -638,14 +680,31 @@ impl HighwayStudy {
     }
 }
 
-fn summarise(method: HighwayMethod, density: f64, outcomes: &[HighwayOutcome]) -> HighwayColumn {
+fn summarise(
+    method: HighwayMethod,
+    cfg: &HighwayConfig,
+    outcomes: &[HighwayOutcome],
+) -> HighwayColumn {
     let n = outcomes.len().max(1) as f64;
+    let hard: Vec<&HardBrake> = outcomes.iter().flat_map(|o| &o.hard_brakes).collect();
+    let mut causes = std::collections::BTreeMap::new();
+    for h in &hard {
+        let rule = h
+            .cause
+            .split(';')
+            .next()
+            .and_then(|c| c.split(':').nth(1))
+            .unwrap_or("none");
+        *causes.entry(rule.to_string()).or_insert(0) += 1;
+    }
     let decisions: usize = outcomes.iter().map(|o| o.decisions).sum();
     let bound: usize = outcomes.iter().map(|o| o.envelope_bound).sum();
     let ms: f64 = outcomes.iter().map(|o| o.decision_ms_sum).sum();
     HighwayColumn {
         method: method.name(),
-        density,
+        density: cfg.density,
+        lane_width: cfg.lane_width,
+        inattentive_share: cfg.mix.inattentive_share,
         episodes: outcomes.len(),
         collisions: outcomes.iter().filter(|o| o.collision.is_some()).count(),
         ego_at_fault_collisions: outcomes
@@ -668,6 +727,9 @@ fn summarise(method: HighwayMethod, density: f64, outcomes: &[HighwayOutcome]) -
         } else {
             bound as f64 / decisions as f64
         },
+        hard_brakes: hard.len(),
+        hard_brakes_minimal_risk: hard.iter().filter(|h| h.minimal_risk).count(),
+        hard_brake_causes: causes,
     }
 }
 
@@ -675,6 +737,7 @@ fn summarise(method: HighwayMethod, density: f64, outcomes: &[HighwayOutcome]) -
 struct EgoStats {
     n: usize,
     bound: usize,
+    hard: Vec<HardBrake>,
     sum_ms: f64,
     max_ms: f64,
 }
@@ -710,18 +773,21 @@ impl Controller for TimedEgo {
     }
     fn decide(&mut self, world: &World, me: usize) -> Result<Decision, SimError> {
         let start = Instant::now();
-        let (action, bound) = match &self.kind {
+        let (action, envelope) = match &self.kind {
             EgoKind::Planner { cfg, solver } => {
                 let v = &world.vehicles()[me];
                 let p = plan(world.env(), v.id, &world.observed(), cfg, solver.as_ref())?;
-                (p.action, p.envelope.is_some_and(|r| r.bound))
+                (p.action, p.envelope)
             }
-            EgoKind::IdmMobil(p) => (idm_mobil_decide(world, me, p), false),
+            EgoKind::IdmMobil(p) => (idm_mobil_decide(world, me, p), None),
         };
+        let bound = envelope.as_ref().is_some_and(|r| r.bound);
+        let hard = HardBrake::of_action(world.time(), action.accel, envelope.as_ref());
         let ms = start.elapsed().as_secs_f64() * 1e3;
         let mut s = lock(&self.stats);
         s.n += 1;
         s.bound += usize::from(bound);
+        s.hard.extend(hard);
         s.sum_ms += ms;
         s.max_ms = s.max_ms.max(ms);
         Ok(Decision::action(action))
@@ -893,6 +959,7 @@ fn run_episode(
         attentive_traffic_collisions,
         decisions: 0,
         envelope_bound: 0,
+        hard_brakes: Vec::new(),
         decision_ms_sum: 0.0,
         decision_ms_max: 0.0,
     })
@@ -907,10 +974,12 @@ pub fn json(r: &HighwayResult) -> Result<String, serde_json::Error> {
 /// `table.md`.
 pub fn markdown(r: &HighwayResult) -> String {
     let mut s = format!(
-        "Highway study: {} veh/h (3 lanes), {} episodes of {} s (situations {}..{}, seed {})\n\n\
-         | method | collisions | ego at fault | off road | mean ego speed m/s | decision ms avg / max | envelope bound | traffic-traffic collisions (both attentive) |\n\
-         |---|---|---|---|---|---|---|---|\n",
+        "Highway study: {} veh/h (3 lanes of {} m, {} % inattentive), {} episodes of {} s (situations {}..{}, seed {})\n\n\
+         | method | collisions | ego at fault | off road | mean ego speed m/s | decision ms avg / max | envelope bound | hard brakes (minimal risk) | traffic-traffic collisions (both attentive) |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
         r.density,
+        r.lane_width,
+        100.0 * r.inattentive_share,
         r.episodes,
         r.duration,
         r.first,
@@ -927,7 +996,7 @@ pub fn markdown(r: &HighwayResult) -> String {
             .sum();
         let _ = writeln!(
             s,
-            "| {} | {}/{} | {} | {} | {:.2} | {:.2} / {:.2} | {:.1} % | {} ({}) |",
+            "| {} | {}/{} | {} | {} | {:.2} | {:.2} / {:.2} | {:.1} % | {} ({}) | {} ({}) |",
             m.method,
             m.collisions,
             m.episodes,
@@ -937,6 +1006,8 @@ pub fn markdown(r: &HighwayResult) -> String {
             m.avg_decision_ms,
             m.max_decision_ms,
             100.0 * m.envelope_bound_fraction,
+            m.hard_brakes,
+            m.hard_brakes_minimal_risk,
             traffic,
             attentive
         );
@@ -966,6 +1037,30 @@ pub fn collisions_csv(r: &HighwayResult) -> String {
                     k.relative_speed,
                     k.ego_speed,
                     replay_name(c.method, k.situation)
+                );
+            }
+        }
+    }
+    s
+}
+
+/// `hard_brakes.csv`: one row per ego decision braking harder than [`HARD_BRAKE`](crate::sim::log::HARD_BRAKE), with its
+/// cause (`id:rule` of the binding vehicles, nearest first).
+pub fn hard_brakes_csv(r: &HighwayResult) -> String {
+    let mut s = String::from("method,density,situation,time,accel,minimal_risk,cause\n");
+    for c in &r.columns {
+        for o in &c.outcomes {
+            for h in &o.hard_brakes {
+                let _ = writeln!(
+                    s,
+                    "{},{},{},{:.2},{:.3},{},{}",
+                    c.method.name(),
+                    r.density,
+                    o.situation,
+                    h.time,
+                    h.accel,
+                    h.minimal_risk,
+                    h.cause
                 );
             }
         }

@@ -43,9 +43,13 @@
 //! Why the fallback makes the held action safe: at the next decision the ego can again brake
 //! at `ego_brake` along the same path (the lane choice that continues the manoeuvre), and
 //! RSS distances that held for the whole fallback still hold for it. The braking `ego_brake`
-//! must therefore always be available: when the strategy set has no braking that strong (the
-//! paper's stops at -3 m/s^2), the envelope adds `keep lane at -ego_brake` to the deciding
-//! vehicle's set as its minimal-risk action (if it is itself safe, or when nothing is).
+//! must therefore always be available, but only as the last resort: when no action of the
+//! game's own set is safe, the restriction is the minimal-risk action alone, `keep lane at
+//! -ego_brake` when the set has no braking that strong (the paper's stops at -3 m/s^2). It is
+//! never offered to the game as one more choice beside safe ones, so the ego brakes harder
+//! than its set allows only when every action of the set is unsafe, and the restriction
+//! then says which vehicles and rules made them so (on a real road a hard brake with nothing
+//! binding is phantom braking, and invites the follower into the ego's rear).
 //! The longitudinal part is the RSS safe distance
 //! `d_min = v_r rho + a rho^2 / 2 + (v_r + a rho)^2 / (2 b_r) - v_f^2 / (2 b_f)` exactly when
 //! both stay in one lane and nobody stops within `rho` (the stopping positions bound the
@@ -57,7 +61,7 @@
 //! game's only choice; the minimal-risk action must win then.)
 //!
 //! If no action is safe, the restriction is the minimal-risk action alone: the strongest
-//! braking available, keeping the lane.
+//! braking available (the set's, or `ego_brake` if stronger), keeping the lane.
 //!
 //! A continuous (interval) strategy set is restricted to `[lo, a*]` with `a*` the largest
 //! safe keep-lane acceleration (found by bisection; safety against leaders is monotone in
@@ -280,32 +284,17 @@ struct EgoSample {
     lat: (f64, f64),
 }
 
-/// The strongest braking the envelope counts on: `ego_brake`, offered as an action if the
-/// set has nothing as strong.
-fn candidates(actions: &[Action], p: &EnvelopeParams) -> Vec<Action> {
-    let mut c = actions.to_vec();
-    let strongest = actions
-        .iter()
-        .map(|a| a.accel)
-        .fold(f64::INFINITY, f64::min);
-    if strongest > -p.ego_brake {
-        c.push(Action::keep(-p.ego_brake));
-    }
-    c
-}
-
 fn restrict_finite(
     ego: &Ego,
     scene: &[Other],
     actions: &[Action],
     p: &EnvelopeParams,
 ) -> Restriction {
-    let all = candidates(actions, p);
-    let mut safe = Vec::with_capacity(all.len());
+    let mut safe = Vec::with_capacity(actions.len());
     let mut binding: Vec<(Binding, f64)> = Vec::new();
     let lane = ego.road.lane_of(ego.d0);
     let on_road = |a: &Action| (0..ego.road.lanes() as i64).contains(&(lane + a.lane.delta()));
-    for a in &all {
+    for a in actions {
         if !on_road(a) {
             continue;
         }
@@ -324,10 +313,9 @@ fn restrict_finite(
     }
     binding.sort_by(|a, b| a.1.total_cmp(&b.1));
     let binding: Vec<Binding> = binding.into_iter().map(|(b, _)| b).collect();
-    // Removing only the added emergency action is no restriction of the game's set.
-    let removed = actions.iter().any(|a| !safe.contains(a));
+    let removed = safe.len() < actions.len();
     if safe.is_empty() {
-        let mr = minimal_risk(&all);
+        let mr = minimal_risk(actions, p.ego_brake);
         return Restriction {
             actions: ActionSpace::Finite(vec![mr]),
             bound: true,
@@ -343,17 +331,22 @@ fn restrict_finite(
     }
 }
 
-/// The strongest braking that keeps the lane (any strongest braking if none keeps it).
-fn minimal_risk(all: &[Action]) -> Action {
+/// The minimal-risk action: `keep lane at -ego_brake` when the set has no braking that
+/// strong, else the set's strongest braking that keeps the lane (any strongest braking if none
+/// keeps it).
+fn minimal_risk(actions: &[Action], ego_brake: f64) -> Action {
     let strongest = |keep_only: bool| {
-        all.iter()
+        actions
+            .iter()
             .filter(|a| !keep_only || a.lane == LaneChoice::Keep)
             .min_by(|a, b| a.accel.total_cmp(&b.accel))
             .copied()
     };
-    strongest(true)
-        .or_else(|| strongest(false))
-        .unwrap_or(Action::keep(0.0))
+    let own = strongest(true).or_else(|| strongest(false));
+    match own {
+        Some(a) if a.accel <= -ego_brake => a,
+        _ => Action::keep(-ego_brake),
+    }
 }
 
 fn restrict_interval(

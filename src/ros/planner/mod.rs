@@ -5,9 +5,9 @@
 //! [`crate::planner::command::CommandShaper`]); the node (`planner_node`) only moves
 //! messages and keeps time.
 //!
-//! One decision: the ego and the surrounding vehicles (validated by
-//! [`crate::planner::input`], nearest first, capped at `max_agents`) become the players of
-//! the game the library builds ([`crate::planner::build_game`], the same function `pgame
+//! One decision: the ego and the surrounding vehicles within `interaction_range` (validated
+//! by [`crate::planner::input`]; the most relevant `max_agents` of them, by
+//! [`crate::planner::scene::relevant_first`]) become the players of the game the library builds ([`crate::planner::build_game`], the same function `pgame
 //! simulate` uses) on the configured highway or the scenario's road (highway or
 //! intersection); the configured solver finds an equilibrium within the time budget
 //! (anytime: past it, the best solution found so far, flagged); the ego's action becomes its
@@ -269,8 +269,10 @@ impl Planner {
         // The game's bicycle is the ego's (`vehicle.*`; the model is common to all agents).
         sim_cfg.game.bicycle = cfg.bicycle;
         sim_cfg.envelope = cfg.envelope;
-        // The node picks the players itself (interaction_range, max_agents).
+        // The node passes every vehicle within interaction_range (the envelope checks them
+        // all); the library picks the max_agents players by relevance.
         sim_cfg.range = None;
+        sim_cfg.max_players = Some(cfg.max_agents);
         Ok(Planner {
             env,
             sim_cfg,
@@ -495,7 +497,7 @@ impl Planner {
             others.iter().filter(|o| o.id != ego.id),
             |o| (o.x, o.y, o.id),
             self.cfg.interaction_range,
-            self.cfg.max_agents.saturating_sub(1),
+            self.cfg.max_vehicles,
         );
         let mut me_observed = self.observed(ego, ego_kin.clone(), self.cfg.ego_desired_speed);
         me_observed.dims = self.cfg.ego_dims;

@@ -139,7 +139,7 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
     ParamDecl {
         name: "max_agents",
         default: ParamValue::Integer(5),
-        description: "most agents in one game (ego + nearest others)",
+        description: "most agents in one game: the ego and the most relevant others (the leaders and followers in its lane and the lanes next to it, then by time to conflict); the safety envelope checks every vehicle within interaction_range whatever this is",
         range: Range::Integer { from: 1, to: 64 },
         check: checks::positive_int,
         read_only: false,

@@ -75,7 +75,13 @@ pub(super) fn decision_status(
     let envelope = plan.envelope.as_ref();
     let gap = sol.optimality_gap();
     PlannerStatus {
-        manoeuvre: manoeuvre_name(&plan.action, ctx.on_route),
+        manoeuvre: if envelope.is_some_and(|r| r.minimal_risk) {
+            // No action of the game's set was safe: the envelope's last resort, its causes
+            // in `envelope_binding_ids` and `envelope_rules`.
+            format!("minimal_risk_brake a={:+.1}", plan.action.accel)
+        } else {
+            manoeuvre_name(&plan.action, ctx.on_route)
+        },
         acceleration: command.acceleration,
         steering_angle: command.steering_angle,
         lane_change: lane_code(command.lane),

@@ -47,6 +47,13 @@ pub struct StudyArgs {
     /// Episode length, s (paper tables: 12; highway study: 60).
     #[arg(long)]
     pub duration: Option<f64>,
+    /// Highway study: lane width, m (default 5, the paper's; motorways: 3.5 or 3.75).
+    #[arg(long, requires = "highway")]
+    pub lane_width: Option<f64>,
+    /// Highway study: share of the traffic that does not react to anything (constant speed
+    /// and lane), in [0, 1] (default 0.05).
+    #[arg(long, requires = "highway")]
+    pub inattentive_share: Option<f64>,
     /// PCCA: safe distance D of the barrier, m, between the centres of the discs covering
     /// the bodies, or between the vehicles' centres with --pcca-centres (default: the
     /// library's).

@@ -34,6 +34,12 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     if let Some(d) = args.duration {
         cfg.duration = d;
     }
+    if let Some(w) = args.lane_width {
+        cfg.lane_width = w;
+    }
+    if let Some(p) = args.inattentive_share {
+        cfg.mix.inattentive_share = p;
+    }
     let study = HighwayStudy::new(cfg)?;
     let Some(out) = args.out.as_ref() else {
         bail!("--out is required");
@@ -66,6 +72,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     write("table.md", &highway::markdown(&result))?;
     write("table.json", &highway::json(&result)?)?;
     write("collisions.csv", &highway::collisions_csv(&result))?;
+    write("hard_brakes.csv", &highway::hard_brakes_csv(&result))?;
     // A scenario file per collision and per episode that left the road, for
     // `pgame simulate --scenario`.
     let mut replays = 0;
