@@ -126,6 +126,7 @@ pub struct TanhBox {
     /// 3.5 m, inside the 4 m of `margin_y` alone); the extent never drops below the
     /// half-width sum (bodies that overlap laterally are a contact). `None`: `margin_y` as
     /// it is (the 5 m lanes `margin_y` was chosen for are unaffected either way).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub lane_width: Option<f64>,
 }
 
