@@ -1,0 +1,247 @@
+name: highway_pfo_paper_1200_289
+description: "highway study situation 289 of seed 1 at 1200 veh/h: ego pfo_paper"
+duration: 60.0
+sim_dt: 0.05
+decision_period: 0.5
+seed: 1685051470308938842
+ego: 1
+solver: pfo
+game:
+  horizon:
+    dt: 0.5
+    steps: 8
+    substeps: 5
+  bicycle:
+    lf: 1.5
+    lr: 1.5
+    max_steer: 0.3490658503988659
+  steering:
+    lane_change_steer: 0.015707963267948967
+    centring_gain: 0.5
+    arrive_tolerance: 0.05
+  off_road_penalty: 1000.0
+  tie_break: 1.0e-6
+  tie_break_seed: 0
+  saturate_at_desired: false
+  return_after_box: false
+tanh_box:
+  dxc: 7.0
+  dyc: 4.5
+  beta: 1000.0
+  footprints: false
+  margin_x: 2.5
+  margin_y: 2.0
+  swept: false
+inverse_distance:
+  delta: 0.01
+  clearance: 2.5
+  body: null
+actions:
+  kind: finite
+  accelerations:
+  - -3.0
+  - -2.0
+  - -1.0
+  - 0.0
+  - 1.0
+  - 2.0
+  - 3.0
+  accel_min: -3.0
+  accel_max: 3.0
+  lane_changes: true
+idm:
+  max_accel: 1.0
+  comfort_decel: 1.5
+  time_headway: 1.5
+  min_gap: 2.0
+  exponent: 4.0
+  max_brake: 3.0
+  threat_distance: 20.0
+  yield_brake: 3.0
+  yield_accel: 2.0
+idm_mobil:
+  idm:
+    max_accel: 0.73
+    comfort_decel: 1.67
+    time_headway: 1.6
+    min_gap: 2.0
+    exponent: 4.0
+  mobil:
+    politeness: 0.2
+    threshold: 0.1
+    safe_decel: 4.0
+  max_brake: 9.0
+weights:
+  speed: 1.0
+  off_road: 1.0
+  pair: 4.0
+vehicle_size:
+  length: 4.5
+  width: 2.0
+planning_range: 100.0
+road:
+  highway:
+    lanes: 3
+    lane_width: 3.5
+    segments:
+    - length: 5000.0
+      curvature: 0.0
+vehicles:
+- id: 1
+  lane: 2
+  route: null
+  s: 1000.0
+  speed: 23.073294440592164
+  desired_speed: 30.0
+  weights: null
+  behaviour: ne
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 2
+  lane: 1
+  route: null
+  s: 1435.2097907364798
+  speed: 32.97512073462204
+  desired_speed: 32.97512073462204
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 1251.422941674756
+  speed: 28.899297290883986
+  desired_speed: 28.899297290883986
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 1
+  route: null
+  s: 1025.751162112662
+  speed: 26.52913050331578
+  desired_speed: 26.52913050331578
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
+  lane: 1
+  route: null
+  s: 849.3361706873554
+  speed: 31.337841382015494
+  desired_speed: 31.337841382015494
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 6
+  lane: 2
+  route: null
+  s: 1495.3241516404266
+  speed: 30.03295302201232
+  desired_speed: 30.03295302201232
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 2
+  route: null
+  s: 1191.6647934069852
+  speed: 29.42931712860969
+  desired_speed: 29.42931712860969
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 2
+  route: null
+  s: 1088.7166364172638
+  speed: 23.073294440592164
+  desired_speed: 23.073294440592164
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 9
+  lane: 3
+  route: null
+  s: 1389.439136988157
+  speed: 28.293276991365012
+  desired_speed: 28.293276991365012
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 10
+  lane: 3
+  route: null
+  s: 791.5255621703022
+  speed: 27.132097848498464
+  desired_speed: 27.132097848498464
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 11
+  lane: 3
+  route: null
+  s: 745.5150290300694
+  speed: 25.025645416106357
+  desired_speed: 25.025645416106357
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 12
+  lane: 3
+  route: null
+  s: 615.5683199945223
+  speed: 25.025645416106357
+  desired_speed: 33.119427744810416
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false

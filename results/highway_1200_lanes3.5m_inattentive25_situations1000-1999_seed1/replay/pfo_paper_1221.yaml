@@ -1,0 +1,329 @@
+name: highway_pfo_paper_1200_1221
+description: "highway study situation 1221 of seed 1 at 1200 veh/h: ego pfo_paper"
+duration: 60.0
+sim_dt: 0.05
+decision_period: 0.5
+seed: 8587085412292964082
+ego: 1
+solver: pfo
+game:
+  horizon:
+    dt: 0.5
+    steps: 8
+    substeps: 5
+  bicycle:
+    lf: 1.5
+    lr: 1.5
+    max_steer: 0.3490658503988659
+  steering:
+    lane_change_steer: 0.015707963267948967
+    centring_gain: 0.5
+    arrive_tolerance: 0.05
+  off_road_penalty: 1000.0
+  tie_break: 1.0e-6
+  tie_break_seed: 0
+  saturate_at_desired: false
+  return_after_box: false
+tanh_box:
+  dxc: 7.0
+  dyc: 4.5
+  beta: 1000.0
+  footprints: false
+  margin_x: 2.5
+  margin_y: 2.0
+  swept: false
+inverse_distance:
+  delta: 0.01
+  clearance: 2.5
+  body: null
+actions:
+  kind: finite
+  accelerations:
+  - -3.0
+  - -2.0
+  - -1.0
+  - 0.0
+  - 1.0
+  - 2.0
+  - 3.0
+  accel_min: -3.0
+  accel_max: 3.0
+  lane_changes: true
+idm:
+  max_accel: 1.0
+  comfort_decel: 1.5
+  time_headway: 1.5
+  min_gap: 2.0
+  exponent: 4.0
+  max_brake: 3.0
+  threat_distance: 20.0
+  yield_brake: 3.0
+  yield_accel: 2.0
+idm_mobil:
+  idm:
+    max_accel: 0.73
+    comfort_decel: 1.67
+    time_headway: 1.6
+    min_gap: 2.0
+    exponent: 4.0
+  mobil:
+    politeness: 0.2
+    threshold: 0.1
+    safe_decel: 4.0
+  max_brake: 9.0
+weights:
+  speed: 1.0
+  off_road: 1.0
+  pair: 4.0
+vehicle_size:
+  length: 4.5
+  width: 2.0
+planning_range: 100.0
+road:
+  highway:
+    lanes: 3
+    lane_width: 3.5
+    segments:
+    - length: 5000.0
+      curvature: 0.0
+vehicles:
+- id: 1
+  lane: 2
+  route: null
+  s: 1000.0
+  speed: 22.446137725434973
+  desired_speed: 30.0
+  weights: null
+  behaviour: ne
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 2
+  lane: 1
+  route: null
+  s: 1578.6660620353664
+  speed: 26.898331290701712
+  desired_speed: 26.898331290701712
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 1343.172798508478
+  speed: 27.193752408990502
+  desired_speed: 27.193752408990502
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 1
+  route: null
+  s: 1292.1587855443993
+  speed: 27.193752408990502
+  desired_speed: 28.518104498447638
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
+  lane: 1
+  route: null
+  s: 1229.019007964128
+  speed: 22.40878362822837
+  desired_speed: 22.40878362822837
+  weights: null
+  behaviour: constant_speed
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 6
+  lane: 1
+  route: null
+  s: 1067.3923015696873
+  speed: 22.40878362822837
+  desired_speed: 31.41681407538504
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 1
+  route: null
+  s: 774.0917303299175
+  speed: 30.302069122877445
+  desired_speed: 30.302069122877445
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 1
+  route: null
+  s: 704.4185603539131
+  speed: 28.98877672479888
+  desired_speed: 28.98877672479888
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 9
+  lane: 1
+  route: null
+  s: 630.8693206868238
+  speed: 23.461892296239387
+  desired_speed: 23.461892296239387
+  weights: null
+  behaviour: constant_speed
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 10
+  lane: 2
+  route: null
+  s: 1441.1134233422888
+  speed: 30.57206695792224
+  desired_speed: 30.57206695792224
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 11
+  lane: 2
+  route: null
+  s: 1089.8665349178932
+  speed: 22.446137725434973
+  desired_speed: 22.446137725434973
+  weights: null
+  behaviour: constant_speed
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 12
+  lane: 2
+  route: null
+  s: 939.3276214463776
+  speed: 22.446137725434973
+  desired_speed: 22.98970877487692
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 13
+  lane: 3
+  route: null
+  s: 1643.7964294456528
+  speed: 31.008464721470745
+  desired_speed: 31.008464721470745
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 14
+  lane: 3
+  route: null
+  s: 1324.7907362560436
+  speed: 33.270175636112405
+  desired_speed: 33.270175636112405
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 15
+  lane: 3
+  route: null
+  s: 901.2248798516308
+  speed: 22.156945043985377
+  desired_speed: 22.156945043985377
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 16
+  lane: 3
+  route: null
+  s: 640.8614539057478
+  speed: 29.502820570043934
+  desired_speed: 29.502820570043934
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 17
+  lane: 3
+  route: null
+  s: 590.5354535605828
+  speed: 22.087963266850235
+  desired_speed: 22.087963266850235
+  weights: null
+  behaviour: constant_speed
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false

@@ -1,0 +1,235 @@
+name: highway_pfo_paper_1200_356
+description: "highway study situation 356 of seed 1 at 1200 veh/h: ego pfo_paper"
+duration: 60.0
+sim_dt: 0.05
+decision_period: 0.5
+seed: 8950163329728220534
+ego: 1
+solver: pfo
+game:
+  horizon:
+    dt: 0.5
+    steps: 8
+    substeps: 5
+  bicycle:
+    lf: 1.5
+    lr: 1.5
+    max_steer: 0.3490658503988659
+  steering:
+    lane_change_steer: 0.015707963267948967
+    centring_gain: 0.5
+    arrive_tolerance: 0.05
+  off_road_penalty: 1000.0
+  tie_break: 1.0e-6
+  tie_break_seed: 0
+  saturate_at_desired: false
+  return_after_box: false
+tanh_box:
+  dxc: 7.0
+  dyc: 4.5
+  beta: 1000.0
+  footprints: false
+  margin_x: 2.5
+  margin_y: 2.0
+  swept: false
+inverse_distance:
+  delta: 0.01
+  clearance: 2.5
+  body: null
+actions:
+  kind: finite
+  accelerations:
+  - -3.0
+  - -2.0
+  - -1.0
+  - 0.0
+  - 1.0
+  - 2.0
+  - 3.0
+  accel_min: -3.0
+  accel_max: 3.0
+  lane_changes: true
+idm:
+  max_accel: 1.0
+  comfort_decel: 1.5
+  time_headway: 1.5
+  min_gap: 2.0
+  exponent: 4.0
+  max_brake: 3.0
+  threat_distance: 20.0
+  yield_brake: 3.0
+  yield_accel: 2.0
+idm_mobil:
+  idm:
+    max_accel: 0.73
+    comfort_decel: 1.67
+    time_headway: 1.6
+    min_gap: 2.0
+    exponent: 4.0
+  mobil:
+    politeness: 0.2
+    threshold: 0.1
+    safe_decel: 4.0
+  max_brake: 9.0
+weights:
+  speed: 1.0
+  off_road: 1.0
+  pair: 4.0
+vehicle_size:
+  length: 4.5
+  width: 2.0
+planning_range: 100.0
+road:
+  highway:
+    lanes: 3
+    lane_width: 3.75
+    segments:
+    - length: 5000.0
+      curvature: 0.0
+vehicles:
+- id: 1
+  lane: 2
+  route: null
+  s: 1000.0
+  speed: 26.944571337746403
+  desired_speed: 30.0
+  weights: null
+  behaviour: ne
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 2
+  lane: 1
+  route: null
+  s: 1313.189921433652
+  speed: 31.020675886914788
+  desired_speed: 31.020675886914788
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 945.4434784281634
+  speed: 33.58653748588903
+  desired_speed: 33.58653748588903
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 1
+  route: null
+  s: 826.7094997247867
+  speed: 30.12457295994417
+  desired_speed: 30.12457295994417
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
+  lane: 2
+  route: null
+  s: 1624.414952452638
+  speed: 33.56259556370863
+  desired_speed: 33.56259556370863
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 6
+  lane: 2
+  route: null
+  s: 1304.9334945755418
+  speed: 28.264843132032844
+  desired_speed: 28.264843132032844
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 2
+  route: null
+  s: 1094.0083489750539
+  speed: 26.944571337746403
+  desired_speed: 26.944571337746403
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 2
+  route: null
+  s: 865.5023929555964
+  speed: 32.37452973038674
+  desired_speed: 32.37452973038674
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 9
+  lane: 3
+  route: null
+  s: 1366.442251073478
+  speed: 21.18410056822749
+  desired_speed: 21.18410056822749
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 10
+  lane: 3
+  route: null
+  s: 731.2610362911314
+  speed: 28.993086205995894
+  desired_speed: 28.993086205995894
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 11
+  lane: 3
+  route: null
+  s: 531.5718914717471
+  speed: 30.38167473074423
+  desired_speed: 30.38167473074423
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false

@@ -1,0 +1,506 @@
+name: highway_pfo_2400_597
+description: "highway study situation 597 of seed 1 at 2400 veh/h: ego pfo"
+duration: 60.0
+sim_dt: 0.05
+decision_period: 0.5
+seed: 10130672724785676636
+ego: 1
+solver: pfo
+game:
+  horizon:
+    dt: 0.5
+    steps: 8
+    substeps: 5
+  bicycle:
+    lf: 1.5
+    lr: 1.5
+    max_steer: 0.3490658503988659
+  steering:
+    lane_change_steer: 0.015707963267948967
+    centring_gain: 0.5
+    arrive_tolerance: 0.05
+  off_road_penalty: 1000.0
+  tie_break: 1.0e-6
+  tie_break_seed: 0
+  saturate_at_desired: true
+  return_after_box: false
+tanh_box:
+  dxc: 7.0
+  dyc: 4.5
+  beta: 1000.0
+  footprints: true
+  margin_x: 2.5
+  margin_y: 2.0
+  swept: true
+inverse_distance:
+  delta: 0.01
+  clearance: 2.5
+  body: null
+actions:
+  kind: finite
+  accelerations:
+  - -3.0
+  - -2.0
+  - -1.0
+  - 0.0
+  - 1.0
+  - 2.0
+  - 3.0
+  accel_min: -3.0
+  accel_max: 3.0
+  lane_changes: true
+idm:
+  max_accel: 1.0
+  comfort_decel: 1.5
+  time_headway: 1.5
+  min_gap: 2.0
+  exponent: 4.0
+  max_brake: 3.0
+  threat_distance: 20.0
+  yield_brake: 3.0
+  yield_accel: 2.0
+idm_mobil:
+  idm:
+    max_accel: 0.73
+    comfort_decel: 1.67
+    time_headway: 1.6
+    min_gap: 2.0
+    exponent: 4.0
+  mobil:
+    politeness: 0.2
+    threshold: 0.1
+    safe_decel: 4.0
+  max_brake: 9.0
+weights:
+  speed: 1.0
+  off_road: 1.0
+  pair: 4.0
+vehicle_size:
+  length: 4.5
+  width: 2.0
+planning_range: 100.0
+non_strategic:
+- 2
+- 3
+- 4
+- 5
+- 6
+- 7
+- 8
+- 9
+- 10
+- 11
+- 12
+- 13
+- 14
+- 15
+- 16
+- 17
+- 18
+- 19
+- 20
+- 21
+- 22
+- 23
+- 24
+- 25
+- 26
+- 27
+- 28
+road:
+  highway:
+    lanes: 3
+    lane_width: 3.5
+    segments:
+    - length: 5000.0
+      curvature: 0.0
+vehicles:
+- id: 1
+  lane: 2
+  route: null
+  s: 1000.0
+  speed: 25.75652443924165
+  desired_speed: 30.0
+  weights: null
+  behaviour: ne
+  size: null
+  assumed_others_speed_weight: null
+  envelope:
+    response_time: 0.5
+    ego_brake: 6.0
+    ego_max_accel: 3.0
+    others_max_accel: 2.0
+    others_accel_time: 60.0
+    players_accel_time: 0.5
+    others_max_brake: 6.0
+    others_min_brake: 4.0
+    margin: 1.0
+    lateral_margin: 0.5
+    lateral_motion: 0.5
+  intentions: false
+- id: 2
+  lane: 1
+  route: null
+  s: 1630.98560162165
+  speed: 24.377457245268882
+  desired_speed: 24.377457245268882
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 3
+  lane: 1
+  route: null
+  s: 1541.4505691159018
+  speed: 24.377457245268882
+  desired_speed: 30.20661552314864
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 1
+  route: null
+  s: 1478.777501521811
+  speed: 22.725066449473456
+  desired_speed: 22.725066449473456
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 5
+  lane: 1
+  route: null
+  s: 1400.6346747404805
+  speed: 22.396097276960564
+  desired_speed: 22.396097276960564
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 6
+  lane: 1
+  route: null
+  s: 1338.1553025846856
+  speed: 22.396097276960564
+  desired_speed: 34.67506213115218
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 1
+  route: null
+  s: 1269.228228236232
+  speed: 22.396097276960564
+  desired_speed: 25.0
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 1
+  route: null
+  s: 1231.8091498261256
+  speed: 22.396097276960564
+  desired_speed: 30.91907841010663
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 9
+  lane: 1
+  route: null
+  s: 902.4834994717639
+  speed: 33.09541677692367
+  desired_speed: 33.09541677692367
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 10
+  lane: 1
+  route: null
+  s: 764.4105770943407
+  speed: 33.33483155976971
+  desired_speed: 33.33483155976971
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 11
+  lane: 1
+  route: null
+  s: 701.6493209850229
+  speed: 33.01528410856271
+  desired_speed: 33.01528410856271
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 12
+  lane: 1
+  route: null
+  s: 547.8943505923803
+  speed: 27.371287638419425
+  desired_speed: 27.371287638419425
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 13
+  lane: 1
+  route: null
+  s: 508.33934160909746
+  speed: 25.0
+  desired_speed: 25.0
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 14
+  lane: 2
+  route: null
+  s: 1441.766779456073
+  speed: 34.23675479382921
+  desired_speed: 34.23675479382921
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 15
+  lane: 2
+  route: null
+  s: 1243.5073388421022
+  speed: 30.428958991882972
+  desired_speed: 30.428958991882972
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 16
+  lane: 2
+  route: null
+  s: 1204.8886613113261
+  speed: 30.428958991882972
+  desired_speed: 32.11867753077609
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 17
+  lane: 2
+  route: null
+  s: 1131.4183591013991
+  speed: 27.474399761417008
+  desired_speed: 27.474399761417008
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 18
+  lane: 2
+  route: null
+  s: 1044.6439017948478
+  speed: 25.75652443924165
+  desired_speed: 25.75652443924165
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 19
+  lane: 2
+  route: null
+  s: 603.9631611192056
+  speed: 29.620311152928043
+  desired_speed: 29.620311152928043
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 20
+  lane: 3
+  route: null
+  s: 1641.2698031023674
+  speed: 25.084470465995537
+  desired_speed: 25.084470465995537
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 21
+  lane: 3
+  route: null
+  s: 1558.952726719239
+  speed: 25.084470465995537
+  desired_speed: 29.598355266681722
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 22
+  lane: 3
+  route: null
+  s: 1328.9412759259678
+  speed: 32.99508212912954
+  desired_speed: 32.99508212912954
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 23
+  lane: 3
+  route: null
+  s: 1164.1956571656133
+  speed: 29.103381047248437
+  desired_speed: 29.103381047248437
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 24
+  lane: 3
+  route: null
+  s: 935.7593980658199
+  speed: 30.33615382932381
+  desired_speed: 30.33615382932381
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 25
+  lane: 3
+  route: null
+  s: 887.3356635064592
+  speed: 30.33615382932381
+  desired_speed: 30.734985690197647
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 26
+  lane: 3
+  route: null
+  s: 844.7670388345642
+  speed: 29.402020061382533
+  desired_speed: 29.402020061382533
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 27
+  lane: 3
+  route: null
+  s: 629.7935316928364
+  speed: 31.88780324307754
+  desired_speed: 31.88780324307754
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 28
+  lane: 3
+  route: null
+  s: 562.2515262285558
+  speed: 31.871865691007812
+  desired_speed: 31.871865691007812
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false

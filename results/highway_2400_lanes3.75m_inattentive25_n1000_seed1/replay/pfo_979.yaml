@@ -1,0 +1,505 @@
+name: highway_pfo_2400_979
+description: "highway study situation 979 of seed 1 at 2400 veh/h: ego pfo"
+duration: 60.0
+sim_dt: 0.05
+decision_period: 0.5
+seed: 15479786983613503742
+ego: 1
+solver: pfo
+game:
+  horizon:
+    dt: 0.5
+    steps: 8
+    substeps: 5
+  bicycle:
+    lf: 1.5
+    lr: 1.5
+    max_steer: 0.3490658503988659
+  steering:
+    lane_change_steer: 0.015707963267948967
+    centring_gain: 0.5
+    arrive_tolerance: 0.05
+  off_road_penalty: 1000.0
+  tie_break: 1.0e-6
+  tie_break_seed: 0
+  saturate_at_desired: true
+  return_after_box: false
+tanh_box:
+  dxc: 7.0
+  dyc: 4.5
+  beta: 1000.0
+  footprints: true
+  margin_x: 2.5
+  margin_y: 2.0
+  swept: true
+inverse_distance:
+  delta: 0.01
+  clearance: 2.5
+  body: null
+actions:
+  kind: finite
+  accelerations:
+  - -3.0
+  - -2.0
+  - -1.0
+  - 0.0
+  - 1.0
+  - 2.0
+  - 3.0
+  accel_min: -3.0
+  accel_max: 3.0
+  lane_changes: true
+idm:
+  max_accel: 1.0
+  comfort_decel: 1.5
+  time_headway: 1.5
+  min_gap: 2.0
+  exponent: 4.0
+  max_brake: 3.0
+  threat_distance: 20.0
+  yield_brake: 3.0
+  yield_accel: 2.0
+idm_mobil:
+  idm:
+    max_accel: 0.73
+    comfort_decel: 1.67
+    time_headway: 1.6
+    min_gap: 2.0
+    exponent: 4.0
+  mobil:
+    politeness: 0.2
+    threshold: 0.1
+    safe_decel: 4.0
+  max_brake: 9.0
+weights:
+  speed: 1.0
+  off_road: 1.0
+  pair: 4.0
+vehicle_size:
+  length: 4.5
+  width: 2.0
+planning_range: 100.0
+non_strategic:
+- 2
+- 3
+- 4
+- 5
+- 6
+- 7
+- 8
+- 9
+- 10
+- 11
+- 12
+- 13
+- 14
+- 15
+- 16
+- 17
+- 18
+- 19
+- 20
+- 21
+- 22
+- 23
+- 24
+- 25
+- 26
+- 27
+- 28
+- 29
+road:
+  highway:
+    lanes: 3
+    lane_width: 3.75
+    segments:
+    - length: 5000.0
+      curvature: 0.0
+vehicles:
+- id: 1
+  lane: 2
+  route: null
+  s: 1000.0
+  speed: 22.269320578179233
+  desired_speed: 30.0
+  weights: null
+  behaviour: ne
+  size: null
+  assumed_others_speed_weight: null
+  envelope:
+    response_time: 0.5
+    ego_brake: 6.0
+    ego_max_accel: 3.0
+    others_max_accel: 2.0
+    others_accel_time: 60.0
+    players_accel_time: 0.5
+    others_max_brake: 6.0
+    others_min_brake: 4.0
+    margin: 1.0
+    lateral_margin: 0.5
+    lateral_motion: 0.5
+  intentions: false
+- id: 2
+  lane: 1
+  route: null
+  s: 1553.3596755182514
+  speed: 32.51269939737147
+  desired_speed: 32.51269939737147
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 1455.2968912647075
+  speed: 23.449503505200216
+  desired_speed: 23.449503505200216
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 4
+  lane: 1
+  route: null
+  s: 1274.8188517547042
+  speed: 23.449503505200216
+  desired_speed: 32.49143917401864
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
+  lane: 1
+  route: null
+  s: 1187.4709527330929
+  speed: 23.449503505200216
+  desired_speed: 33.5143884514845
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 6
+  lane: 1
+  route: null
+  s: 1132.3561325366827
+  speed: 23.449503505200216
+  desired_speed: 31.409949481881892
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 1
+  route: null
+  s: 1090.382549015963
+  speed: 23.449503505200216
+  desired_speed: 32.50360038529513
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 1
+  route: null
+  s: 1034.3394974008309
+  speed: 23.449503505200216
+  desired_speed: 30.080224496219248
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 9
+  lane: 1
+  route: null
+  s: 858.8656792671555
+  speed: 23.449503505200216
+  desired_speed: 31.68275149094163
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 10
+  lane: 1
+  route: null
+  s: 781.4443050944849
+  speed: 23.449503505200216
+  desired_speed: 29.538983206255363
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 11
+  lane: 1
+  route: null
+  s: 570.786058428758
+  speed: 31.75662110553663
+  desired_speed: 31.75662110553663
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 12
+  lane: 1
+  route: null
+  s: 536.6091529156126
+  speed: 27.676905513145364
+  desired_speed: 27.676905513145364
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 13
+  lane: 2
+  route: null
+  s: 1520.858311637875
+  speed: 22.269320578179233
+  desired_speed: 22.269320578179233
+  weights: null
+  behaviour: idm_mobil
+  size:
+    length: 12.0
+    width: 2.5
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+  idm_mobil:
+    idm:
+      max_accel: 0.3
+      comfort_decel: 2.0
+      time_headway: 2.0
+      min_gap: 2.0
+      exponent: 4.0
+    mobil:
+      politeness: 0.2
+      threshold: 0.1
+      safe_decel: 4.0
+    max_brake: 6.0
+- id: 14
+  lane: 2
+  route: null
+  s: 1440.0244267671217
+  speed: 22.269320578179233
+  desired_speed: 28.60950335224155
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 15
+  lane: 2
+  route: null
+  s: 1401.0084640367756
+  speed: 22.269320578179233
+  desired_speed: 32.51596273034605
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 16
+  lane: 2
+  route: null
+  s: 1276.3001181302811
+  speed: 22.269320578179233
+  desired_speed: 32.06200297022734
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 17
+  lane: 2
+  route: null
+  s: 1225.375748315323
+  speed: 22.269320578179233
+  desired_speed: 33.442380470598714
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 18
+  lane: 2
+  route: null
+  s: 1114.7154677032934
+  speed: 22.269320578179233
+  desired_speed: 31.71880433684045
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 19
+  lane: 2
+  route: null
+  s: 1038.7064517119566
+  speed: 22.269320578179233
+  desired_speed: 25.786373976384283
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 20
+  lane: 2
+  route: null
+  s: 937.437844607253
+  speed: 22.269320578179233
+  desired_speed: 30.162477411311016
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 21
+  lane: 2
+  route: null
+  s: 742.6867247664027
+  speed: 22.269320578179233
+  desired_speed: 31.202342034595866
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 22
+  lane: 3
+  route: null
+  s: 1539.1603053228146
+  speed: 28.159664658868756
+  desired_speed: 28.159664658868756
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 23
+  lane: 3
+  route: null
+  s: 1505.7093116912824
+  speed: 26.95099363153221
+  desired_speed: 26.95099363153221
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 24
+  lane: 3
+  route: null
+  s: 1244.3822063113787
+  speed: 28.907501245496174
+  desired_speed: 28.907501245496174
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 25
+  lane: 3
+  route: null
+  s: 1157.9348868055745
+  speed: 29.255432305305504
+  desired_speed: 29.255432305305504
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 26
+  lane: 3
+  route: null
+  s: 956.4189096839026
+  speed: 35.45864534874588
+  desired_speed: 35.45864534874588
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 27
+  lane: 3
+  route: null
+  s: 914.6100956453095
+  speed: 25.540604812511255
+  desired_speed: 25.540604812511255
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 28
+  lane: 3
+  route: null
+  s: 708.0102459173531
+  speed: 27.750637034884967
+  desired_speed: 27.750637034884967
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 29
+  lane: 3
+  route: null
+  s: 584.5393688023039
+  speed: 29.40270928842266
+  desired_speed: 29.40270928842266
+  weights: null
+  behaviour: constant_speed
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
