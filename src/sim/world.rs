@@ -716,22 +716,7 @@ impl World {
                     row
                 }
                 (_, Motion::Route { route, s, v: speed }) => {
-                    let p = route.path.pose(*s);
-                    let row = VehicleRecord {
-                        id: v.id,
-                        x: p.x,
-                        y: p.y,
-                        v: *speed,
-                        heading: p.heading,
-                        beta: 0.0,
-                        s: *s,
-                        d: 0.0,
-                        lane: -1,
-                        accel,
-                        steer: 0.0,
-                        lane_choice: LaneChoice::Keep,
-                        off_road,
-                    };
+                    let row = route_record(v.id, route, *s, *speed, accel, off_road);
                     (*s, *speed) = advance_1d(*s, *speed, accel, dt);
                     row
                 }
@@ -804,6 +789,34 @@ impl World {
     }
 }
 
+/// The log row of a vehicle at station `s` (m) and `speed` (m/s) on `route`, applying
+/// `accel` over the next step.
+fn route_record(
+    id: AgentId,
+    route: &Route,
+    s: f64,
+    speed: f64,
+    accel: f64,
+    off_road: bool,
+) -> VehicleRecord {
+    let p = route.path.pose(s);
+    VehicleRecord {
+        id,
+        x: p.x,
+        y: p.y,
+        v: speed,
+        heading: p.heading,
+        beta: 0.0,
+        s,
+        d: 0.0,
+        lane: -1,
+        accel,
+        steer: 0.0,
+        lane_choice: LaneChoice::Keep,
+        off_road,
+    }
+}
+
 /// One integration step `[time, time + dt]` of the replayed vehicle `v`: the log row of its
 /// state at `time`, with the trajectory's acceleration over the step (a finite difference)
 /// and the steering a bicycle of the game's geometry needs for its turn as the command, then
@@ -844,22 +857,7 @@ fn replay_step(
             row
         }
         (_, Motion::Route { route, s, v: speed }) => {
-            let p = route.path.pose(*s);
-            let row = VehicleRecord {
-                id,
-                x: p.x,
-                y: p.y,
-                v: *speed,
-                heading: p.heading,
-                beta: 0.0,
-                s: *s,
-                d: 0.0,
-                lane: -1,
-                accel,
-                steer: 0.0,
-                lane_choice: LaneChoice::Keep,
-                off_road,
-            };
+            let row = route_record(id, route, *s, *speed, accel, off_road);
             let q = track.at(next);
             (*s, *speed) = (q.s, q.v);
             row
