@@ -843,3 +843,32 @@ fn a_car_that_plays_the_predicted_equilibrium_is_reported_trusted() {
         "trusted after {k} decisions, before two fitting updates"
     );
 }
+
+#[test]
+fn a_hard_brake_reaches_the_command_only_as_the_minimal_risk_action_with_its_cause() {
+    let p = Planner::new(cfg()).expect("planner");
+    let ego = car(0, 0.0, 1, 25.0);
+    // Cars alongside in both neighbouring lanes and a stopped car 55 m ahead (bumper to
+    // bumper): braking at -3 after the response time does not stop in time, and no lane is
+    // free to swerve to.
+    let boxed_in = [
+        car(1, 59.5, 1, 0.0),
+        car(2, 0.0, 0, 25.0),
+        car(3, 0.0, 2, 25.0),
+    ];
+    let d = p.decide(&ego, &boxed_in, 0.0, None).expect("decision");
+    assert_eq!(d.command.acceleration, -6.0);
+    assert_eq!(d.status.manoeuvre, "minimal_risk_brake a=-6.0");
+    assert!(d.status.envelope_bound);
+    let k = d
+        .status
+        .envelope_binding_ids
+        .iter()
+        .position(|&id| id == 1)
+        .expect("the stopped car is a cause");
+    assert_eq!(d.status.envelope_rules[k], "longitudinal");
+    // With the lane ahead free, the same neighbours ask for no hard brake.
+    let d = p.decide(&ego, &boxed_in[1..], 0.0, None).expect("decision");
+    assert!(d.command.acceleration >= -3.0, "{}", d.command.acceleration);
+    assert!(!d.status.manoeuvre.starts_with("minimal_risk"));
+}
