@@ -24,7 +24,7 @@ pub struct PlannerConfig {
     pub solver: String,
     /// Largest accepted `/traffic/vehicles` array (a longer one is rejected whole).
     pub max_vehicles: usize,
-    /// Most agents put into one game (the ego and the nearest others).
+    /// Most agents put into one game (the ego and the most relevant others).
     pub max_agents: usize,
     /// \[m\] vehicles farther than this from the ego are left out of the game (0 = none).
     pub interaction_range: f64,
