@@ -10,8 +10,8 @@ use crate::planner::ego::{EgoPlanner, PlanSampling};
 use crate::planner::stitch::{Start, StitchTolerance};
 use crate::planner::{Observed, PlanError, PlannerConfig};
 use crate::road::geometry::{self, Point2, Vector2};
-use crate::road::Route;
 use crate::road::{BoxDims, OrientedBox};
+use crate::road::{Highway, Route};
 use crate::solve::Status;
 use crate::vehicle::{wrap_angle, BicycleParams, LaneChoice, LaneDriver, VehicleState};
 use std::sync::Arc;
@@ -693,25 +693,11 @@ impl World {
             }
             let row = match (&self.env, &mut v.motion) {
                 (Environment::Highway(road), Motion::Highway { state, driver }) => {
-                    let f = road.to_frenet(state.x, state.y);
                     let steer = steer_cmd.unwrap_or_else(|| {
                         driver.steer(road, &game.bicycle, &game.steering, state)
                     });
-                    let row = VehicleRecord {
-                        id: v.id,
-                        x: state.x,
-                        y: state.y,
-                        v: state.v,
-                        heading: state.phi,
-                        beta: state.beta,
-                        s: f.s,
-                        d: f.d,
-                        lane: road.lane_of(f.d),
-                        accel,
-                        steer,
-                        lane_choice: v.action.lane,
-                        off_road,
-                    };
+                    let row =
+                        highway_record(v.id, road, state, (accel, steer), v.action.lane, off_road);
                     *state = bicycle.step(state, accel, steer, dt);
                     row
                 }
@@ -789,6 +775,34 @@ impl World {
     }
 }
 
+/// The log row of a vehicle in bicycle `state` on the highway `road`, applying the command
+/// `(accel, steer)` with `lane_choice` over the next step.
+fn highway_record(
+    id: AgentId,
+    road: &Highway,
+    state: &VehicleState,
+    (accel, steer): (f64, f64),
+    lane_choice: LaneChoice,
+    off_road: bool,
+) -> VehicleRecord {
+    let f = road.to_frenet(state.x, state.y);
+    VehicleRecord {
+        id,
+        x: state.x,
+        y: state.y,
+        v: state.v,
+        heading: state.phi,
+        beta: state.beta,
+        s: f.s,
+        d: f.d,
+        lane: road.lane_of(f.d),
+        accel,
+        steer,
+        lane_choice,
+        off_road,
+    }
+}
+
 /// The log row of a vehicle at station `s` (m) and `speed` (m/s) on `route`, applying
 /// `accel` over the next step.
 fn route_record(
@@ -835,24 +849,17 @@ fn replay_step(
     let id = v.id;
     Ok(match (env, &mut v.motion) {
         (Environment::Highway(road), Motion::Highway { state, driver }) => {
-            let f = road.to_frenet(state.x, state.y);
             let (after, after_driver) = track.highway_state(road, next);
             let yaw_rate = wrap_angle(after.phi - state.phi) / dt;
-            let row = VehicleRecord {
+            let steer = equivalent_steer(bicycle, state.v, yaw_rate);
+            let row = highway_record(
                 id,
-                x: state.x,
-                y: state.y,
-                v: state.v,
-                heading: state.phi,
-                beta: state.beta,
-                s: f.s,
-                d: f.d,
-                lane: road.lane_of(f.d),
-                accel,
-                steer: equivalent_steer(bicycle, state.v, yaw_rate),
-                lane_choice: track.lane_choice(road, time),
+                road,
+                state,
+                (accel, steer),
+                track.lane_choice(road, time),
                 off_road,
-            };
+            );
             (*state, *driver) = (after, after_driver);
             row
         }
