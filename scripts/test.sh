@@ -16,6 +16,10 @@ fi
 if ! command -v openssl >/dev/null || ! command -v pkg-config >/dev/null || ! pkg-config --exists openssl; then
   apt-get update -qq && apt-get install -y -qq openssl libssl-dev pkg-config
 fi
+# Property tests (proptest) draw their cases from one fixed seed here, so that the suite is a
+# reproducible gate; `cargo test` alone draws fresh cases each run, and a failing case is kept
+# in tests/<name>.proptest-regressions, which every later run replays first.
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261224}"
 cargo fmt --check
 cargo clippy --all-targets --locked -- -D warnings
 cargo clippy --all-targets --locked --features security -- -D warnings

@@ -54,9 +54,13 @@ fn assert_matches_brute_force(game: &Game) {
     );
     assert_eq!(exact.ne_gaps, t.ne_gaps(&idx));
     assert_eq!(exact.lower_bound, exact.potential);
+    // A potential minimiser is an equilibrium up to rounding: at exact ties the potential and
+    // an agent's own cost add the same terms in different orders, so a gap can be a residue of a
+    // few ulps (2.7e-15 for `exact_equals_brute_force_with_ties` at seed 366957, n 3).
+    let tolerance = tie_tolerance(exact.potential);
     assert!(
-        exact.ne_gaps.iter().all(|&g| g == 0.0),
-        "{:?}",
+        exact.ne_gaps.iter().all(|&g| g <= tolerance),
+        "{:?} above {tolerance}",
         exact.ne_gaps
     );
     // The game-level certificate (fresh rollouts) agrees with the tables'.
