@@ -9,6 +9,7 @@ pub mod baselines;
 pub mod drivers;
 pub mod error;
 pub mod game;
+pub mod map;
 pub mod planner;
 #[cfg(feature = "figures")]
 pub mod plot;
