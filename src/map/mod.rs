@@ -10,6 +10,7 @@ mod error;
 mod graph;
 mod id;
 mod polyline;
+pub mod read;
 
 pub use error::MapError;
 pub use graph::{
@@ -17,3 +18,4 @@ pub use graph::{
     MAX_POINTS,
 };
 pub use polyline::{Polyline, Projection};
+pub use read::ReadError;
