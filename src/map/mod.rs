@@ -6,12 +6,14 @@
 //! Pure like the rest of the library: readers take the file's text, never a path, and refuse
 //! what they cannot read with a typed error naming the element (and the line) at fault.
 
+mod corridor;
 mod error;
 mod graph;
 mod id;
 mod polyline;
 pub mod read;
 
+pub use corridor::{Corridor, CorridorError};
 pub use error::MapError;
 pub use graph::{
     LaneGraph, LaneMatch, Lanelet, LaneletId, LaneletSpec, Neighbour, Side, MAX_LANELETS,

@@ -1,0 +1,352 @@
+//! A route of a lane graph as the planner's multi-lane road: a [`Highway`] whose lanes are the
+//! route's carriageway.
+//!
+//! The planner's game, safety envelope and simulator work in one road frame (station `s`
+//! along the right edge, offset `d` to its left, lanes of one width). A corridor gives a map
+//! route that frame without changing them:
+//! - the *spine* is the route's sequence of lanelets along successors (lane changes within the
+//!   route do not break it), extended backwards along predecessors so that followers behind
+//!   the ego have stations too;
+//! - the carriageway at each spine lanelet is its group of same-direction neighbours; its left
+//!   edge (the leftmost lane's left bound: the median or centre line, which ramps and lane drops
+//!   on the right leave alone) is followed by a chain of circular arcs, each ending on the edge;
+//! - the right edge of the planner's road is that chain offset to the right by `lanes *
+//!   lane_width` (an offset arc is an arc about the same centre), `lanes` being the most
+//!   same-direction lanes along the spine and `lane_width` their median width.
+//!
+//! Map coordinates stay map coordinates: vehicles are projected onto the fitted edge, so the
+//! simulator's plant, the replayed traffic and the planner all work in the map's frame.
+
+use super::graph::{LaneGraph, LaneletId};
+use crate::error::GeometryError;
+use crate::road::geometry::{heading_vector, left_normal, length, Point2};
+use crate::road::{Highway, Segment};
+use thiserror::Error;
+
+/// Length of each fitted arc, m: long enough that a road of a few kilometres is a few hundred
+/// pieces at most (a projection visits every piece), short enough that an arc through two
+/// points of a motorway edge stays within centimetres of it.
+const PIECE: f64 = 20.0;
+/// How far back along predecessors the spine reaches, m.
+const BEHIND: f64 = 150.0;
+/// Gap between consecutive spine lanelets' left edges beyond which the edge is broken, m.
+const MAX_GAP: f64 = 1.0;
+
+/// Why a route gives no corridor.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum CorridorError {
+    #[error("the route is empty")]
+    EmptyRoute,
+    #[error("the route names lanelet {0}, which the map does not hold")]
+    UnknownLanelet(LaneletId),
+    #[error(
+        "the route's left edge breaks between lanelets {from} and {to} ({gap:.2} m apart): \
+         the route leaves its carriageway"
+    )]
+    BrokenEdge {
+        from: LaneletId,
+        to: LaneletId,
+        gap: f64,
+    },
+    #[error("the corridor's road is refused: {0}")]
+    Road(#[from] GeometryError),
+}
+
+/// A route's carriageway as the planner's road.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Corridor {
+    /// Most same-direction lanes along the spine.
+    pub lanes: usize,
+    /// Median lane width of the spine's carriageway, m.
+    pub lane_width: f64,
+    /// Start `(x, y, heading)` of the road's right edge.
+    pub origin: (f64, f64, f64),
+    /// The right edge's pieces.
+    pub segments: Vec<Segment>,
+    /// Lanelets whose successors the road follows, first to last.
+    pub spine: Vec<LaneletId>,
+    /// Largest distance between the map's left edge and the fitted one, m.
+    pub fit_error: f64,
+}
+
+impl Corridor {
+    /// The corridor of `route` (lanelets in driving order, as [`LaneGraph::shortest_route`]
+    /// gives them).
+    pub fn along(graph: &LaneGraph, route: &[LaneletId]) -> Result<Self, CorridorError> {
+        let spine = spine(graph, route)?;
+        let mut edge: Vec<Point2<f64>> = Vec::new();
+        let mut widths = Vec::new();
+        let mut lanes = 1;
+        let mut previous: Option<LaneletId> = None;
+        for &id in &spine {
+            let group = graph.same_direction_group(id);
+            lanes = lanes.max(group.len());
+            for g in &group {
+                if let Some(l) = graph.get(*g) {
+                    widths.push(l.width_at(l.length() / 2.0));
+                }
+            }
+            let leftmost = *group.last().unwrap_or(&id);
+            let bound = graph
+                .get(leftmost)
+                .ok_or(CorridorError::UnknownLanelet(leftmost))?
+                .left
+                .points();
+            if let (Some(last), Some(first)) = (edge.last(), bound.first()) {
+                let gap = length(&(first - last));
+                if gap > MAX_GAP {
+                    return Err(CorridorError::BrokenEdge {
+                        from: previous.unwrap_or(id),
+                        to: id,
+                        gap,
+                    });
+                }
+                edge.extend_from_slice(&bound[1..]);
+            } else {
+                edge.extend_from_slice(bound);
+            }
+            previous = Some(id);
+        }
+        widths.sort_by(f64::total_cmp);
+        let lane_width = widths.get(widths.len() / 2).copied().unwrap_or(3.5);
+        let width = lanes as f64 * lane_width;
+        let edge = super::Polyline::new(edge).map_err(|_| {
+            CorridorError::Road(GeometryError::BadParameter {
+                field: "corridor edge",
+                expected: "at least two distinct finite points",
+                value: f64::NAN,
+            })
+        })?;
+        let (start, heading, arcs) = fit_arcs(&edge);
+        // The right edge: each arc offset by `width` to the right keeps its centre, so its
+        // curvature is k / (1 + k w) and its length L (1 + k w).
+        let right = start - left_normal(&heading_vector(heading)) * width;
+        let segments = arcs
+            .iter()
+            .map(|&(len, k)| Segment {
+                length: len * (1.0 + k * width),
+                curvature: k / (1.0 + k * width),
+            })
+            .collect();
+        let corridor = Corridor {
+            lanes,
+            lane_width,
+            origin: (right.x, right.y, heading),
+            segments,
+            spine,
+            fit_error: 0.0,
+        };
+        let road = corridor.highway()?;
+        let fit_error = edge
+            .points()
+            .iter()
+            .map(|p| (road.to_frenet(p.x, p.y).d - width).abs())
+            .fold(0.0, f64::max);
+        Ok(Corridor {
+            fit_error,
+            ..corridor
+        })
+    }
+
+    /// The planner's road.
+    pub fn highway(&self) -> Result<Highway, GeometryError> {
+        Highway::new(self.lanes, self.lane_width, self.origin, &self.segments)
+    }
+}
+
+/// The route's lanelets along successors, lane changes folded in, extended backwards.
+fn spine(graph: &LaneGraph, route: &[LaneletId]) -> Result<Vec<LaneletId>, CorridorError> {
+    let first = *route.first().ok_or(CorridorError::EmptyRoute)?;
+    let mut spine = vec![first];
+    for &id in &route[1..] {
+        let last = *spine.last().unwrap_or(&first);
+        let l = graph.get(last).ok_or(CorridorError::UnknownLanelet(last))?;
+        if graph.get(id).is_none() {
+            return Err(CorridorError::UnknownLanelet(id));
+        }
+        if l.successors.contains(&id) {
+            spine.push(id);
+        } else if graph.same_direction_group(last).contains(&id) {
+            // A lane change: the carriageway, and its left edge, stay the same.
+            if let Some(end) = spine.last_mut() {
+                *end = id;
+            }
+        } else {
+            spine.push(id);
+        }
+    }
+    let mut behind = 0.0;
+    let mut head = first;
+    while behind < BEHIND {
+        let Some(p) = graph
+            .get(head)
+            .and_then(|l| l.predecessors.first().copied())
+        else {
+            break;
+        };
+        if spine.contains(&p) {
+            break;
+        }
+        behind += graph.get(p).map_or(0.0, |l| l.length());
+        spine.insert(0, p);
+        head = p;
+    }
+    Ok(spine)
+}
+
+/// Circular arcs through points of `edge` about every [`PIECE`] metres, each starting on the
+/// previous one's end tangent: the start point and heading, and each arc's `(length,
+/// curvature)`. The first heading is the tangent of the circle through the first three
+/// targets, so that a straight edge is one straight line and a circle is followed exactly;
+/// where the curvature changes, the heading error alternates in sign from arc to arc without
+/// growing, and every arc ends on the edge.
+fn fit_arcs(edge: &super::Polyline) -> (Point2<f64>, f64, Vec<(f64, f64)>) {
+    let total = edge.length();
+    let pieces = (total / PIECE).ceil().max(1.0) as usize;
+    let step = total / pieces as f64;
+    let start = edge.first();
+    let chord_heading = |a: f64, b: f64| {
+        let d = edge.at(b).0 - edge.at(a).0;
+        d.y.atan2(d.x)
+    };
+    // The tangent at the start of the circle through the edge at 0, `step` and `2 step`:
+    // each equal chord of a circle turns by twice the angle between a chord and its tangent.
+    let first = chord_heading(0.0, step);
+    let heading0 = if pieces >= 2 {
+        first - wrap(chord_heading(step, 2.0 * step) - first) / 2.0
+    } else {
+        first
+    };
+    let (mut p, mut h) = (start, heading0);
+    let mut arcs: Vec<(f64, f64)> = Vec::with_capacity(pieces);
+    for k in 1..=pieces {
+        let q = edge.at(step * k as f64).0;
+        let c = q - p;
+        let chord = length(&c);
+        let alpha = wrap(c.y.atan2(c.x) - h);
+        let (len, kappa) = if alpha.abs() < 1e-12 {
+            (chord, 0.0)
+        } else {
+            (chord * alpha / alpha.sin(), 2.0 * alpha.sin() / chord)
+        };
+        // Merge with the previous arc when it bends the same (a straight run is one line).
+        match arcs.last_mut() {
+            Some(last) if (last.1 - kappa).abs() < 1e-9 => last.0 += len,
+            _ => arcs.push((len, kappa)),
+        }
+        p = q;
+        h += 2.0 * alpha;
+    }
+    (start, heading0, arcs)
+}
+
+fn wrap(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    (a + PI).rem_euclid(2.0 * PI) - PI
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::{LaneletSpec, Neighbour};
+
+    /// `n` lanes of `w` m (ids 10 * i + lane, lane 0 rightmost), in lanelets of `piece` m
+    /// along a circle of radius `r` turning left (a straight road when `r` is infinite).
+    fn ring(n: usize, w: f64, r: f64, pieces: usize, piece: f64) -> LaneGraph {
+        let point = |s: f64, d: f64| -> Point2<f64> {
+            if r.is_finite() {
+                let a = s / r;
+                Point2::new((r - d) * a.sin(), r - (r - d) * a.cos())
+            } else {
+                Point2::new(s, d)
+            }
+        };
+        let bound = |i: usize, d: f64| -> Vec<Point2<f64>> {
+            (0..=20)
+                .map(|k| point((i as f64 + k as f64 / 20.0) * piece, d))
+                .collect()
+        };
+        let mut specs = Vec::new();
+        for i in 0..pieces {
+            for lane in 0..n {
+                let id = (10 * i + lane) as i64;
+                let mut s = LaneletSpec::new(
+                    id,
+                    bound(i, (lane + 1) as f64 * w),
+                    bound(i, lane as f64 * w),
+                );
+                if lane + 1 < n {
+                    s.left_neighbour = Some(Neighbour {
+                        id: LaneletId(id + 1),
+                        same_direction: true,
+                    });
+                }
+                if lane > 0 {
+                    s.right_neighbour = Some(Neighbour {
+                        id: LaneletId(id - 1),
+                        same_direction: true,
+                    });
+                }
+                if i + 1 < pieces {
+                    s.successors = vec![LaneletId(id + 10)];
+                }
+                if i > 0 {
+                    s.predecessors = vec![LaneletId(id - 10)];
+                }
+                specs.push(s);
+            }
+        }
+        LaneGraph::new(specs).unwrap()
+    }
+
+    #[test]
+    fn a_straight_carriageway_is_the_planners_straight_road() {
+        let g = ring(3, 3.5, f64::INFINITY, 5, 100.0);
+        let route = g
+            .shortest_route(LaneletId(21), LaneletId(41), 10.0)
+            .unwrap();
+        let c = Corridor::along(&g, &route).unwrap();
+        assert_eq!(c.lanes, 3);
+        assert!((c.lane_width - 3.5).abs() < 1e-9);
+        assert_eq!(c.segments.len(), 1, "{:?}", c.segments);
+        assert!(c.fit_error < 1e-9);
+        // Backwards along predecessors: the spine starts at the first lanelet.
+        assert_eq!(c.spine.first(), Some(&LaneletId(1)));
+        let road = c.highway().unwrap();
+        let f = road.to_frenet(250.0, 3.5 * 1.5);
+        assert!((f.s - 250.0).abs() < 1e-9 && (f.d - 3.5 * 1.5).abs() < 1e-9);
+        assert_eq!(road.lane_of(f.d), 1);
+    }
+
+    #[test]
+    fn a_curved_carriageway_is_followed_within_centimetres() {
+        let (w, r) = (3.75, 400.0);
+        let g = ring(4, w, r, 6, 100.0);
+        let route = vec![LaneletId(2), LaneletId(12), LaneletId(22), LaneletId(32)];
+        let c = Corridor::along(&g, &route).unwrap();
+        assert!(c.fit_error < 0.05, "fit error {}", c.fit_error);
+        let road = c.highway().unwrap();
+        // A point in the map's lane 2 (from the right) is in the planner's lane 2, at the
+        // station it has along the right edge.
+        for s in [30.0, 170.0, 333.0, 395.0] {
+            let a = s / r;
+            let d = 2.5 * w;
+            let p = Point2::new((r - d) * a.sin(), r - (r - d) * a.cos());
+            let f = road.to_frenet(p.x, p.y);
+            assert!((f.d - d).abs() < 0.05, "s {s}: d {} vs {d}", f.d);
+            assert!((f.s - s).abs() < 0.1, "s {s}: {}", f.s);
+            assert_eq!(road.lane_of(f.d), 2);
+        }
+    }
+
+    #[test]
+    fn routes_that_leave_the_map_are_refused() {
+        let g = ring(2, 3.5, f64::INFINITY, 2, 50.0);
+        assert_eq!(Corridor::along(&g, &[]), Err(CorridorError::EmptyRoute));
+        assert_eq!(
+            Corridor::along(&g, &[LaneletId(0), LaneletId(99)]),
+            Err(CorridorError::UnknownLanelet(LaneletId(99)))
+        );
+    }
+}
