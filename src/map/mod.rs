@@ -10,6 +10,7 @@ mod error;
 mod graph;
 mod id;
 mod polyline;
+pub mod commonroad;
 pub mod read;
 
 pub use error::MapError;
