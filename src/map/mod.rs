@@ -6,11 +6,11 @@
 //! Pure like the rest of the library: readers take the file's text, never a path, and refuse
 //! what they cannot read with a typed error naming the element (and the line) at fault.
 
+pub mod commonroad;
 mod error;
 mod graph;
 mod id;
 mod polyline;
-pub mod commonroad;
 pub mod read;
 
 pub use error::MapError;

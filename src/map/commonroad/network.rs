@@ -179,7 +179,11 @@ fn lanelet(node: roxmltree::Node, total_points: &mut usize) -> Result<LaneletSpe
     if let Some(s) = child(node, "speedLimit") {
         let v = value(s)?;
         if !(v > 0.0) {
-            return Err(element_error(FORMAT, s, format!("speed limit {v} is not > 0")));
+            return Err(element_error(
+                FORMAT,
+                s,
+                format!("speed limit {v} is not > 0"),
+            ));
         }
         spec.speed_limit = Some(v);
     }

@@ -46,7 +46,8 @@ fn position(node: Node) -> Result<(Point2<f64>, bool), ReadError> {
 /// midpoints, an area as its centre, and the state is then marked not exact.
 pub(super) fn state(node: Node) -> Result<State, ReadError> {
     let (position, mut exact) = position(required_child(FORMAT, node, "position")?)?;
-    let (orientation, e) = exact_or_interval(required_child(FORMAT, node, "orientation")?)?.centre();
+    let (orientation, e) =
+        exact_or_interval(required_child(FORMAT, node, "orientation")?)?.centre();
     exact &= e;
     let time_step = exact_time(required_child(FORMAT, node, "time")?)?;
     let mut optional = |name: &str| -> Result<Option<f64>, ReadError> {

@@ -61,12 +61,7 @@ fn goal(node: Node, graph: &LaneGraph) -> Result<Goal, ReadError> {
         let mut lanelets = Vec::new();
         for c in p.children().filter(Node::is_element) {
             if c.has_tag_name("lanelet") {
-                let id = LaneletId(integer(
-                    FORMAT,
-                    c,
-                    "ref",
-                    required_attr(FORMAT, c, "ref")?,
-                )?);
+                let id = LaneletId(integer(FORMAT, c, "ref", required_attr(FORMAT, c, "ref")?)?);
                 if graph.get(id).is_none() {
                     return Err(element_error(
                         FORMAT,
