@@ -178,7 +178,7 @@ fn lanelet(node: roxmltree::Node, total_points: &mut usize) -> Result<LaneletSpe
     spec.right_neighbour = neighbour(node, "adjacentRight")?;
     if let Some(s) = child(node, "speedLimit") {
         let v = value(s)?;
-        if !(v > 0.0) {
+        if v <= 0.0 {
             return Err(element_error(
                 FORMAT,
                 s,
