@@ -6,6 +6,7 @@
 //! Pure like the rest of the library: readers take the file's text, never a path, and refuse
 //! what they cannot read with a typed error naming the element (and the line) at fault.
 
+pub mod commonroad;
 mod corridor;
 mod error;
 mod graph;
