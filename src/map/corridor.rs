@@ -12,7 +12,9 @@
 //!   on the right leave alone) is followed by a chain of circular arcs, each ending on the edge;
 //! - the right edge of the planner's road is that chain offset to the right by `lanes *
 //!   lane_width` (an offset arc is an arc about the same centre), `lanes` being the most
-//!   same-direction lanes along the spine and `lane_width` their median width.
+//!   same-direction lanes along the spine and `lane_width` their median width;
+//! - where the edge breaks (a junction, where the carriageway's lanes turn apart), the
+//!   corridor ends ([`Corridor::truncated_at`]): junctions are not yet a corridor's.
 //!
 //! Map coordinates stay map coordinates: vehicles are projected onto the fitted edge, so the
 //! simulator's plant, the replayed traffic and the planner all work in the map's frame.
@@ -29,7 +31,7 @@ use thiserror::Error;
 const PIECE: f64 = 20.0;
 /// How far back along predecessors the spine reaches, m.
 const BEHIND: f64 = 150.0;
-/// Gap between consecutive spine lanelets' left edges beyond which the edge is broken, m.
+/// Gap between consecutive lanelets of the left edge beyond which it is broken, m.
 const MAX_GAP: f64 = 1.0;
 
 /// Why a route gives no corridor.
@@ -40,15 +42,6 @@ pub enum CorridorError {
     EmptyRoute,
     #[error("the route names lanelet {0}, which the map does not hold")]
     UnknownLanelet(LaneletId),
-    #[error(
-        "the route's left edge breaks between lanelets {from} and {to} ({gap:.2} m apart): \
-         the route leaves its carriageway"
-    )]
-    BrokenEdge {
-        from: LaneletId,
-        to: LaneletId,
-        gap: f64,
-    },
     #[error("the corridor's road is refused: {0}")]
     Road(#[from] GeometryError),
 }
@@ -66,6 +59,9 @@ pub struct Corridor {
     pub segments: Vec<Segment>,
     /// Lanelets whose successors the road follows, first to last.
     pub spine: Vec<LaneletId>,
+    /// The route's first lanelet beyond the corridor, where the carriageway's edge breaks (a
+    /// junction, the end of a carriageway): the road continues straight past its end.
+    pub truncated_at: Option<LaneletId>,
     /// Largest distance between the map's left edge and the fitted one, m.
     pub fit_error: f64,
 }
@@ -74,12 +70,52 @@ impl Corridor {
     /// The corridor of `route` (lanelets in driving order, as [`LaneGraph::shortest_route`]
     /// gives them).
     pub fn along(graph: &LaneGraph, route: &[LaneletId]) -> Result<Self, CorridorError> {
-        let spine = spine(graph, route)?;
+        let (full, ego_index) = spine(graph, route)?;
+        // The left edge's lanelet at each spine lanelet: the previous one's successor in the
+        // carriageway while there is one (a turn bay opening on the left stays outside), else
+        // the carriageway's leftmost lane.
+        let mut edge_lanelets: Vec<LaneletId> = Vec::with_capacity(full.len());
+        for &id in &full {
+            let group = graph.same_direction_group(id);
+            let tracked = edge_lanelets
+                .last()
+                .and_then(|prev| graph.get(*prev))
+                .and_then(|l| l.successors.iter().find(|s| group.contains(s)).copied());
+            edge_lanelets.push(tracked.unwrap_or(*group.last().unwrap_or(&id)));
+        }
+        let bound_of = |id: LaneletId| -> Result<&[Point2<f64>], CorridorError> {
+            Ok(graph
+                .get(id)
+                .ok_or(CorridorError::UnknownLanelet(id))?
+                .left
+                .points())
+        };
+        // Where the edge breaks (a junction, a carriageway that ends), the corridor ends: a
+        // break behind the ego drops what lies behind it, one ahead what lies beyond.
+        let (mut first, mut last) = (0, full.len());
+        let mut truncated_at = None;
+        for i in 1..full.len() {
+            let end = bound_of(edge_lanelets[i - 1])?.last().copied();
+            let start = bound_of(edge_lanelets[i])?.first().copied();
+            let gap = match (end, start) {
+                (Some(a), Some(b)) => length(&(b - a)),
+                _ => 0.0,
+            };
+            if gap > MAX_GAP {
+                if i <= ego_index {
+                    first = i;
+                } else {
+                    last = i;
+                    truncated_at = Some(full[i]);
+                    break;
+                }
+            }
+        }
+        let spine = full[first..last].to_vec();
         let mut edge: Vec<Point2<f64>> = Vec::new();
         let mut widths = Vec::new();
         let mut lanes = 1;
-        let mut previous: Option<LaneletId> = None;
-        for &id in &spine {
+        for (&id, &left) in spine.iter().zip(&edge_lanelets[first..last]) {
             let group = graph.same_direction_group(id);
             lanes = lanes.max(group.len());
             for g in &group {
@@ -87,26 +123,12 @@ impl Corridor {
                     widths.push(l.width_at(l.length() / 2.0));
                 }
             }
-            let leftmost = *group.last().unwrap_or(&id);
-            let bound = graph
-                .get(leftmost)
-                .ok_or(CorridorError::UnknownLanelet(leftmost))?
-                .left
-                .points();
-            if let (Some(last), Some(first)) = (edge.last(), bound.first()) {
-                let gap = length(&(first - last));
-                if gap > MAX_GAP {
-                    return Err(CorridorError::BrokenEdge {
-                        from: previous.unwrap_or(id),
-                        to: id,
-                        gap,
-                    });
-                }
-                edge.extend_from_slice(&bound[1..]);
-            } else {
+            let bound = bound_of(left)?;
+            if edge.is_empty() {
                 edge.extend_from_slice(bound);
+            } else {
+                edge.extend_from_slice(bound.get(1..).unwrap_or(&[]));
             }
-            previous = Some(id);
         }
         widths.sort_by(f64::total_cmp);
         let lane_width = widths.get(widths.len() / 2).copied().unwrap_or(3.5);
@@ -135,6 +157,7 @@ impl Corridor {
             origin: (right.x, right.y, heading),
             segments,
             spine,
+            truncated_at,
             fit_error: 0.0,
         };
         let road = corridor.highway()?;
@@ -155,8 +178,9 @@ impl Corridor {
     }
 }
 
-/// The route's lanelets along successors, lane changes folded in, extended backwards.
-fn spine(graph: &LaneGraph, route: &[LaneletId]) -> Result<Vec<LaneletId>, CorridorError> {
+/// The route's lanelets along successors, lane changes folded in, extended backwards; and the
+/// index of the route's first lanelet (the ego's) in it.
+fn spine(graph: &LaneGraph, route: &[LaneletId]) -> Result<(Vec<LaneletId>, usize), CorridorError> {
     let first = *route.first().ok_or(CorridorError::EmptyRoute)?;
     let mut spine = vec![first];
     for &id in &route[1..] {
@@ -192,7 +216,8 @@ fn spine(graph: &LaneGraph, route: &[LaneletId]) -> Result<Vec<LaneletId>, Corri
         spine.insert(0, p);
         head = p;
     }
-    Ok(spine)
+    let ego = spine.iter().position(|id| *id == first).unwrap_or(0);
+    Ok((spine, ego))
 }
 
 /// Circular arcs through points of `edge` about every [`PIECE`] metres, each starting on the
@@ -338,6 +363,45 @@ mod tests {
             assert!((f.s - s).abs() < 0.1, "s {s}: {}", f.s);
             assert_eq!(road.lane_of(f.d), 2);
         }
+    }
+
+    #[test]
+    fn the_corridor_ends_where_its_edge_breaks() {
+        // Two 2-lane pieces of 100 m; the second is 5 m to the left (a junction's offset).
+        let p = |x: f64, y: f64| Point2::new(x, y);
+        let piece = |id: i64, x0: f64, y0: f64, lane: f64| {
+            let (lo, hi) = (y0 + 3.5 * lane, y0 + 3.5 * (lane + 1.0));
+            LaneletSpec::new(
+                id,
+                vec![p(x0, hi), p(x0 + 100.0, hi)],
+                vec![p(x0, lo), p(x0 + 100.0, lo)],
+            )
+        };
+        let mut specs = vec![
+            piece(1, 0.0, 0.0, 0.0),
+            piece(2, 0.0, 0.0, 1.0),
+            piece(3, 100.0, 5.0, 0.0),
+            piece(4, 100.0, 5.0, 1.0),
+        ];
+        let same = |id| {
+            Some(Neighbour {
+                id: LaneletId(id),
+                same_direction: true,
+            })
+        };
+        (specs[0].left_neighbour, specs[1].right_neighbour) = (same(2), same(1));
+        (specs[2].left_neighbour, specs[3].right_neighbour) = (same(4), same(3));
+        specs[0].successors = vec![LaneletId(3)];
+        specs[2].predecessors = vec![LaneletId(1)];
+        let g = LaneGraph::new(specs).unwrap();
+        let ahead = Corridor::along(&g, &[LaneletId(1), LaneletId(3)]).unwrap();
+        assert_eq!(ahead.spine, vec![LaneletId(1)]);
+        assert_eq!(ahead.truncated_at, Some(LaneletId(3)));
+        // Starting beyond the break, what lies behind it is dropped instead.
+        let behind = Corridor::along(&g, &[LaneletId(3)]).unwrap();
+        assert_eq!(behind.spine, vec![LaneletId(3)]);
+        assert_eq!(behind.truncated_at, None);
+        assert!(behind.fit_error < 1e-9);
     }
 
     #[test]
