@@ -111,6 +111,25 @@ pub struct HighwaySpec {
     pub lane_width: f64,
     /// Stretches of the right road edge (length m, curvature 1/m).
     pub segments: Vec<Segment>,
+    /// Where the right edge starts, in map coordinates (default: the origin, heading +x). A
+    /// map's route ([`crate::map::Corridor`]) starts wherever the map puts it.
+    #[serde(skip_serializing_if = "RoadOrigin::is_zero")]
+    pub origin: RoadOrigin,
+}
+
+/// Start of a highway's right edge: position, m, and heading, rad (counter-clockwise from +x).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RoadOrigin {
+    pub x: f64,
+    pub y: f64,
+    pub heading: f64,
+}
+
+impl RoadOrigin {
+    fn is_zero(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 impl Default for HighwaySpec {
@@ -122,6 +141,7 @@ impl Default for HighwaySpec {
                 length: 3000.0,
                 curvature: 0.0,
             }],
+            origin: RoadOrigin::default(),
         }
     }
 }
@@ -380,7 +400,7 @@ impl Scenario {
             RoadSpec::Highway(h) => Environment::Highway(Arc::new(Highway::new(
                 h.lanes,
                 h.lane_width,
-                (0.0, 0.0, 0.0),
+                (h.origin.x, h.origin.y, h.origin.heading),
                 &h.segments,
             )?)),
             RoadSpec::Intersection(x) => Environment::Intersection(Arc::new(Intersection::new(

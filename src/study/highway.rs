@@ -72,9 +72,10 @@ use crate::road::Highway;
 use crate::sim::log::HardBrake;
 use crate::sim::scenario::{make_solver, BehaviourSpec, HighwaySpec, RoadSpec, VehicleSpec};
 use crate::sim::traffic::{idm_mobil_decide, IdmMobilParams};
+use crate::sim::world::CommandPlant;
 use crate::sim::{
     plan, ActionKind, Behaviour, BoxDims, Controller, Decision, PlannerConfig, Scenario, SimError,
-    SolverKind, World,
+    SolverKind, StepRecord, World,
 };
 use crate::solve::Solver;
 use rand::{Rng, SeedableRng};
@@ -552,6 +553,7 @@ impl HighwayStudy {
                     length: ROAD_LENGTH,
                     curvature: 0.0,
                 }],
+                ..HighwaySpec::default()
             }),
             vehicles,
         }
@@ -565,35 +567,6 @@ impl HighwayStudy {
         k: u64,
     ) -> Result<HighwayOutcome, StudyError> {
         let sc = self.scenario(method, seed, k);
-        let mut world = sc
-            .build_world(Default::default())
-            .map_err(|e| StudyError::BadConfig {
-                field: "scenario",
-                reason: e.to_string(),
-            })?;
-        let Environment::Highway(road) = world.env().clone() else {
-            return Err(StudyError::BadConfig {
-                field: "scenario",
-                reason: "the highway study needs a highway".into(),
-            });
-        };
-        let stats = Arc::new(Mutex::new(EgoStats::default()));
-        let ego = AgentId(EGO_ID);
-        let kind = match method.planner() {
-            Some(mut cfg) => {
-                cfg.non_strategic = sc.non_strategic.iter().map(|&i| AgentId(i)).collect();
-                EgoKind::Planner {
-                    cfg: Box::new(cfg),
-                    solver: make_solver(SolverKind::Pfo, ActionKind::Finite),
-                }
-            }
-            None => EgoKind::IdmMobil(sc.idm_mobil),
-        };
-        let timed = TimedEgo {
-            kind,
-            stats: stats.clone(),
-        };
-        world.set_behaviour(ego, Behaviour::Custom(Box::new(timed)))?;
         let kinds: Vec<&'static str> = sc
             .vehicles
             .iter()
@@ -607,22 +580,7 @@ impl HighwayStudy {
                 }
             })
             .collect();
-        let mut out = run_episode(
-            &mut world,
-            &road,
-            k,
-            sc.duration,
-            &kinds,
-            // Blame by the same limits the highway envelope assumes, for every column alike.
-            &EnvelopeParams::highway(),
-        )?;
-        let s = lock(&stats);
-        out.decisions = s.n;
-        out.envelope_bound = s.bound;
-        out.hard_brakes = s.hard.clone();
-        out.decision_ms_sum = s.sum_ms;
-        out.decision_ms_max = s.max_ms;
-        Ok(out)
+        scenario_episode(&sc, method, k, &kinds, None, None)
     }
 
     /// Runs `methods` on situations `first..first + episodes` in parallel (current rayon
@@ -828,20 +786,86 @@ fn overlap(a: (i64, i64), b: (i64, i64)) -> bool {
     a.0 <= b.1 && b.0 <= a.1
 }
 
+/// One episode of highway scenario `sc` with its ego (`sc.ego`) driven by `method`, blamed as
+/// the study blames ([`Blame`]); `kinds` names each vehicle of `sc` for the outcome; `plant`,
+/// when given, drives the ego by its commands instead of the lane driver; `records`, when
+/// given, receives every step.
+pub fn scenario_episode(
+    sc: &Scenario,
+    method: HighwayMethod,
+    situation: u64,
+    kinds: &[&'static str],
+    plant: Option<CommandPlant>,
+    records: Option<&mut Vec<StepRecord>>,
+) -> Result<HighwayOutcome, StudyError> {
+    let mut world = sc
+        .build_world(Default::default())
+        .map_err(|e| StudyError::BadConfig {
+            field: "scenario",
+            reason: e.to_string(),
+        })?;
+    let Environment::Highway(road) = world.env().clone() else {
+        return Err(StudyError::BadConfig {
+            field: "scenario",
+            reason: "the highway study needs a highway".into(),
+        });
+    };
+    let stats = Arc::new(Mutex::new(EgoStats::default()));
+    let ego = AgentId(sc.ego);
+    let kind = match method.planner() {
+        Some(mut cfg) => {
+            cfg.non_strategic = sc.non_strategic.iter().map(|&i| AgentId(i)).collect();
+            EgoKind::Planner {
+                cfg: Box::new(cfg),
+                solver: make_solver(SolverKind::Pfo, ActionKind::Finite),
+            }
+        }
+        None => EgoKind::IdmMobil(sc.idm_mobil),
+    };
+    let timed = TimedEgo {
+        kind,
+        stats: stats.clone(),
+    };
+    world.set_behaviour(ego, Behaviour::Custom(Box::new(timed)))?;
+    if let Some(plant) = plant {
+        world.set_ego_plant(plant);
+    }
+    let mut out = run_episode(
+        &mut world,
+        &road,
+        ego,
+        situation,
+        sc.duration,
+        kinds,
+        // Blame by the same limits the highway envelope assumes, for every column alike.
+        &EnvelopeParams::highway(),
+        records,
+    )?;
+    let s = lock(&stats);
+    out.decisions = s.n;
+    out.envelope_bound = s.bound;
+    out.hard_brakes = s.hard.clone();
+    out.decision_ms_sum = s.sum_ms;
+    out.decision_ms_max = s.max_ms;
+    Ok(out)
+}
+
 /// Steps the world to the end or the ego's first collision, judging blame (module docs).
+#[allow(clippy::too_many_arguments)]
 fn run_episode(
     world: &mut World,
     road: &Highway,
+    ego: AgentId,
     situation: u64,
     duration: f64,
     kinds: &[&'static str],
     rss: &EnvelopeParams,
+    mut records: Option<&mut Vec<StepRecord>>,
 ) -> Result<HighwayOutcome, StudyError> {
     let steps = (duration / world.config().sim_dt).round() as u64;
-    let ego = AgentId(EGO_ID);
     let e = world
         .index_of(ego)
-        .ok_or(SimError::UnknownVehicle { id: EGO_ID })?;
+        .ok_or(SimError::UnknownVehicle { id: ego.0 })?;
     let dims: Vec<BoxDims> = world.vehicles().iter().map(|v| v.dims).collect();
     let n = dims.len();
     let mut lanes_prev: Vec<(i64, i64)> = Vec::new();
@@ -941,6 +965,9 @@ fn run_episode(
                 ego_speed: c.ego_speed,
             });
             break;
+        }
+        if let Some(sink) = records.as_deref_mut() {
+            sink.push(rec);
         }
         if collision.is_some() {
             break;
