@@ -2,6 +2,7 @@
 //! DDS inspection). Each subcommand lives in its own module next to this file.
 
 mod bench;
+mod replay;
 mod simulate;
 mod study;
 mod train_rl;
@@ -30,6 +31,9 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Run one scenario episode; write summary.json, log.csv and figures.
     Simulate(simulate::SimulateArgs),
+    /// Drive a CommonRoad scenario's planning problem through its recorded traffic; write
+    /// result.json, log.csv, the CommonRoad solution file and figures.
+    Replay(replay::ReplayArgs),
     /// Reproduce one of the paper's Tables I-III (Monte Carlo over random situations).
     Study(study::StudyArgs),
     /// Train the double-DQN baseline against IDM traffic; write its weights and learning curve.
@@ -56,6 +60,7 @@ fn main() -> anyhow::Result<()> {
         }
         Command::Bench(args) => bench::run(args),
         Command::Simulate(args) => simulate::run(args),
+        Command::Replay(args) => replay::run(args),
         Command::Study(args) => study::run(args),
         Command::TrainRl(args) => train_rl::run(args),
         #[cfg(feature = "ros")]
