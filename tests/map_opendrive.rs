@@ -66,7 +66,9 @@ fn carla_town01_loads_with_its_roads_junctions_lanes_and_speeds() {
     assert_eq!(n.id, left);
     assert!(!n.same_direction);
     // Lane -1's centre 10 m along the line: start (384.59, -0.02), heading 3.14106, t = -2.
-    let (x0, y0, h): (f64, f64, f64) = (384.589_996_337_890_63, -0.019_999_999_552_965_164, 3.141_061_416_904_999_5);
+    let start = road0.geometry[0].start;
+    let (x0, y0, h) = (start.x, start.y, start.hdg);
+    assert!((x0 - 384.59).abs() < 1e-5 && (y0 + 0.02).abs() < 1e-7 && (h - 3.141_061).abs() < 1e-6);
     let p = Point2::new(
         x0 + 10.0 * h.cos() + 2.0 * h.sin(),
         y0 + 10.0 * h.sin() - 2.0 * h.cos(),
@@ -84,7 +86,10 @@ fn carla_town01_loads_with_its_roads_junctions_lanes_and_speeds() {
     for l in map.graph.lanelets() {
         let s = l.length() / 2.0;
         let (c, _) = l.centre.at(s);
-        let m = map.graph.locate(c, Some(l.centre.heading_at(s)), 0.05).unwrap();
+        let m = map
+            .graph
+            .locate(c, Some(l.centre.heading_at(s)), 0.05)
+            .unwrap();
         assert_eq!(m.lanelet, l.id);
     }
     // A route across the town exists along successors.
@@ -113,14 +118,23 @@ fn an_esmini_junction_connects_its_roads_and_its_traffic_light_draws_a_stop_line
     assert!(close(a, b, 0.05), "{a} {b}");
 
     // Road 1 is straight (paramPoly3 with cV ~ 1e-17): lane -1's centre at s = 8.
-    let (x0, y0, h): (f64, f64, f64) = (33.139_257_795_788_83, -1.250_286_313_101_329, 0.192_979_310_617_407_17);
+    let start = map.road("1").unwrap().geometry[0].start;
+    let (x0, y0, h) = (start.x, start.y, start.hdg);
+    assert!(
+        (x0 - 33.139_258).abs() < 1e-6
+            && (y0 + 1.250_286).abs() < 1e-6
+            && (h - 0.192_979).abs() < 1e-6
+    );
     let p = Point2::new(
         x0 + 8.0 * h.cos() + 1.75 * h.sin(),
         y0 + 8.0 * h.sin() - 1.75 * h.cos(),
     );
     let m = map.graph.locate(p, Some(h), 0.1).unwrap();
     assert_eq!(m.lanelet, map.lanelet("1", 0, -1).unwrap());
-    assert!(m.offset.abs() < 1e-6 && (m.width - 3.5).abs() < 1e-6, "{m:?}");
+    assert!(
+        m.offset.abs() < 1e-6 && (m.width - 3.5).abs() < 1e-6,
+        "{m:?}"
+    );
 
     // Signal 1: a traffic light on road 3 at s = 109, for traffic along the reference line.
     let sig = map.signals.iter().find(|s| s.id == "1").unwrap();
@@ -217,7 +231,10 @@ fn each_reference_line_kind_lands_where_its_closed_form_says() {
     // Line.
     let (map, end) = reference_end("<line/>", 50.0);
     assert!(close(end, local(50.0, 0.0), 1e-9));
-    assert_eq!(map.header.offset.map(|o| (o.x, o.y, o.hdg)), Some((10.0, 20.0, 0.5)));
+    assert_eq!(
+        map.header.offset.map(|o| (o.x, o.y, o.hdg)),
+        Some((10.0, 20.0, 0.5))
+    );
     let l = map.graph.get(lanelet_id(1, 0, -1)).unwrap();
     assert!((l.speed_limit.unwrap() - 50.0 / 3.6).abs() < 1e-12);
     // About a point per metre, end included.
@@ -274,7 +291,11 @@ fn each_reference_line_kind_lands_where_its_closed_form_says() {
 #[test]
 fn a_widening_lane_follows_its_width_polynomial() {
     let w = r#"<width sOffset="0" a="3" b="0.02" c="0" d="0"/><width sOffset="50" a="4" b="0" c="0.001" d="-0.00001"/>"#;
-    let map = parse(&road_file("<line/>", 100.0, w), &OpenDriveOptions::default()).unwrap();
+    let map = parse(
+        &road_file("<line/>", 100.0, w),
+        &OpenDriveOptions::default(),
+    )
+    .unwrap();
     let l = map.graph.get(lanelet_id(1, 0, -1)).unwrap();
     for (s, want) in [
         (20.0, 3.0 + 0.02 * 20.0),
@@ -340,11 +361,7 @@ fn broken_files_are_refused_with_the_element_and_line() {
     let cut = &town[..town.len() / 2];
     assert!(matches!(parse(cut, &opts), Err(ReadError::Xml { .. })));
     // NaN width on Road 0's lane 3 (line 36).
-    let nan = town.replacen(
-        r#"a="4.0000000000000009e+0""#,
-        r#"a="NaN""#,
-        1,
-    );
+    let nan = town.replacen(r#"a="4.0000000000000009e+0""#, r#"a="NaN""#, 1);
     let (el, line, reason) = element_at(parse(&nan, &opts).unwrap_err());
     assert_eq!((el.as_str(), line), ("width", 36));
     assert!(reason.contains("not finite"), "{reason}");
@@ -355,7 +372,11 @@ fn broken_files_are_refused_with_the_element_and_line() {
     assert!(reason.contains("unknown geometry"));
     // A lane link to a lane the next road does not have.
     let fab = data("fabriksgatan_traffic_lights.xodr");
-    let junction_line = fab.lines().position(|l| l.contains("<connection id=\"0\"")).unwrap() as u32 + 1;
+    let junction_line = fab
+        .lines()
+        .position(|l| l.contains("<connection id=\"0\""))
+        .unwrap() as u32
+        + 1;
     let missing_road = fab.replacen(
         r#"incomingRoad="0" connectingRoad="8""#,
         r#"incomingRoad="0" connectingRoad="99""#,
@@ -365,7 +386,11 @@ fn broken_files_are_refused_with_the_element_and_line() {
     assert_eq!((el.as_str(), line), ("connection", junction_line));
     assert!(reason.contains("`99`"), "{reason}");
     let link_line = junction_line + 1;
-    let missing_lane = fab.replacen(r#"<laneLink from="1" to="-1"/>"#, r#"<laneLink from="1" to="-7"/>"#, 1);
+    let missing_lane = fab.replacen(
+        r#"<laneLink from="1" to="-1"/>"#,
+        r#"<laneLink from="1" to="-7"/>"#,
+        1,
+    );
     let (el, line, reason) = element_at(parse(&missing_lane, &opts).unwrap_err());
     assert_eq!((el.as_str(), line), ("laneLink", link_line));
     assert!(reason.contains("lane -7"), "{reason}");

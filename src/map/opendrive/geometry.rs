@@ -222,7 +222,10 @@ impl<'a> Poly3Table<'a> {
             self.rows.push((u + h, len + add));
         }
         let k = self.rows.partition_point(|&(_, len)| len < s);
-        match (k.checked_sub(1).and_then(|j| self.rows.get(j)), self.rows.get(k)) {
+        match (
+            k.checked_sub(1).and_then(|j| self.rows.get(j)),
+            self.rows.get(k),
+        ) {
             (Some(&(u0, l0)), Some(&(u1, l1))) if l1 > l0 => u0 + (u1 - u0) * (s - l0) / (l1 - l0),
             (_, Some(&(u1, _))) => u1,
             (Some(&(u0, _)), None) => u0,

@@ -881,8 +881,7 @@ pub fn parse(text: &str, options: &OpenDriveOptions) -> Result<OpenDriveMap, Rea
                 right_t.push(a);
                 left_t.push(b);
             }
-            for (lanes_side, ts, sign) in [(&sec.right, &right_t, -1i64), (&sec.left, &left_t, 1)]
-            {
+            for (lanes_side, ts, sign) in [(&sec.right, &right_t, -1i64), (&sec.left, &left_t, 1)] {
                 for (k, l) in lanes_side.iter().enumerate() {
                     if !kept_type(l.kind) {
                         continue;
@@ -944,7 +943,11 @@ pub fn parse(text: &str, options: &OpenDriveOptions) -> Result<OpenDriveMap, Rea
         let higher = (ri, si, step_id(1));
         let lower = (ri, si, step_id(-1));
         let fwd = r.forward(lane);
-        let (left, right) = if fwd { (higher, lower) } else { (lower, higher) };
+        let (left, right) = if fwd {
+            (higher, lower)
+        } else {
+            (lower, higher)
+        };
         let neighbour = |key: Key| {
             index.get(&key).and_then(|&k| {
                 specs.get(k).map(|s| Neighbour {
@@ -968,7 +971,10 @@ pub fn parse(text: &str, options: &OpenDriveOptions) -> Result<OpenDriveMap, Rea
     };
     let find_lane = |ri: usize, si: usize, lane: i64, at: Node| -> Result<Key, ReadError> {
         let r = roads.get(ri);
-        match r.and_then(|r| r.sections.get(si)).and_then(|s| s.lane(lane)) {
+        match r
+            .and_then(|r| r.sections.get(si))
+            .and_then(|s| s.lane(lane))
+        {
             Some(_) => Ok((ri, si, lane)),
             None => Err(element_error(
                 FORMAT,
@@ -1060,9 +1066,7 @@ pub fn parse(text: &str, options: &OpenDriveOptions) -> Result<OpenDriveMap, Rea
             let (Some(inc), Some(con)) = (roads.get(incoming), roads.get(connecting)) else {
                 continue;
             };
-            let at_junction = |l: &Option<Link>| {
-                matches!(l, Some(Link { target: LinkTarget::Junction(id), .. }) if *id == jid)
-            };
+            let at_junction = |l: &Option<Link>| matches!(l, Some(Link { target: LinkTarget::Junction(id), .. }) if *id == jid);
             let inc_end = match (at_junction(&inc.predecessor), at_junction(&inc.successor)) {
                 (true, false) => End::Start,
                 (false, true) => End::End,
@@ -1279,7 +1283,8 @@ fn place_stop_line(
                 "+" => fwd,
                 "-" => !fwd,
                 _ => true,
-            } && (valid.is_empty() || valid.iter().any(|&(a, b)| (a..=b).contains(&l.id)));
+            } && (valid.is_empty()
+                || valid.iter().any(|&(a, b)| (a..=b).contains(&l.id)));
             let Some(spec) = index.get(&(ri, si, l.id)).and_then(|&j| specs.get_mut(j)) else {
                 continue;
             };
