@@ -11,6 +11,7 @@ mod corridor;
 mod error;
 mod graph;
 mod id;
+pub mod opendrive;
 mod polyline;
 pub mod read;
 
