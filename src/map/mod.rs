@@ -9,6 +9,7 @@
 mod error;
 mod graph;
 mod id;
+pub mod lanelet2;
 mod polyline;
 pub mod read;
 
