@@ -31,7 +31,7 @@
 //! * **Stop lines** come from the `ref_line` of a traffic light the lanelet refers to, of a
 //!   right-of-way element that lists it as `yield`, of an all-way stop listing it, or of a
 //!   stop or give-way sign it refers to; of several ref lines the one nearest the lanelet's
-//!   end is taken, and of several elements the first in the file. A stop line is given only
+//!   end is taken, and of several elements the first in the file that has a ref line. A stop line is given only
 //!   to the lanelet in its bounds' direction (not to a two-way lanelet's twin).
 //!
 //! Only lanelets vehicles drive on become lanes of the graph: the subtypes in
@@ -397,7 +397,9 @@ fn middle(points: &[Point2<f64>]) -> Option<Point2<f64>> {
 
 /// Signed distance of `p` from `line` (positive on its left), if the line has length.
 fn side_of(line: &[Point2<f64>], p: Point2<f64>) -> Option<f64> {
-    Polyline::new(line.to_vec()).ok().map(|l| l.project(&p).offset)
+    Polyline::new(line.to_vec())
+        .ok()
+        .map(|l| l.project(&p).offset)
 }
 
 /// Reads a Lanelet2 OSM map.
@@ -405,11 +407,7 @@ pub fn parse(text: &str, options: &Lanelet2Options) -> Result<Lanelet2Map, ReadE
     let doc = parse_xml(FORMAT, text)?;
     let root = doc.root_element();
     if root.tag_name().name() != "osm" {
-        return Err(element_error(
-            FORMAT,
-            root,
-            "the root element is not <osm>",
-        ));
+        return Err(element_error(FORMAT, root, "the root element is not <osm>"));
     }
     let node_count = children(root, "node").count();
     if node_count > MAX_NODES {
@@ -438,7 +436,8 @@ pub fn parse(text: &str, options: &Lanelet2Options) -> Result<Lanelet2Map, ReadE
     let (points, origin) = read_nodes(root, node_count, options)?;
     let ways = read_ways(root, &points)?;
     let point_of = |id: &i64| points.get(id).copied();
-    let way_points = |w: &Way| -> Vec<Point2<f64>> { w.nodes.iter().filter_map(point_of).collect() };
+    let way_points =
+        |w: &Way| -> Vec<Point2<f64>> { w.nodes.iter().filter_map(point_of).collect() };
 
     // Lanelets and regulatory elements.
     let mut file_lanelets: Vec<FileLanelet> = Vec::new();
@@ -555,7 +554,10 @@ pub fn parse(text: &str, options: &Lanelet2Options) -> Result<Lanelet2Map, ReadE
             element_error(
                 FORMAT,
                 m.node,
-                format!("the ref_line names way {}, which the map does not hold", m.id),
+                format!(
+                    "the ref_line names way {}, which the map does not hold",
+                    m.id
+                ),
             )
         })?;
         let pts = way_points(w);
@@ -692,9 +694,7 @@ fn read_nodes(
                 return Err(element_error(
                     FORMAT,
                     n,
-                    format!(
-                        "node {id} lacks local_x or local_y, which the map's first node has"
-                    ),
+                    format!("node {id} lacks local_x or local_y, which the map's first node has"),
                 ));
             };
             Point2::new(
@@ -715,9 +715,7 @@ fn read_nodes(
                 Some(e) => e,
                 None => {
                     let o = match options.origin {
-                        Some((la, lo))
-                            if la.is_finite() && lo.is_finite() && la.abs() <= 90.0 =>
-                        {
+                        Some((la, lo)) if la.is_finite() && lo.is_finite() && la.abs() <= 90.0 => {
                             (la, lo)
                         }
                         Some((la, lo)) => {
@@ -771,17 +769,24 @@ fn read_ways<'a, 'input>(
             nodes.push(r);
         }
         if ways.insert(id, Way { node: w, nodes }).is_some() {
-            return Err(element_error(FORMAT, w, format!("way {id} is defined twice")));
+            return Err(element_error(
+                FORMAT,
+                w,
+                format!("way {id} is defined twice"),
+            ));
         }
     }
     Ok(ways)
 }
 
+/// Each reversed twin and the two-way lanelet it reverses.
+type Twins = Vec<(LaneletId, LaneletId)>;
+
 /// Lanelets of the graph (with twins), their topology and rules; and the twins.
 fn build_specs(
     file: &[FileLanelet],
     regulatory: &[RegulatoryElement],
-) -> Result<(Vec<LaneletSpec>, Vec<(LaneletId, LaneletId)>), ReadError> {
+) -> Result<(Vec<LaneletSpec>, Twins), ReadError> {
     // Directed lanelets: each file lanelet, then the twins of the two-way ones.
     let all_positive = file.iter().all(|l| l.id.0 > 0);
     let mut next_id = file.iter().map(|l| l.id.0).max().unwrap_or(0);
@@ -903,7 +908,11 @@ fn build_specs(
     }
     let neighbour = |k: usize, side: S| -> Option<Neighbour> {
         let d = &directed[k];
-        let (way, fwd) = if side == S::L { d.left_way } else { d.right_way };
+        let (way, fwd) = if side == S::L {
+            d.left_way
+        } else {
+            d.right_way
+        };
         let other = if side == S::L { S::R } else { S::L };
         let cands = by_way.get(&way)?;
         let pick = |want_side: S, want_fwd: bool| {
@@ -928,6 +937,13 @@ fn build_specs(
     // Rules: the lanelet (file id) each speed limit and stop line applies to.
     let mut limit_of: HashMap<LaneletId, f64> = HashMap::new();
     let mut lines_of: HashMap<LaneletId, Vec<RefLine>> = HashMap::new();
+    // The first element that gives a lanelet a line decides; one without lines (a traffic
+    // light or right of way whose stop line is the lanelet's end) leaves it to the next.
+    let mut add_lines = |l: LaneletId, lines: &[RefLine]| {
+        if !lines.is_empty() {
+            lines_of.entry(l).or_insert_with(|| lines.to_vec());
+        }
+    };
     for r in regulatory {
         match r {
             RegulatoryElement::SpeedLimit {
@@ -945,7 +961,7 @@ fn build_specs(
                 ..
             } => {
                 for l in lanelets {
-                    lines_of.entry(*l).or_insert_with(|| ref_lines.clone());
+                    add_lines(*l, ref_lines);
                 }
             }
             RegulatoryElement::RightOfWay {
@@ -959,7 +975,7 @@ fn build_specs(
                 ..
             } => {
                 for l in yield_to_others {
-                    lines_of.entry(*l).or_insert_with(|| ref_lines.clone());
+                    add_lines(*l, ref_lines);
                 }
             }
             RegulatoryElement::TrafficSign {
@@ -969,7 +985,7 @@ fn build_specs(
                 ..
             } if is_stop_sign(sign) => {
                 for l in lanelets {
-                    lines_of.entry(*l).or_insert_with(|| ref_lines.clone());
+                    add_lines(*l, ref_lines);
                 }
             }
             _ => {}
@@ -1051,7 +1067,10 @@ mod tests {
         let s = 49f64.to_radians().sin();
         let expected = WGS84_A * 49f64.to_radians().cos() / (1.0 - e2 * s * s).sqrt()
             * (1.0 / 60.0f64).to_radians();
-        assert!((length(&q.coords) - expected).abs() < 1e-3, "{q} {expected}");
+        assert!(
+            (length(&q.coords) - expected).abs() < 1e-3,
+            "{q} {expected}"
+        );
     }
 
     const SMALL: &str = r#"<?xml version="1.0"?>
