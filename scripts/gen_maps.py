@@ -1,0 +1,433 @@
+#!/usr/bin/env python3
+"""Writes the road maps in params/maps/ in two formats, Lanelet2 OSM (local_x/local_y) and
+CommonRoad 2020a XML, from one description of each map, so that both formats hold the same
+lanelets with the same ids.
+
+Deterministic: the same run writes the same bytes. Standard library only.
+
+    python3 scripts/gen_maps.py [OUT_DIR]     # default params/maps
+
+Topology is derived once, here, the way a Lanelet2 reader derives it: a lanelet follows
+another when its bounds start where the other's end; two lanelets are neighbours when they
+share a bound (the same points; run the same way, the same direction of traffic, run the
+other way, oncoming). The CommonRoad files state it explicitly.
+"""
+
+import math
+import os
+import sys
+
+# Latitude and longitude written beside local_x/local_y (Autoware writes both; readers of
+# local_x/local_y ignore them). An approximation about this origin, good to a few cm here.
+ORIGIN = (49.0, 8.4)
+
+
+def latlon(x, y):
+    a, f = 6378137.0, 1 / 298.257223563
+    e2 = f * (2 - f)
+    lat0 = math.radians(ORIGIN[0])
+    s = math.sin(lat0)
+    m = a * (1 - e2) / (1 - e2 * s * s) ** 1.5  # meridian radius of curvature
+    n = a / math.sqrt(1 - e2 * s * s)  # prime vertical radius of curvature
+    return ORIGIN[0] + math.degrees(y / m), ORIGIN[1] + math.degrees(x / (n * math.cos(lat0)))
+
+
+class Lanelet:
+    def __init__(self, lid, left, right, kind, speed_kmh, left_marking="dashed",
+                 right_marking="dashed", cr_type="highway"):
+        self.id = lid
+        self.left = [(round(x, 4), round(y, 4)) for x, y in left]
+        self.right = [(round(x, 4), round(y, 4)) for x, y in right]
+        self.kind = kind  # Lanelet2 subtype
+        self.speed_kmh = speed_kmh
+        self.left_marking = left_marking
+        self.right_marking = right_marking
+        self.cr_type = cr_type
+        self.stop_line = None  # (p, q)
+        self.succ = []
+        self.pred = []
+        self.adj_left = None  # (id, same_direction)
+        self.adj_right = None
+
+
+class Map:
+    def __init__(self, name, tags, description):
+        self.name = name
+        self.tags = tags
+        self.description = description
+        self.lanelets = []
+        self.right_of_way = []  # (id, right_of_way ids, yield ids, stop line, sign pos, sign)
+        self.intersections = []  # list of incomings: (incoming ids, right, straight, left)
+
+    def add(self, lanelet):
+        self.lanelets.append(lanelet)
+        return lanelet
+
+    def derive_topology(self):
+        def key(p):
+            return (round(p[0], 3), round(p[1], 3))
+
+        for a in self.lanelets:
+            for b in self.lanelets:
+                if a is b:
+                    continue
+                if key(a.left[-1]) == key(b.left[0]) and key(a.right[-1]) == key(b.right[0]):
+                    a.succ.append(b.id)
+                    b.pred.append(a.id)
+
+        def line(points):
+            return tuple(key(p) for p in points)
+
+        for a in self.lanelets:
+            for side in ("left", "right"):
+                mine = line(getattr(a, side))
+                other = "right" if side == "left" else "left"
+                found = None
+                for b in self.lanelets:
+                    if b is a:
+                        continue
+                    if line(getattr(b, other)) == mine:
+                        found = (b.id, True)
+                        break
+                if found is None:
+                    for b in self.lanelets:
+                        if b is not a and line(getattr(b, side)) == mine[::-1]:
+                            found = (b.id, False)
+                            break
+                setattr(a, "adj_" + side, found)
+
+
+def arc(cx, cy, r, a0, a1, n=16):
+    return [(cx + r * math.cos(a0 + (a1 - a0) * k / n), cy + r * math.sin(a0 + (a1 - a0) * k / n))
+            for k in range(n + 1)]
+
+
+def straight(p, q, n=1):
+    return [(p[0] + (q[0] - p[0]) * k / n, p[1] + (q[1] - p[1]) * k / n) for k in range(n + 1)]
+
+
+# --- paper_highway -----------------------------------------------------------------------
+
+def paper_highway():
+    m = Map("paper_highway", ["highway", "multi_lane"],
+            "The paper's straight highway: 3 lanes of 5 m, 1000 m long, in 100 m lanelets; "
+            "lane 1 (ids 101-110) is the rightmost, lane 3 (301-310) the leftmost; 130 km/h.")
+    w, seg, n_seg = 5.0, 100.0, 10
+    for lane in range(3):
+        for j in range(n_seg):
+            x0, x1 = j * seg, (j + 1) * seg
+            right = straight((x0, lane * w), (x1, lane * w), 10)
+            left = straight((x0, (lane + 1) * w), (x1, (lane + 1) * w), 10)
+            m.add(Lanelet(100 * (lane + 1) + j + 1, left, right, "highway", 130,
+                          left_marking="solid" if lane == 2 else "dashed",
+                          right_marking="solid" if lane == 0 else "dashed"))
+    return m
+
+
+# --- motorway_ramps ----------------------------------------------------------------------
+
+R_MOTORWAY = 1500.0
+W_MOTORWAY = 3.75
+STATIONS = [0, 100, 200, 300, 350, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200]
+
+
+def on_curve(s, d):
+    """A point at arc length s along the right edge of the rightmost lane, d to its left."""
+    r = R_MOTORWAY - d
+    a = s / R_MOTORWAY
+    return (r * math.sin(a), R_MOTORWAY - r * math.cos(a))
+
+
+def band(s0, s1, d_right, d_left, shift=lambda s: 0.0, step=5.0):
+    n = max(1, int(round((s1 - s0) / step)))
+    ss = [s0 + (s1 - s0) * k / n for k in range(n + 1)]
+    return ([on_curve(s, d_left - shift(s)) for s in ss], [on_curve(s, d_right - shift(s)) for s in ss])
+
+
+def motorway_ramps():
+    m = Map("motorway_ramps", ["highway", "multi_lane", "merging_lanes", "lane_drop"],
+            "A motorway curving left on a 1500 m radius, 4 lanes of 3.75 m, 1200 m long. "
+            "Lanes 1-3 (ids 2xx, 3xx, 4xx, rightmost first) run the whole length, 13 lanelets "
+            "each (a split at 350 m where the on-ramp ends); lane 4 (5xx) is dropped at 900 m "
+            "(lanelet 510 has no successor). The on-ramp 101 joins from the right over "
+            "0-100 m, then runs beside lane 1 as an acceleration lane (102-104, left neighbour "
+            "lane 1) and ends at 350 m, 250 m after joining (lanelet 104 has no successor). "
+            "The off-ramp 601-602 leaves lane 1 to the right at 600 m (lanelet 207 has two "
+            "successors, 208 and 601). 120 km/h on the motorway, 80 km/h on the ramps.")
+    W = W_MOTORWAY
+    n = len(STATIONS) - 1
+    for lane in range(4):
+        last = n if lane < 3 else 10  # lane 4 ends at 900 m
+        for j in range(last):
+            left, right = band(STATIONS[j], STATIONS[j + 1], lane * W, (lane + 1) * W)
+            lm = "solid" if lane == 3 or (lane == 2 and j >= 10) else "dashed"
+            rm = "solid" if lane == 0 and not (1 <= j <= 3) else "dashed"
+            m.add(Lanelet(100 * (lane + 2) + j + 1, left, right, "highway", 120,
+                          left_marking=lm, right_marking=rm, cr_type="mainCarriageWay"))
+    # On-ramp: converges from 12 m right of its lane over the first 100 m, then 250 m beside
+    # lane 1 until it ends at 350 m.
+    left, right = band(0, 100, -W, 0, shift=lambda s: 12.0 * (1 - s / 100.0) ** 2)
+    m.add(Lanelet(101, left, right, "highway", 80, left_marking="solid",
+                  right_marking="solid", cr_type="accessRamp"))
+    for j in (1, 2, 3):
+        left, right = band(STATIONS[j], STATIONS[j + 1], -W, 0)
+        m.add(Lanelet(101 + j, left, right, "highway", 80, left_marking="dashed",
+                      right_marking="solid", cr_type="accessRamp"))
+    # Off-ramp: leaves lane 1 at 600 m, 7.5 m to the right at 800 m, 15 m at 900 m.
+    left, right = band(600, 800, 0, W, shift=lambda s: 7.5 * ((s - 600) / 200.0) ** 2)
+    m.add(Lanelet(601, left, right, "highway", 80, left_marking="solid",
+                  right_marking="solid", cr_type="exitRamp"))
+    left, right = band(800, 900, 0, W, shift=lambda s: 7.5 + 0.075 * (s - 800))
+    m.add(Lanelet(602, left, right, "highway", 80, left_marking="solid",
+                  right_marking="solid", cr_type="exitRamp"))
+    return m
+
+
+# --- t_junction --------------------------------------------------------------------------
+
+def t_junction():
+    m = Map("t_junction", ["urban", "intersection", "turn_left", "turn_right"],
+            "A T-junction. The priority road runs east-west, one 3.5 m lane each way "
+            "(eastbound 11-13 south of y = 0, westbound 21-23 north of it), from x = -60 to "
+            "60 m; the junction spans x in [-10, 10]. The side road comes from the south "
+            "(northbound 31, southbound 32, either side of x = 0) and must give way: 31 has a "
+            "stop line across its end at y = -10 and a stop sign; in Lanelet2 a right_of_way "
+            "element gives 11 and 21 the right of way over 31. Turns: 41 (31 right into 13), "
+            "42 (31 left into 23), 43 (21 left into 32), 44 (11 right into 32). 50 km/h on the "
+            "priority road, 30 km/h on the side road and the turns.")
+    w, far, j = 3.5, 60.0, 10.0
+    # Eastbound: left bound y = 0, right bound y = -w.
+    for k, (x0, x1) in enumerate([(-far, -j), (-j, j), (j, far)]):
+        m.add(Lanelet(11 + k, straight((x0, 0), (x1, 0), 5), straight((x0, -w), (x1, -w), 5),
+                      "road", 50, left_marking="solid", right_marking="solid",
+                      cr_type="urban"))
+    # Westbound: left bound y = 0, right bound y = w, running west.
+    for k, (x0, x1) in enumerate([(far, j), (j, -j), (-j, -far)]):
+        m.add(Lanelet(21 + k, straight((x0, 0), (x1, 0), 5), straight((x0, w), (x1, w), 5),
+                      "road", 50, left_marking="solid", right_marking="solid",
+                      cr_type="urban"))
+    # Side road: northbound x in [0, w] (left bound x = 0), southbound x in [-w, 0].
+    north = m.add(Lanelet(31, straight((0, -far), (0, -j), 5), straight((w, -far), (w, -j), 5),
+                          "road", 30, left_marking="solid", right_marking="solid",
+                          cr_type="urban"))
+    north.stop_line = ((0.0, -j), (w, -j))
+    m.add(Lanelet(32, straight((0, -j), (0, -far), 5), straight((-w, -j), (-w, -far), 5),
+                  "road", 30, left_marking="solid", right_marking="solid", cr_type="urban"))
+    h = math.pi / 2
+    # 41: north -> east (right turn), about (j, -j).
+    m.add(Lanelet(41, arc(j, -j, j, math.pi, h), arc(j, -j, j - w, math.pi, h), "road", 30,
+                  left_marking="no_marking", right_marking="no_marking", cr_type="intersection"))
+    # 42: north -> west (left turn), about (-j, -j).
+    m.add(Lanelet(42, arc(-j, -j, j, 0, h), arc(-j, -j, j + w, 0, h), "road", 30,
+                  left_marking="no_marking", right_marking="no_marking", cr_type="intersection"))
+    # 43: west -> south (left turn), about (j, -j).
+    m.add(Lanelet(43, arc(j, -j, j, h, math.pi), arc(j, -j, j + w, h, math.pi), "road", 30,
+                  left_marking="no_marking", right_marking="no_marking", cr_type="intersection"))
+    # 44: east -> south (right turn), about (-j, -j).
+    m.add(Lanelet(44, arc(-j, -j, j, h, 0), arc(-j, -j, j - w, h, 0), "road", 30,
+                  left_marking="no_marking", right_marking="no_marking", cr_type="intersection"))
+    m.right_of_way.append({"id": 9001, "right_of_way": [11, 21], "yield": [31],
+                           "stop_line": north.stop_line, "sign_pos": (w + 1.0, -j - 1.0),
+                           "sign": "de206"})
+    m.intersections.append([
+        ([11], [44], [12], []),
+        ([21], [], [22], [43]),
+        ([31], [41], [], [42]),
+    ])
+    return m
+
+
+# --- writers -----------------------------------------------------------------------------
+
+def fmt(v):
+    s = "%.4f" % v
+    return "0.0000" if s == "-0.0000" else s
+
+
+def write_lanelet2(m, path):
+    nodes = {}  # key -> id
+    node_order = []
+    ways = {}  # tuple of node ids -> way id
+    way_order = []  # (id, node ids, tags)
+    next_node, next_way = [1], [10001]
+
+    def node(p):
+        k = (round(p[0], 3), round(p[1], 3))
+        if k not in nodes:
+            nodes[k] = next_node[0]
+            node_order.append((next_node[0], p))
+            next_node[0] += 1
+        return nodes[k]
+
+    def way(points, tags):
+        ids = tuple(node(p) for p in points)
+        if ids in ways:
+            return ways[ids]
+        if ids[::-1] in ways:
+            return ways[ids[::-1]]
+        ways[ids] = next_way[0]
+        way_order.append((next_way[0], ids, tags))
+        next_way[0] += 1
+        return ways[ids]
+
+    def bound_tags(marking):
+        if marking == "no_marking":
+            return [("type", "virtual")]
+        return [("type", "line_thin"), ("subtype", marking)]
+
+    relations = []
+    regs_of = {}
+    regs = []
+    for r in m.right_of_way:
+        stop = way(list(r["stop_line"]), [("type", "stop_line")])
+        sx, sy = r["sign_pos"]
+        sign = way([(sx, sy), (sx + 0.6, sy)], [("type", "traffic_sign"), ("subtype", r["sign"])])
+        members = [("way", stop, "ref_line"), ("way", sign, "refers")]
+        members += [("relation", lid, "right_of_way") for lid in r["right_of_way"]]
+        members += [("relation", lid, "yield") for lid in r["yield"]]
+        regs.append((r["id"], members, [("subtype", "right_of_way"),
+                                        ("type", "regulatory_element")]))
+        for lid in r["right_of_way"] + r["yield"]:
+            regs_of.setdefault(lid, []).append(r["id"])
+    for ll in m.lanelets:
+        left = way(ll.left, bound_tags(ll.left_marking))
+        right = way(ll.right, bound_tags(ll.right_marking))
+        members = [("way", left, "left"), ("way", right, "right")]
+        members += [("relation", rid, "regulatory_element") for rid in regs_of.get(ll.id, [])]
+        speed = ("%d" % ll.speed_kmh) if m.name == "paper_highway" else ("%d km/h" % ll.speed_kmh)
+        tags = [("location", "urban" if ll.kind == "road" else "nonurban"),
+                ("one_way", "yes"), ("participant:vehicle", "yes"),
+                ("speed_limit", speed), ("subtype", ll.kind), ("type", "lanelet")]
+        relations.append((ll.id, members, tags))
+
+    out = ['<?xml version="1.0" encoding="UTF-8"?>',
+           '<osm version="0.6" generator="pgame scripts/gen_maps.py">']
+    for nid, p in node_order:
+        lat, lon = latlon(*p)
+        out.append('  <node id="%d" lat="%.11f" lon="%.11f">' % (nid, lat, lon))
+        out.append('    <tag k="local_x" v="%s"/>' % fmt(p[0]))
+        out.append('    <tag k="local_y" v="%s"/>' % fmt(p[1]))
+        out.append('    <tag k="ele" v="0.0000"/>')
+        out.append('  </node>')
+    for wid, ids, tags in way_order:
+        out.append('  <way id="%d">' % wid)
+        out += ['    <nd ref="%d"/>' % i for i in ids]
+        out += ['    <tag k="%s" v="%s"/>' % kv for kv in tags]
+        out.append('  </way>')
+    for rid, members, tags in relations + regs:
+        out.append('  <relation id="%d">' % rid)
+        out += ['    <member type="%s" ref="%d" role="%s"/>' % mem for mem in members]
+        out += ['    <tag k="%s" v="%s"/>' % kv for kv in tags]
+        out.append('  </relation>')
+    out.append('</osm>')
+    with open(path, "w", encoding="utf-8", newline="\n") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def write_commonroad(m, path):
+    out = ['<?xml version="1.0" encoding="UTF-8"?>',
+           '<commonRoad timeStepSize="0.1" commonRoadVersion="2020a" author="pgame" '
+           'affiliation="pgame" source="pgame scripts/gen_maps.py" benchmarkID="ZAM_%s-1_1_T-1" '
+           'date="2024-01-01">' % "".join(p.capitalize() for p in m.name.split("_")),
+           '  <location>', '    <geoNameId>-999</geoNameId>',
+           '    <gpsLatitude>999</gpsLatitude>', '    <gpsLongitude>999</gpsLongitude>',
+           '  </location>', '  <scenarioTags>']
+    out += ['    <%s/>' % t for t in m.tags]
+    out.append('  </scenarioTags>')
+    # One speed-limit sign per speed, ids from 801; stop and priority signs from 901.
+    speeds = sorted({ll.speed_kmh for ll in m.lanelets})
+    speed_sign = {v: 801 + k for k, v in enumerate(speeds)}
+    stop_sign, priority_sign = {}, {}
+    signs = []
+    for k, r in enumerate(m.right_of_way):
+        sid = 901 + 2 * k
+        for lid in r["yield"]:
+            stop_sign[lid] = sid
+        for lid in r["right_of_way"]:
+            priority_sign[lid] = sid + 1
+        signs.append((sid, "206", None, r["sign_pos"]))
+        signs.append((sid + 1, "306", None, None))
+    first_of_speed = {}
+    for ll in m.lanelets:
+        first_of_speed.setdefault(ll.speed_kmh, ll.left[0])
+
+    def points(pts, indent):
+        res = []
+        for x, y in pts:
+            res += [indent + '<point>', indent + '  <x>%s</x>' % fmt(x),
+                    indent + '  <y>%s</y>' % fmt(y), indent + '</point>']
+        return res
+
+    for ll in m.lanelets:
+        out.append('  <lanelet id="%d">' % ll.id)
+        for side, pts, mark in (("leftBound", ll.left, ll.left_marking),
+                                ("rightBound", ll.right, ll.right_marking)):
+            out.append('    <%s>' % side)
+            out += points(pts, "      ")
+            out.append('      <lineMarking>%s</lineMarking>' % mark)
+            out.append('    </%s>' % side)
+        out += ['    <predecessor ref="%d"/>' % i for i in ll.pred]
+        out += ['    <successor ref="%d"/>' % i for i in ll.succ]
+        for side, adj in (("adjacentLeft", ll.adj_left), ("adjacentRight", ll.adj_right)):
+            if adj:
+                out.append('    <%s ref="%d" drivingDir="%s"/>'
+                           % (side, adj[0], "same" if adj[1] else "opposite"))
+        if ll.stop_line:
+            out.append('    <stopLine>')
+            out += points(ll.stop_line, "      ")
+            out.append('      <lineMarking>solid</lineMarking>')
+            if ll.id in stop_sign:
+                out.append('      <trafficSignRef ref="%d"/>' % stop_sign[ll.id])
+            out.append('    </stopLine>')
+        out.append('    <laneletType>%s</laneletType>' % ll.cr_type)
+        out.append('    <userOneWay>vehicle</userOneWay>')
+        out.append('    <trafficSignRef ref="%d"/>' % speed_sign[ll.speed_kmh])
+        for table in (stop_sign, priority_sign):
+            if ll.id in table:
+                out.append('    <trafficSignRef ref="%d"/>' % table[ll.id])
+        out.append('  </lanelet>')
+    for v in speeds:
+        signs.insert(0, (speed_sign[v], "274", v / 3.6, first_of_speed[v]))
+    for sid, code, value, pos in sorted(signs):
+        out.append('  <trafficSign id="%d">' % sid)
+        out.append('    <trafficSignElement>')
+        out.append('      <trafficSignID>%s</trafficSignID>' % code)
+        if value is not None:
+            out.append('      <additionalValue>%.4f</additionalValue>' % value)
+        out.append('    </trafficSignElement>')
+        if pos is not None:
+            out.append('    <position>')
+            out += points([pos], "      ")
+            out.append('    </position>')
+        out.append('    <virtual>%s</virtual>' % ("false" if code == "206" else "true"))
+        out.append('  </trafficSign>')
+    for k, incomings in enumerate(m.intersections):
+        iid = 950 + 10 * k
+        out.append('  <intersection id="%d">' % iid)
+        for n, (inc, right, straight_, left) in enumerate(incomings):
+            out.append('    <incoming id="%d">' % (iid + 1 + n))
+            out += ['      <incomingLanelet ref="%d"/>' % i for i in inc]
+            out += ['      <successorsRight ref="%d"/>' % i for i in right]
+            out += ['      <successorsStraight ref="%d"/>' % i for i in straight_]
+            out += ['      <successorsLeft ref="%d"/>' % i for i in left]
+            out.append('    </incoming>')
+        out.append('  </intersection>')
+    out.append('</commonRoad>')
+    with open(path, "w", encoding="utf-8", newline="\n") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def main():
+    out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "params", "maps")
+    os.makedirs(out_dir, exist_ok=True)
+    for make in (paper_highway, motorway_ramps, t_junction):
+        m = make()
+        m.derive_topology()
+        write_lanelet2(m, os.path.join(out_dir, m.name + ".osm"))
+        write_commonroad(m, os.path.join(out_dir, m.name + ".xml"))
+        print("%s: %d lanelets" % (m.name, len(m.lanelets)))
+
+
+if __name__ == "__main__":
+    main()
