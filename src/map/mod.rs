@@ -1,7 +1,8 @@
 //! Road maps as lane graphs: lanelets (left and right boundary polylines, a centreline, the
 //! width along it), their predecessors and successors, left and right neighbours, speed limits
 //! and stop lines; a spatial index for matching a vehicle to the lanelet it drives on; and the
-//! readers of the map formats users have (CommonRoad XML, Lanelet2 OSM).
+//! readers of the map formats users have (CommonRoad XML, Lanelet2 OSM, OpenDRIVE); and the
+//! corridor that gives a route of the graph to the planner as its multi-lane road.
 //!
 //! Pure like the rest of the library: readers take the file's text, never a path, and refuse
 //! what they cannot read with a typed error naming the element (and the line) at fault.
@@ -11,6 +12,7 @@ mod corridor;
 mod error;
 mod graph;
 mod id;
+pub mod lanelet2;
 pub mod opendrive;
 mod polyline;
 pub mod read;
