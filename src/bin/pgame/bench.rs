@@ -20,7 +20,7 @@ use pgame::solve::reference::DenseReference;
 use pgame::solve::tables::{tie_tolerance, FiniteTables};
 use pgame::solve::{BestResponse, ContinuousPfo, ExactPfo, Solver, Status};
 use serde_json::json;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum BenchGame {
@@ -72,6 +72,11 @@ pub struct BenchArgs {
     /// With --decision: the paper's planner (no envelope, paper's pair term and strategies).
     #[arg(long, requires = "decision")]
     paper_planner: bool,
+    /// Time loading the map FILE (.xml CommonRoad, .osm Lanelet2, .xodr OpenDRIVE) and matching
+    /// --samples vehicle poses to it (points on its lane centrelines, moved sideways by up to
+    /// half a lane, with the lane's heading).
+    #[arg(long, value_name = "FILE")]
+    map: Option<std::path::PathBuf>,
 }
 
 /// CPU time consumed by the calling thread, s (NaN if the clock is unavailable).
@@ -111,6 +116,9 @@ pub fn run(args: BenchArgs) -> Result<()> {
     }
     if args.decision {
         return decision(&args);
+    }
+    if let Some(path) = &args.map {
+        return map_matching(path, &args);
     }
     if args.vehicles == 0 {
         bail!("--vehicles must be >= 1");
@@ -412,6 +420,58 @@ fn decision(args: &BenchArgs) -> Result<()> {
         println!("{out}");
     } else {
         println!("{}", serde_json::to_string_pretty(&out)?);
+    }
+    Ok(())
+}
+
+/// `--map FILE`: load time and the time to match one pose to the map.
+fn map_matching(path: &std::path::Path, args: &BenchArgs) -> Result<()> {
+    use pgame::road::geometry::Point2;
+    use rand::{Rng, SeedableRng};
+    let t0 = Instant::now();
+    let graph = crate::maps::load(path)?;
+    let load_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let lanelets = graph.lanelets();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(args.seed);
+    let poses: Vec<(Point2<f64>, f64)> = (0..args.samples)
+        .map(|_| {
+            let l = &lanelets[rng.gen_range(0..lanelets.len())];
+            let s = rng.gen_range(0.0..=l.length());
+            let (p, h) = l.centre.at(s);
+            let side = rng.gen_range(-0.5..=0.5) * l.width_at(s);
+            (
+                p + pgame::road::geometry::heading_vector(h + std::f64::consts::FRAC_PI_2) * side,
+                h,
+            )
+        })
+        .collect();
+    let mut times_us = Vec::with_capacity(poses.len());
+    let mut matched = 0usize;
+    for (p, h) in &poses {
+        let t = Instant::now();
+        let m = graph.locate(*p, Some(*h), 0.5);
+        times_us.push(t.elapsed().as_secs_f64() * 1e6);
+        matched += usize::from(std::hint::black_box(m).is_some());
+    }
+    times_us.sort_by(f64::total_cmp);
+    let q = |f: f64| times_us[((times_us.len() - 1) as f64 * f).round() as usize];
+    let row = json!({
+        "map": path.display().to_string(),
+        "lanelets": lanelets.len(),
+        "load_ms": load_ms,
+        "samples": poses.len(),
+        "matched": matched,
+        "locate_us_median": q(0.5),
+        "locate_us_p99": q(0.99),
+        "locate_us_max": q(1.0),
+    });
+    if args.json {
+        println!("{row}");
+    } else {
+        println!(
+            "{}: {} lanelets, loaded in {load_ms:.1} ms; {} poses, {matched} matched, locate median {:.2} us, p99 {:.2} us, max {:.2} us",
+            path.display(), lanelets.len(), poses.len(), q(0.5), q(0.99), q(1.0)
+        );
     }
     Ok(())
 }

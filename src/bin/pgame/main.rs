@@ -2,6 +2,7 @@
 //! DDS inspection). Each subcommand lives in its own module next to this file.
 
 mod bench;
+mod maps;
 mod replay;
 mod simulate;
 mod study;
