@@ -25,10 +25,12 @@ use crate::road::geometry::{heading_vector, left_normal, length, Point2};
 use crate::road::{Highway, Segment};
 use thiserror::Error;
 
-/// Length of each fitted arc, m: long enough that a road of a few kilometres is a few hundred
-/// pieces at most (a projection visits every piece), short enough that an arc through two
-/// points of a motorway edge stays within centimetres of it.
-const PIECE: f64 = 20.0;
+/// Lengths of the fitted arcs tried, m, longest first: 20 m keeps a road of a few kilometres
+/// to a few hundred pieces (a projection visits every piece) and follows a motorway's edge to
+/// centimetres; tighter roads need shorter arcs.
+const PIECES: [f64; 4] = [20.0, 10.0, 5.0, 2.5];
+/// A fit this close to the map's edge is kept, m.
+const FIT_TOLERANCE: f64 = 0.2;
 /// How far back along predecessors the spine reaches, m.
 const BEHIND: f64 = 150.0;
 /// Gap between consecutive lanelets of the left edge beyond which it is broken, m.
@@ -140,36 +142,60 @@ impl Corridor {
                 value: f64::NAN,
             })
         })?;
-        let (start, heading, arcs) = fit_arcs(&edge);
-        // The right edge: each arc offset by `width` to the right keeps its centre, so its
-        // curvature is k / (1 + k w) and its length L (1 + k w).
-        let right = start - left_normal(&heading_vector(heading)) * width;
-        let segments = arcs
-            .iter()
-            .map(|&(len, k)| Segment {
-                length: len * (1.0 + k * width),
-                curvature: k / (1.0 + k * width),
-            })
-            .collect();
-        let corridor = Corridor {
-            lanes,
-            lane_width,
-            origin: (right.x, right.y, heading),
-            segments,
-            spine,
-            truncated_at,
-            fit_error: 0.0,
-        };
-        let road = corridor.highway()?;
-        let fit_error = edge
-            .points()
-            .iter()
-            .map(|p| (road.to_frenet(p.x, p.y).d - width).abs())
-            .fold(0.0, f64::max);
-        Ok(Corridor {
-            fit_error,
-            ..corridor
-        })
+        // Arcs of 20 m follow a motorway to centimetres; a tighter road gets shorter arcs
+        // until the fit is within tolerance (or the best one is kept, and said).
+        let mut best: Option<Corridor> = None;
+        let mut refused = None;
+        for piece in PIECES {
+            let (start, heading, arcs) = fit_arcs(&edge, piece);
+            // The right edge: each arc offset by `width` to the right keeps its centre, so its
+            // curvature is k / (1 + k w) and its length L (1 + k w).
+            let right = start - left_normal(&heading_vector(heading)) * width;
+            let segments = arcs
+                .iter()
+                .map(|&(len, k)| Segment {
+                    length: len * (1.0 + k * width),
+                    curvature: k / (1.0 + k * width),
+                })
+                .collect();
+            let mut corridor = Corridor {
+                lanes,
+                lane_width,
+                origin: (right.x, right.y, heading),
+                segments,
+                spine: spine.clone(),
+                truncated_at,
+                fit_error: 0.0,
+            };
+            let road = match corridor.highway() {
+                Ok(road) => road,
+                Err(e) => {
+                    // A right turn tighter than the road is wide folds the offset edge.
+                    refused = Some(e);
+                    continue;
+                }
+            };
+            corridor.fit_error = edge
+                .points()
+                .iter()
+                .map(|p| (road.to_frenet(p.x, p.y).d - width).abs())
+                .fold(0.0, f64::max);
+            let done = corridor.fit_error <= FIT_TOLERANCE;
+            if best
+                .as_ref()
+                .is_none_or(|b| corridor.fit_error < b.fit_error)
+            {
+                best = Some(corridor);
+            }
+            if done {
+                break;
+            }
+        }
+        match (best, refused) {
+            (Some(c), _) => Ok(c),
+            (None, Some(e)) => Err(e.into()),
+            (None, None) => Err(CorridorError::EmptyRoute),
+        }
     }
 
     /// The planner's road.
@@ -220,15 +246,15 @@ fn spine(graph: &LaneGraph, route: &[LaneletId]) -> Result<(Vec<LaneletId>, usiz
     Ok((spine, ego))
 }
 
-/// Circular arcs through points of `edge` about every [`PIECE`] metres, each starting on the
+/// Circular arcs through points of `edge` about every `piece` metres, each starting on the
 /// previous one's end tangent: the start point and heading, and each arc's `(length,
 /// curvature)`. The first heading is the tangent of the circle through the first three
 /// targets, so that a straight edge is one straight line and a circle is followed exactly;
 /// where the curvature changes, the heading error alternates in sign from arc to arc without
 /// growing, and every arc ends on the edge.
-fn fit_arcs(edge: &super::Polyline) -> (Point2<f64>, f64, Vec<(f64, f64)>) {
+fn fit_arcs(edge: &super::Polyline, piece: f64) -> (Point2<f64>, f64, Vec<(f64, f64)>) {
     let total = edge.length();
-    let pieces = (total / PIECE).ceil().max(1.0) as usize;
+    let pieces = (total / piece).ceil().max(1.0) as usize;
     let step = total / pieces as f64;
     let start = edge.first();
     let chord_heading = |a: f64, b: f64| {
