@@ -66,6 +66,14 @@
       lanes: 3
       lane_width: 5.0            # [m]
       length: 100000.0           # [m]
+    # A map instead (.xml CommonRoad, .osm Lanelet2, .xodr OpenDRIVE; not with `scenario`): the
+    # road is the carriageway of the shortest route from map.start to map.goal, and vehicles
+    # come in the map's coordinates (docs/maps.md).
+    # map: params/maps/motorway_ramps.osm
+    # map.start_x: 0.0           # [m]
+    # map.start_y: 0.0           # [m]
+    # map.goal_x: 0.0            # [m]
+    # map.goal_y: 0.0            # [m]
     # (live) interaction_range and weights: built-in defaults 100 m (0 = no limit) and theta =
     # (1, 1, 4) of eq. cost_1. With `scenario`, the scenario's planning_range and weights apply
     # unless set here or with -p; uncomment to force them:

@@ -10,6 +10,7 @@
 pub mod commonroad;
 mod corridor;
 mod error;
+mod formats;
 mod graph;
 mod id;
 pub mod lanelet2;
@@ -19,6 +20,7 @@ pub mod read;
 
 pub use corridor::{Corridor, CorridorError};
 pub use error::MapError;
+pub use formats::{parse_by_extension, MapFileError};
 pub use graph::{
     LaneGraph, LaneMatch, Lanelet, LaneletId, LaneletSpec, Neighbour, Side, MAX_LANELETS,
     MAX_POINTS,

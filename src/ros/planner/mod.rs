@@ -201,8 +201,15 @@ impl Planner {
             name: name.into(),
             reason,
         };
+        let map_road = match cfg.map_road() {
+            Some(road) => Some(road.map_err(|e| bad("map", e))?),
+            None => None,
+        };
         let (env, sim_cfg, default_kind, vehicles) = if cfg.scenario.is_empty() {
-            let road = cfg.highway().map_err(|e| bad("road", e.to_string()))?;
+            let road = match map_road {
+                Some(road) => road,
+                None => cfg.highway().map_err(|e| bad("road", e.to_string()))?,
+            };
             let mut sim_cfg = SimPlannerConfig::default();
             sim_cfg.game.horizon.dt = cfg.decision_period;
             (

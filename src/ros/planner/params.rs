@@ -38,6 +38,11 @@ pub struct PlannerConfig {
     pub lanes: usize,
     pub lane_width: f64,
     pub road_length: f64,
+    /// Map file whose route from `map_start` to `map_goal` is the road (empty = none).
+    pub map: String,
+    /// \[m\] start and goal of the map route, in the map's frame.
+    pub map_start: (f64, f64),
+    pub map_goal: (f64, f64),
     /// Planning horizon steps (the step is `decision_period`).
     pub horizon_steps: usize,
     /// Cost weights theta.
@@ -198,6 +203,46 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
         description: "[m] road length (without a scenario)",
         range: Range::above_zero(1.0e7),
         check: checks::positive,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "map",
+        default: ParamValue::String(String::new()),
+        description: "map file (.xml CommonRoad, .osm Lanelet2, .xodr OpenDRIVE): the road is the carriageway of the shortest route from map.start_x/y to map.goal_x/y, in the map's coordinates (vehicles come in map coordinates); empty = the road.* parameters or the scenario's road. A map that cannot be read stops the node with the reason",
+        range: Range::MaxLen(4096),
+        check: checks::any,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "map.start_x",
+        default: ParamValue::Double(0.0),
+        description: "[m] with `map`: x of the route's start (where the ego starts), in the map's frame",
+        range: Range::closed(-1.0e7, 1.0e7),
+        check: checks::any,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "map.start_y",
+        default: ParamValue::Double(0.0),
+        description: "[m] with `map`: y of the route's start, in the map's frame",
+        range: Range::closed(-1.0e7, 1.0e7),
+        check: checks::any,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "map.goal_x",
+        default: ParamValue::Double(0.0),
+        description: "[m] with `map`: x of the route's goal, in the map's frame",
+        range: Range::closed(-1.0e7, 1.0e7),
+        check: checks::any,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "map.goal_y",
+        default: ParamValue::Double(0.0),
+        description: "[m] with `map`: y of the route's goal, in the map's frame",
+        range: Range::closed(-1.0e7, 1.0e7),
+        check: checks::any,
         read_only: true,
     },
     ParamDecl {
@@ -584,6 +629,9 @@ impl PlannerConfig {
             lanes: usize_of("road.lanes")?,
             lane_width: p.f64("road.lane_width")?,
             road_length: p.f64("road.length")?,
+            map: p.string("map")?,
+            map_start: (p.f64("map.start_x")?, p.f64("map.start_y")?),
+            map_goal: (p.f64("map.goal_x")?, p.f64("map.goal_y")?),
             horizon_steps: usize_of("horizon_steps")?,
             weights: Weights {
                 speed: p.f64("weights.speed")?,
@@ -640,6 +688,12 @@ impl PlannerConfig {
                 ),
             ));
         }
+        if !cfg.map.is_empty() && !cfg.scenario.is_empty() {
+            return Err(ArgsError::BadParameter {
+                name: "map".into(),
+                reason: "a map and a scenario each give the road: set one of them".into(),
+            });
+        }
         if cfg.time_budget >= cfg.decision_period {
             return Err(ArgsError::BadParameter {
                 name: "time_budget".into(),
@@ -654,6 +708,15 @@ impl PlannerConfig {
 
     pub fn highway(&self) -> Result<Highway, crate::GeometryError> {
         Highway::straight(self.lanes, self.lane_width, self.road_length)
+    }
+
+    /// With `map` set: the carriageway of the shortest route from `map_start` to `map_goal`
+    /// as the road ([`crate::map::Corridor`]), or why there is none.
+    pub fn map_road(&self) -> Option<Result<Highway, String>> {
+        if self.map.is_empty() {
+            return None;
+        }
+        Some(map_road(&self.map, self.map_start, self.map_goal))
     }
 }
 
@@ -734,4 +797,32 @@ pub fn apply_scenario_defaults(p: &mut Params) -> Result<Vec<(String, ParamValue
         }
     }
     Ok(set)
+}
+
+/// How far from a lanelet the route's start and goal may lie, m.
+const MAP_POINT_TOLERANCE: f64 = 2.0;
+
+fn map_road(path: &str, start: (f64, f64), goal: (f64, f64)) -> Result<Highway, String> {
+    use crate::map::{parse_by_extension, Corridor};
+    use crate::road::geometry::Point2;
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+    let ext = Path::new(path)
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("");
+    let graph = parse_by_extension(ext, &text).map_err(|e| format!("{path}: {e}"))?;
+    let on_map = |(x, y): (f64, f64), what: &str| {
+        graph
+            .locate(Point2::new(x, y), None, MAP_POINT_TOLERANCE)
+            .map(|m| m.lanelet)
+            .ok_or_else(|| {
+                format!("{path}: the route's {what} ({x}, {y}) lies on no lanelet (within {MAP_POINT_TOLERANCE} m)")
+            })
+    };
+    let (from, to) = (on_map(start, "start")?, on_map(goal, "goal")?);
+    let route = graph.shortest_route(from, to, 50.0).ok_or_else(|| {
+        format!("{path}: lanelet {to} (the goal) cannot be reached from lanelet {from} (the start)")
+    })?;
+    let corridor = Corridor::along(&graph, &route).map_err(|e| format!("{path}: {e}"))?;
+    corridor.highway().map_err(|e| format!("{path}: {e}"))
 }

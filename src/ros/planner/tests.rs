@@ -872,3 +872,114 @@ fn a_hard_brake_reaches_the_command_only_as_the_minimal_risk_action_with_its_cau
     assert!(d.command.acceleration >= -3.0, "{}", d.command.acceleration);
     assert!(!d.status.manoeuvre.starts_with("minimal_risk"));
 }
+
+const MOTORWAY: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/params/maps/motorway_ramps.osm"
+);
+
+/// The centre of lanelet `id` of the motorway map at fraction `f` of its length, and the
+/// lane's heading there.
+fn on_motorway(id: i64, f: f64) -> (f64, f64, f64) {
+    let text = std::fs::read_to_string(MOTORWAY).expect("map");
+    let graph = crate::map::parse_by_extension("osm", &text).expect("lanelet2");
+    let l = graph.get(crate::map::LaneletId(id)).expect("lanelet");
+    let (p, h) = l.centre.at(f * l.length());
+    (p.x, p.y, h)
+}
+
+#[test]
+fn with_a_map_the_road_is_the_routes_carriageway_in_map_coordinates() {
+    // Lane 2 of the curved motorway (lanelets 3xx), from its second piece to its tenth.
+    let (sx, sy, sh) = on_motorway(302, 0.5);
+    let (gx, gy, _) = on_motorway(310, 0.5);
+    let p = Planner::new(cfg_with(&[
+        "-p",
+        &format!("map:={MOTORWAY}"),
+        "-p",
+        &format!("map.start_x:={sx}"),
+        "-p",
+        &format!("map.start_y:={sy}"),
+        "-p",
+        &format!("map.goal_x:={gx}"),
+        "-p",
+        &format!("map.goal_y:={gy}"),
+    ]))
+    .expect("planner");
+    let Environment::Highway(road) = &p.env else {
+        panic!("a map route is a multi-lane road")
+    };
+    assert!(
+        (road.lane_width() - 3.75).abs() < 1e-3,
+        "{}",
+        road.lane_width()
+    );
+    // The ego in map coordinates, heading along its lane, a slower car 40 m ahead of it.
+    let ego = msgs::VehicleState {
+        id: 1,
+        x: sx,
+        y: sy,
+        phi: sh,
+        speed: 25.0,
+        length: 4.5,
+        width: 1.8,
+        lane: msgs::VehicleState::LANE_UNKNOWN,
+        desired_speed: 30.0,
+        station: f64::NAN,
+        ..Default::default()
+    };
+    let f = road.to_frenet(sx, sy);
+    let lane = road.lane_of(f.d);
+    assert!(
+        (f.d - road.lane_center(lane)).abs() < 0.2,
+        "the map's lane centre is the road's: {f:?}"
+    );
+    let (ax, ay) = (sx + 40.0 * sh.cos(), sy + 40.0 * sh.sin());
+    let leader = msgs::VehicleState {
+        id: 2,
+        x: ax,
+        y: ay,
+        phi: sh,
+        speed: 15.0,
+        ..ego.clone()
+    };
+    let d = p.decide(&ego, &[leader], 0.0, None).expect("decision");
+    assert!(d.command.acceleration.is_finite());
+    // The plan follows the map's lanes: every point lies within a lane of the motorway.
+    let text = std::fs::read_to_string(MOTORWAY).expect("map");
+    let graph = crate::map::parse_by_extension("osm", &text).expect("lanelet2");
+    assert!(!d.plan.path.is_empty());
+    for q in &d.plan.path {
+        let m = graph.locate(
+            crate::road::geometry::Point2::new(q.x, q.y),
+            Some(q.heading),
+            0.3,
+        );
+        assert!(m.is_some(), "plan point ({}, {}) is on the map", q.x, q.y);
+    }
+}
+
+#[test]
+fn a_map_that_cannot_be_read_or_routed_stops_the_planner_with_the_reason() {
+    let missing = Planner::new(cfg_with(&["-p", "map:=/nonexistent/map.osm"]));
+    assert!(
+        matches!(&missing, Err(ArgsError::BadParameter { name, reason }) if name == "map" && reason.contains("cannot read"))
+    );
+    let off = Planner::new(cfg_with(&[
+        "-p",
+        &format!("map:={MOTORWAY}"),
+        "-p",
+        "map.start_x:=-5000.0",
+    ]));
+    assert!(
+        matches!(&off, Err(ArgsError::BadParameter { reason, .. }) if reason.contains("lies on no lanelet")),
+        "{:?}",
+        off.err()
+    );
+    let wrong = Planner::new(cfg_with(&["-p", &format!("map:={}", INTERSECTION)]));
+    assert!(
+        matches!(&wrong, Err(ArgsError::BadParameter { reason, .. }) if reason.contains("unknown map format")),
+        "{:?}",
+        wrong.err()
+    );
+}
