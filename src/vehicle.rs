@@ -7,6 +7,8 @@
 //! of the current steering, `beta = atan(l_r/(l_f+l_r) tan delta_f)`, and integrate
 //! position, heading and speed by forward Euler as the paper does.
 
+/// Angles are wrapped by the road geometry's rule, re-exported where vehicle code has used it.
+pub use crate::road::geometry::wrap_angle;
 use crate::road::geometry::{heading_vector, Isometry2, Point2, UnitComplex, Vector2};
 use crate::road::Highway;
 use serde::{Deserialize, Serialize};
@@ -231,23 +233,6 @@ impl LaneDriver {
         let beta = beta_ff - 0.5 * (rel_course - heading_target);
         bike.steer_for_slip(beta)
     }
-}
-
-/// Wraps an angle to (-pi, pi].
-pub fn wrap_angle(a: f64) -> f64 {
-    // Already wrapped (the common case in rollouts): the remainder below would return `a`
-    // unchanged, so skip the division.
-    if a > -std::f64::consts::PI && a <= std::f64::consts::PI {
-        return a;
-    }
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let mut a = a % two_pi;
-    if a > std::f64::consts::PI {
-        a -= two_pi;
-    } else if a <= -std::f64::consts::PI {
-        a += two_pi;
-    }
-    a
 }
 
 #[cfg(test)]

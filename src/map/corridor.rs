@@ -21,7 +21,7 @@
 
 use super::graph::{LaneGraph, LaneletId};
 use crate::error::GeometryError;
-use crate::road::geometry::{heading_vector, left_normal, length, Point2};
+use crate::road::geometry::{heading_vector, left_normal, length, wrap_angle as wrap, Point2};
 use crate::road::{Highway, Segment};
 use thiserror::Error;
 
@@ -76,9 +76,12 @@ impl Corridor {
         // The left edge's lanelet at each spine lanelet: the previous one's successor in the
         // carriageway while there is one (a turn bay opening on the left stays outside), else
         // the carriageway's leftmost lane.
+        let groups: Vec<Vec<LaneletId>> = full
+            .iter()
+            .map(|&id| graph.same_direction_group(id))
+            .collect();
         let mut edge_lanelets: Vec<LaneletId> = Vec::with_capacity(full.len());
-        for &id in &full {
-            let group = graph.same_direction_group(id);
+        for (&id, group) in full.iter().zip(&groups) {
             let tracked = edge_lanelets
                 .last()
                 .and_then(|prev| graph.get(*prev))
@@ -117,10 +120,9 @@ impl Corridor {
         let mut edge: Vec<Point2<f64>> = Vec::new();
         let mut widths = Vec::new();
         let mut lanes = 1;
-        for (&id, &left) in spine.iter().zip(&edge_lanelets[first..last]) {
-            let group = graph.same_direction_group(id);
+        for (group, &left) in groups[first..last].iter().zip(&edge_lanelets[first..last]) {
             lanes = lanes.max(group.len());
-            for g in &group {
+            for g in group {
                 if let Some(l) = graph.get(*g) {
                     widths.push(l.width_at(l.length() / 2.0));
                 }
@@ -290,11 +292,6 @@ fn fit_arcs(edge: &super::Polyline, piece: f64) -> (Point2<f64>, f64, Vec<(f64, 
         h += 2.0 * alpha;
     }
     (start, heading0, arcs)
-}
-
-fn wrap(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
 #[cfg(test)]

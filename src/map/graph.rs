@@ -8,7 +8,7 @@
 use super::error::MapError;
 pub use super::id::LaneletId;
 use super::polyline::{Polyline, PolylineError, Projection};
-use crate::road::geometry::{length, Point2};
+use crate::road::geometry::{length, wrap_angle as wrap, Point2};
 use rstar::primitives::{GeomWithData, Rectangle};
 use rstar::{RTree, AABB};
 use std::cmp::Ordering;
@@ -132,15 +132,6 @@ pub struct LaneGraph {
     lanelets: Vec<Lanelet>,
     by_id: HashMap<LaneletId, usize>,
     index: RTree<Entry>,
-}
-
-fn wrap(a: f64) -> f64 {
-    let w = (a + PI).rem_euclid(2.0 * PI) - PI;
-    if w == -PI {
-        PI
-    } else {
-        w
-    }
 }
 
 fn polyline(

@@ -35,6 +35,23 @@ pub fn length(v: &Vector2<f64>) -> f64 {
     v.x.hypot(v.y)
 }
 
+/// Wraps an angle to (-pi, pi].
+pub fn wrap_angle(a: f64) -> f64 {
+    // Already wrapped (the common case in rollouts): the remainder below would return `a`
+    // unchanged, so skip the division.
+    if a > -std::f64::consts::PI && a <= std::f64::consts::PI {
+        return a;
+    }
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let mut a = a % two_pi;
+    if a > std::f64::consts::PI {
+        a -= two_pi;
+    } else if a <= -std::f64::consts::PI {
+        a += two_pi;
+    }
+    a
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -22,7 +22,7 @@ use crate::game::{BoxDims, Weights};
 use crate::map::commonroad::{Goal, GoalArea, Obstacle, PlanningProblem, Shape};
 use crate::map::{commonroad, Corridor, CorridorError, LaneGraph, LaneletId};
 use crate::planner::PlannerConfig;
-use crate::road::geometry::Point2;
+use crate::road::geometry::{wrap_angle as wrap, Point2};
 use crate::road::Highway;
 use thiserror::Error;
 
@@ -166,11 +166,6 @@ fn dims_of(shape: &Shape) -> BoxDims {
             }
         }
     }
-}
-
-fn wrap(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
 /// Whether a recorded pose drives along the road, on its carriageway.

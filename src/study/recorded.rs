@@ -12,7 +12,7 @@ use super::highway::{scenario_episode, HighwayMethod, HighwayOutcome};
 use super::StudyError;
 use crate::map::commonroad::{self, Goal};
 use crate::planner::control::{ActuatorParams, PurePursuitParams};
-use crate::road::geometry::Point2;
+use crate::road::geometry::{wrap_angle as wrap, Point2};
 use crate::sim::recorded::{from_commonroad, EgoDriver, Recorded};
 use crate::sim::world::CommandPlant;
 use crate::sim::StepRecord;
@@ -97,11 +97,6 @@ pub struct Replay {
     pub recorded: Recorded,
 }
 
-fn wrap(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    (a + PI).rem_euclid(2.0 * PI) - PI
-}
-
 /// Whether the ego satisfies `goal` at time step `step` in pose `(p, v, heading)`.
 fn satisfies(
     goal: &Goal,
@@ -124,10 +119,11 @@ fn satisfies(
 
 /// Drives `cr`'s first planning problem with `driver`.
 pub fn replay(cr: &commonroad::Scenario, driver: EgoDriver) -> Result<Replay, StudyError> {
-    let (method, planner) = match driver {
-        EgoDriver::Planner => (HighwayMethod::Pfo, super::highway::our_planner()),
-        EgoDriver::IdmMobil => (HighwayMethod::IdmMobil, super::highway::our_planner()),
+    let method = match driver {
+        EgoDriver::Planner => HighwayMethod::Pfo,
+        EgoDriver::IdmMobil => HighwayMethod::IdmMobil,
     };
+    let planner = super::highway::our_planner();
     let recorded = from_commonroad(cr, driver, &planner).map_err(|e| StudyError::BadConfig {
         field: "scenario",
         reason: e.to_string(),

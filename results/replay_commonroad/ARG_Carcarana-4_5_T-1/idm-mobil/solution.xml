@@ -11,258 +11,258 @@
     </ksState>
     <ksState>
       <x>-271.0350682137617</x>
-      <y>-413.37118669554604</y>
-      <steeringAngle>0.001030779263733838</steeringAngle>
+      <y>-413.3711866955457</y>
+      <steeringAngle>0.0010307792637375191</steeringAngle>
       <velocity>10.381207836811159</velocity>
-      <orientation>-3.350184808673455</orientation>
+      <orientation>-3.3501848086734545</orientation>
       <time>1</time>
     </ksState>
     <ksState>
       <x>-272.0461098989735</x>
-      <y>-413.15779263601536</y>
-      <steeringAngle>0.0009030067376325379</steeringAngle>
+      <y>-413.157792636015</y>
+      <steeringAngle>0.00090300673763521</steeringAngle>
       <velocity>10.189023510433477</velocity>
-      <orientation>-3.3498453431017565</orientation>
+      <orientation>-3.349845343101755</orientation>
       <time>2</time>
     </ksState>
     <ksState>
       <x>-273.0384071812772</x>
-      <y>-412.9486507472263</y>
-      <steeringAngle>0.0009587824542211833</steeringAngle>
+      <y>-412.94865074722594</y>
+      <steeringAngle>0.0009587824542233827</steeringAngle>
       <velocity>9.996839184055796</velocity>
-      <orientation>-3.3495402550173354</orientation>
+      <orientation>-3.349540255017333</orientation>
       <time>3</time>
     </ksState>
     <ksState>
       <x>-274.01197297575163</x>
-      <y>-412.74382283125266</y>
-      <steeringAngle>0.0011969640447455476</steeringAngle>
+      <y>-412.7438228312523</y>
+      <steeringAngle>0.0011969640447439301</steeringAngle>
       <velocity>9.804654857678115</velocity>
-      <orientation>-3.3492066366129674</orientation>
+      <orientation>-3.3492066366129642</orientation>
       <time>4</time>
     </ksState>
     <ksState>
       <x>-274.96681999981286</x>
-      <y>-412.5433700907287</y>
-      <steeringAngle>0.0009330603320792504</steeringAngle>
+      <y>-412.54337009072833</y>
+      <steeringAngle>0.0009330603320773422</steeringAngle>
       <velocity>9.612470531300433</velocity>
-      <orientation>-3.34882300274559</orientation>
+      <orientation>-3.348823002745587</orientation>
       <time>5</time>
     </ksState>
     <ksState>
       <x>-275.90281358754345</x>
-      <y>-412.3466519862722</y>
-      <steeringAngle>-0.0016000628212364835</steeringAngle>
-      <velocity>9.43547694094271</velocity>
-      <orientation>-3.348822598054894</orientation>
+      <y>-412.34665198627187</y>
+      <steeringAngle>-0.001600062821237881</steeringAngle>
+      <velocity>9.435476940942708</velocity>
+      <orientation>-3.348822598054891</orientation>
       <time>6</time>
     </ksState>
     <ksState>
       <x>-276.82200680897125</x>
-      <y>-412.15236114120324</y>
-      <steeringAngle>-0.0031961814126606923</steeringAngle>
-      <velocity>9.273674086604945</velocity>
-      <orientation>-3.3494174702733597</orientation>
+      <y>-412.1523611412029</y>
+      <steeringAngle>-0.003196181412662398</steeringAngle>
+      <velocity>9.27367408660494</velocity>
+      <orientation>-3.3494174702733575</orientation>
       <time>7</time>
     </ksState>
     <ksState>
       <x>-277.72505748944616</x>
-      <y>-411.9599465268752</y>
-      <steeringAngle>-0.005723471959168935</steeringAngle>
-      <velocity>9.11187123226718</velocity>
-      <orientation>-3.3505634146223273</orientation>
+      <y>-411.9599465268749</y>
+      <steeringAngle>-0.005723471959170102</steeringAngle>
+      <velocity>9.111871232267172</velocity>
+      <orientation>-3.350563414622325</orientation>
       <time>8</time>
     </ksState>
     <ksState>
       <x>-278.6117688175574</x>
-      <y>-411.76850674975617</y>
-      <steeringAngle>-0.009096838039031536</steeringAngle>
-      <velocity>8.950068377929416</velocity>
-      <orientation>-3.35251771109355</orientation>
+      <y>-411.76850674975583</y>
+      <steeringAngle>-0.009096838039037066</steeringAngle>
+      <velocity>8.950068377929403</velocity>
+      <orientation>-3.3525177110935482</orientation>
       <time>9</time>
     </ksState>
     <ksState>
       <x>-279.4819096639119</x>
-      <y>-411.5770211318403</y>
-      <steeringAngle>-0.0131948808023161</steeringAngle>
-      <velocity>8.788265523591651</velocity>
+      <y>-411.57702113183996</y>
+      <steeringAngle>-0.013194880802320908</steeringAngle>
+      <velocity>8.788265523591635</velocity>
       <orientation>-3.355493346769894</orientation>
       <time>10</time>
     </ksState>
     <ksState>
       <x>-280.3352429748505</x>
-      <y>-411.38450256573</y>
-      <steeringAngle>-0.017495243264885052</steeringAngle>
-      <velocity>8.6402973144001</velocity>
-      <orientation>-3.359593233342385</orientation>
+      <y>-411.38450256572963</y>
+      <steeringAngle>-0.01749524326488472</steeringAngle>
+      <velocity>8.640297314400081</velocity>
+      <orientation>-3.359593233342386</orientation>
       <time>11</time>
     </ksState>
     <ksState>
       <x>-281.1735054543882</x>
-      <y>-411.18936928689743</y>
-      <steeringAngle>-0.023487630021136557</steeringAngle>
-      <velocity>8.50616375035476</velocity>
-      <orientation>-3.365018009697775</orientation>
+      <y>-411.1893692868971</y>
+      <steeringAngle>-0.023487630021135634</steeringAngle>
+      <velocity>8.506163750354743</velocity>
+      <orientation>-3.365018009697776</orientation>
       <time>12</time>
     </ksState>
     <ksState>
       <x>-281.9969550159519</x>
-      <y>-410.98991737319284</y>
-      <steeringAngle>-0.03026886227627965</steeringAngle>
-      <velocity>8.372030186309422</velocity>
-      <orientation>-3.372109135310389</orientation>
+      <y>-410.9899173731925</y>
+      <steeringAngle>-0.030268862276279028</steeringAngle>
+      <velocity>8.372030186309404</velocity>
+      <orientation>-3.37210913531039</orientation>
       <time>13</time>
     </ksState>
     <ksState>
       <x>-282.80515729126074</x>
-      <y>-410.7847147961615</y>
-      <steeringAngle>-0.03765741502596147</steeringAngle>
-      <velocity>8.237896622264083</velocity>
-      <orientation>-3.3810174537922957</orientation>
+      <y>-410.78471479616115</y>
+      <steeringAngle>-0.037657415025956126</steeringAngle>
+      <velocity>8.237896622264065</velocity>
+      <orientation>-3.3810174537922966</orientation>
       <time>14</time>
     </ksState>
     <ksState>
       <x>-283.59763672078714</x>
-      <y>-410.5723855750778</y>
+      <y>-410.5723855750775</y>
       <steeringAngle>-0.04548914435739271</steeringAngle>
-      <velocity>8.103763058218744</velocity>
+      <velocity>8.103763058218727</velocity>
       <orientation>-3.3918364285660982</orientation>
       <time>15</time>
     </ksState>
     <ksState>
       <x>-284.3731495978973</x>
-      <y>-410.34915668494483</y>
-      <steeringAngle>-0.0664274933987687</steeringAngle>
-      <velocity>7.978397940656428</velocity>
-      <orientation>-3.406342571015666</orientation>
+      <y>-410.3491566849445</y>
+      <steeringAngle>-0.06642749339876391</steeringAngle>
+      <velocity>7.978397940656409</velocity>
+      <orientation>-3.4063425710156654</orientation>
       <time>16</time>
     </ksState>
     <ksState>
       <x>-285.1318246092645</x>
-      <y>-410.1118780977332</y>
-      <steeringAngle>-0.07223431760353997</steeringAngle>
-      <velocity>7.861801269577133</velocity>
-      <orientation>-3.4243371987833124</orientation>
+      <y>-410.11187809773287</y>
+      <steeringAngle>-0.07223431760353574</steeringAngle>
+      <velocity>7.8618012695771124</velocity>
+      <orientation>-3.424337198783311</orientation>
       <time>17</time>
     </ksState>
     <ksState>
       <x>-285.87422203824264</x>
-      <y>-409.8622148683478</y>
-      <steeringAngle>-0.07875913269765913</steeringAngle>
-      <velocity>7.745204598497838</velocity>
-      <orientation>-3.443625981834387</orientation>
+      <y>-409.86221486834745</y>
+      <steeringAngle>-0.07875913269765061</steeringAngle>
+      <velocity>7.745204598497816</velocity>
+      <orientation>-3.4436259818343844</orientation>
       <time>18</time>
     </ksState>
     <ksState>
       <x>-286.5997128640705</x>
-      <y>-409.59950414690974</y>
-      <steeringAngle>-0.08605936632259484</steeringAngle>
-      <velocity>7.628607927418543</velocity>
-      <orientation>-3.4643622075433242</orientation>
+      <y>-409.5995041469094</y>
+      <steeringAngle>-0.08605936632259262</steeringAngle>
+      <velocity>7.6286079274185195</velocity>
+      <orientation>-3.46436220754332</orientation>
       <time>19</time>
     </ksState>
     <ksState>
       <x>-287.30758273401875</x>
-      <y>-409.3230733358116</y>
-      <steeringAngle>-0.0939916564625693</steeringAngle>
-      <velocity>7.512011256339249</velocity>
-      <orientation>-3.486682893581989</orientation>
+      <y>-409.3230733358113</y>
+      <steeringAngle>-0.09399165646256803</steeringAngle>
+      <velocity>7.512011256339223</velocity>
+      <orientation>-3.486682893581984</orientation>
       <time>20</time>
     </ksState>
     <ksState>
       <x>-287.9962864774007</x>
-      <y>-409.03055174562576</y>
-      <steeringAngle>-0.11247073843735629</steeringAngle>
-      <velocity>7.402445205544652</velocity>
-      <orientation>-3.5119591461321407</orientation>
+      <y>-409.0305517456255</y>
+      <steeringAngle>-0.1124707384373605</steeringAngle>
+      <velocity>7.402445205544625</velocity>
+      <orientation>-3.511959146132135</orientation>
       <time>21</time>
     </ksState>
     <ksState>
       <x>-288.6653842206957</x>
-      <y>-408.71999013310005</y>
-      <steeringAngle>-0.1191330998249182</steeringAngle>
-      <velocity>7.299909775034752</velocity>
-      <orientation>-3.540103403618398</orientation>
+      <y>-408.71999013309977</y>
+      <steeringAngle>-0.11913309982493131</steeringAngle>
+      <velocity>7.299909775034726</velocity>
+      <orientation>-3.540103403618394</orientation>
       <time>22</time>
     </ksState>
     <ksState>
       <x>-289.3150958251578</x>
-      <y>-408.39289583859875</y>
-      <steeringAngle>-0.12605683452270935</steeringAngle>
-      <velocity>7.197374344524853</velocity>
-      <orientation>-3.5694959024235917</orientation>
+      <y>-408.39289583859846</y>
+      <steeringAngle>-0.12605683452271538</steeringAngle>
+      <velocity>7.197374344524826</velocity>
+      <orientation>-3.5694959024235913</orientation>
       <time>23</time>
     </ksState>
     <ksState>
       <x>-289.9445751957408</x>
-      <y>-408.04930122120425</y>
-      <steeringAngle>-0.13336886208975998</steeringAngle>
-      <velocity>7.094838914014954</velocity>
-      <orientation>-3.6001609712415195</orientation>
+      <y>-408.04930122120396</y>
+      <steeringAngle>-0.1333688620897646</steeringAngle>
+      <velocity>7.094838914014927</velocity>
+      <orientation>-3.6001609712415203</orientation>
       <time>24</time>
     </ksState>
     <ksState>
       <x>-290.5529008028186</x>
-      <y>-407.6892499180307</y>
-      <steeringAngle>-0.14135304330534945</steeringAngle>
-      <velocity>6.992303483505054</velocity>
-      <orientation>-3.632168242948419</orientation>
+      <y>-407.68924991803044</y>
+      <steeringAngle>-0.1413530433053484</steeringAngle>
+      <velocity>6.992303483505028</velocity>
+      <orientation>-3.632168242948421</orientation>
       <time>25</time>
     </ksState>
     <ksState>
       <x>-291.1382394317134</x>
-      <y>-407.3115468802327</y>
-      <steeringAngle>-0.1581431616858589</steeringAngle>
-      <velocity>6.895453796975956</velocity>
-      <orientation>-3.666611552339773</orientation>
+      <y>-407.3115468802324</y>
+      <steeringAngle>-0.1581431616858529</steeringAngle>
+      <velocity>6.8954537969759295</velocity>
+      <orientation>-3.6666115523397744</orientation>
       <time>26</time>
     </ksState>
     <ksState>
       <x>-291.69970376517585</x>
-      <y>-406.91525794186936</y>
-      <steeringAngle>-0.16528684789988143</steeringAngle>
-      <velocity>6.804289854427659</velocity>
+      <y>-406.9152579418691</y>
+      <steeringAngle>-0.1652868478998811</steeringAngle>
+      <velocity>6.8042898544276325</velocity>
       <orientation>-3.7034520007424843</orientation>
       <time>27</time>
     </ksState>
     <ksState>
       <x>-292.23730757103164</x>
-      <y>-406.50195435478906</y>
+      <y>-406.5019543547888</y>
       <steeringAngle>-0.17272377153721913</steeringAngle>
-      <velocity>6.713125911879362</velocity>
-      <orientation>-3.741457737239115</orientation>
+      <velocity>6.713125911879335</velocity>
+      <orientation>-3.7414577372391147</orientation>
       <time>28</time>
     </ksState>
     <ksState>
       <x>-292.750036879806</x>
-      <y>-406.07222989811225</y>
-      <steeringAngle>-0.18041313588000657</steeringAngle>
-      <velocity>6.621961969331065</velocity>
-      <orientation>-3.7806556126542143</orientation>
+      <y>-406.07222989811197</y>
+      <steeringAngle>-0.18041313587999655</steeringAngle>
+      <velocity>6.621961969331038</velocity>
+      <orientation>-3.780655612654214</orientation>
       <time>29</time>
     </ksState>
     <ksState>
       <x>-293.2368901792098</x>
-      <y>-405.6267958643288</y>
-      <steeringAngle>-0.18821626777099396</steeringAngle>
-      <velocity>6.530798026782768</velocity>
-      <orientation>-3.821050593078413</orientation>
+      <y>-405.6267958643285</y>
+      <steeringAngle>-0.1882162677709918</steeringAngle>
+      <velocity>6.530798026782741</velocity>
+      <orientation>-3.821050593078411</orientation>
       <time>30</time>
     </ksState>
     <ksState>
       <x>-293.6961258514164</x>
-      <y>-405.16574009735524</y>
-      <steeringAngle>-0.2021704154333087</steeringAngle>
-      <velocity>6.445022529754596</velocity>
-      <orientation>-3.8633436761820903</orientation>
+      <y>-405.16574009735496</y>
+      <steeringAngle>-0.2021704154333078</steeringAngle>
+      <velocity>6.445022529754572</velocity>
+      <orientation>-3.8633436761820876</orientation>
       <time>31</time>
     </ksState>
     <ksState>
       <x>-294.12707486907794</x>
-      <y>-404.6892704091392</y>
-      <steeringAngle>-0.2072583045324859</steeringAngle>
-      <velocity>6.364635478246551</velocity>
-      <orientation>-3.907320926993489</orientation>
+      <y>-404.68927040913894</y>
+      <steeringAngle>-0.20725830453248525</steeringAngle>
+      <velocity>6.364635478246529</velocity>
+      <orientation>-3.907320926993486</orientation>
       <time>32</time>
     </ksState>
   </ksTrajectory>

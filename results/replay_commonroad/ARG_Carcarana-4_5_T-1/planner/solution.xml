@@ -11,7 +11,7 @@
     </ksState>
     <ksState>
       <x>-271.0350572193409</x>
-      <y>-413.37113467879</y>
+      <y>-413.37113467878964</y>
       <steeringAngle>0.0007883756441870388</steeringAngle>
       <velocity>10.4773</velocity>
       <orientation>-3.3502202526483496</orientation>
@@ -19,127 +19,127 @@
     </ksState>
     <ksState>
       <x>-272.06016021862206</x>
-      <y>-413.1545659996194</y>
-      <steeringAngle>0.0006156218388659901</steeringAngle>
+      <y>-413.1545659996191</y>
+      <steeringAngle>0.0006156218388629546</steeringAngle>
       <velocity>10.4773</velocity>
       <orientation>-3.3499722650744945</orientation>
       <time>2</time>
     </ksState>
     <ksState>
       <x>-273.08530317328876</x>
-      <y>-412.93818653581957</y>
-      <steeringAngle>0.0007547218184096355</steeringAngle>
+      <y>-412.9381865358192</y>
+      <steeringAngle>0.0007547218184068422</steeringAngle>
       <velocity>10.4773</velocity>
-      <orientation>-3.349758032756832</orientation>
+      <orientation>-3.3497580327568333</orientation>
       <time>3</time>
     </ksState>
     <ksState>
       <x>-274.1105179597239</x>
-      <y>-412.7221476889636</y>
-      <steeringAngle>0.0011762924326124097</steeringAngle>
+      <y>-412.7221476889633</y>
+      <steeringAngle>0.001176292432610368</steeringAngle>
       <velocity>10.4773</velocity>
-      <orientation>-3.3494698494340835</orientation>
+      <orientation>-3.3494698494340858</orientation>
       <time>4</time>
     </ksState>
     <ksState>
       <x>-275.1358548926789</x>
-      <y>-412.5066893502779</y>
-      <steeringAngle>0.0008690333227429504</steeringAngle>
+      <y>-412.50668935027755</y>
+      <steeringAngle>0.000869033322741419</steeringAngle>
       <velocity>10.4773</velocity>
-      <orientation>-3.3490131882847196</orientation>
+      <orientation>-3.3490131882847227</orientation>
       <time>5</time>
     </ksState>
     <ksState>
       <x>-276.1610783441154</x>
-      <y>-412.29069270749306</y>
-      <steeringAngle>-0.0032240796442474886</steeringAngle>
+      <y>-412.2906927074927</y>
+      <steeringAngle>-0.003224079644245474</steeringAngle>
       <velocity>10.427299999999999</velocity>
-      <orientation>-3.3492235176122347</orientation>
+      <orientation>-3.3492235176122382</orientation>
       <time>6</time>
     </ksState>
     <ksState>
       <x>-277.17847918938133</x>
-      <y>-412.07395895744514</y>
-      <steeringAngle>-0.006119625471844395</steeringAngle>
+      <y>-412.0739589574448</y>
+      <steeringAngle>-0.006119625471842614</steeringAngle>
       <velocity>10.327299999999997</velocity>
-      <orientation>-3.350596017459349</orientation>
+      <orientation>-3.3505960174593516</orientation>
       <time>7</time>
     </ksState>
     <ksState>
       <x>-278.18540887923865</x>
-      <y>-411.85609352506515</y>
-      <steeringAngle>-0.010009397263028899</steeringAngle>
+      <y>-411.8560935250648</y>
+      <steeringAngle>-0.010009397263027332</steeringAngle>
       <velocity>10.227299999999996</velocity>
-      <orientation>-3.3530361242701954</orientation>
+      <orientation>-3.353036124270198</orientation>
       <time>8</time>
     </ksState>
     <ksState>
       <x>-279.1815122969965</x>
-      <y>-411.6355373654433</y>
-      <steeringAngle>-0.014779356080200153</steeringAngle>
+      <y>-411.635537365443</y>
+      <steeringAngle>-0.014779356080198583</steeringAngle>
       <velocity>10.127299999999995</velocity>
-      <orientation>-3.3568509870398318</orientation>
+      <orientation>-3.356850987039834</orientation>
       <time>9</time>
     </ksState>
     <ksState>
       <x>-280.1663552460637</x>
-      <y>-411.4104931321474</y>
-      <steeringAngle>-0.020757373401821985</steeringAngle>
+      <y>-411.41049313214705</y>
+      <steeringAngle>-0.020757373401820937</steeringAngle>
       <velocity>10.027299999999993</velocity>
-      <orientation>-3.36233852319714</orientation>
+      <orientation>-3.362338523197142</orientation>
       <time>10</time>
     </ksState>
     <ksState>
       <x>-281.1393383887607</x>
-      <y>-411.1786398218681</y>
-      <steeringAngle>-0.028385542423793323</steeringAngle>
+      <y>-411.17863982186776</y>
+      <steeringAngle>-0.02838554242379255</steeringAngle>
       <velocity>9.927299999999992</velocity>
-      <orientation>-3.369975053519613</orientation>
+      <orientation>-3.369975053519614</orientation>
       <time>11</time>
     </ksState>
     <ksState>
       <x>-282.09977156523115</x>
-      <y>-410.9375743065449</y>
-      <steeringAngle>-0.03600737818838506</steeringAngle>
+      <y>-410.93757430654455</y>
+      <steeringAngle>-0.03600737818838478</steeringAngle>
       <velocity>9.82729999999999</velocity>
-      <orientation>-3.3800032780661273</orientation>
+      <orientation>-3.3800032780661278</orientation>
       <time>12</time>
     </ksState>
     <ksState>
       <x>-283.04693786336327</x>
-      <y>-410.68516339904005</y>
-      <steeringAngle>-0.04422021134684376</steeringAngle>
+      <y>-410.6851633990397</y>
+      <steeringAngle>-0.04422021134683879</steeringAngle>
       <velocity>9.727299999999989</velocity>
-      <orientation>-3.3924745072395375</orientation>
+      <orientation>-3.392474507239538</orientation>
       <time>13</time>
     </ksState>
     <ksState>
       <x>-283.97998358964963</x>
-      <y>-410.4191728903368</y>
-      <steeringAngle>-0.052835044429260895</steeringAngle>
+      <y>-410.4191728903365</y>
+      <steeringAngle>-0.05283504442926117</steeringAngle>
       <velocity>9.627299999999988</velocity>
-      <orientation>-3.407513257355597</orientation>
+      <orientation>-3.4075132573555966</orientation>
       <time>14</time>
     </ksState>
     <ksState>
       <x>-284.8979213585375</x>
-      <y>-410.13738579131336</y>
-      <steeringAngle>-0.062477663659832275</steeringAngle>
+      <y>-410.137385791313</y>
+      <steeringAngle>-0.06247766365983258</steeringAngle>
       <velocity>9.527299999999986</velocity>
-      <orientation>-3.4252405461141087</orientation>
+      <orientation>-3.425240546114108</orientation>
       <time>15</time>
     </ksState>
     <ksState>
       <x>-285.7985015130555</x>
-      <y>-409.8343871268848</y>
-      <steeringAngle>-0.08606222423433767</steeringAngle>
+      <y>-409.83438712688445</y>
+      <steeringAngle>-0.08606222423433796</steeringAngle>
       <velocity>9.427299999999985</velocity>
-      <orientation>-3.4480106113204103</orientation>
+      <orientation>-3.44801061132041</orientation>
       <time>16</time>
     </ksState>
     <ksState>
       <x>-286.6792991186069</x>
-      <y>-409.50548998953013</y>
+      <y>-409.5054899895298</y>
       <steeringAngle>-0.09417096534715334</steeringAngle>
       <velocity>9.327299999999983</velocity>
       <orientation>-3.4757088730118713</orientation>
@@ -147,7 +147,7 @@
     </ksState>
     <ksState>
       <x>-287.53972918288866</x>
-      <y>-409.1520416873303</y>
+      <y>-409.15204168733</y>
       <steeringAngle>-0.10280122767770751</steeringAngle>
       <velocity>9.227299999999982</velocity>
       <orientation>-3.505672857229658</orientation>
@@ -155,114 +155,114 @@
     </ksState>
     <ksState>
       <x>-288.3781616420324</x>
-      <y>-408.7728536707486</y>
-      <steeringAngle>-0.11195408019286636</steeringAngle>
+      <y>-408.77285367074825</y>
+      <steeringAngle>-0.1119540801928694</steeringAngle>
       <velocity>9.12729999999998</velocity>
-      <orientation>-3.538018877459945</orientation>
+      <orientation>-3.5380188774599457</orientation>
       <time>19</time>
     </ksState>
     <ksState>
       <x>-289.1927554615359</x>
-      <y>-408.36680578596173</y>
-      <steeringAngle>-0.12200625293393037</steeringAngle>
+      <y>-408.3668057859614</y>
+      <steeringAngle>-0.1220062529339325</steeringAngle>
       <velocity>9.027299999999979</velocity>
-      <orientation>-3.572879557370611</orientation>
+      <orientation>-3.572879557370612</orientation>
       <time>20</time>
     </ksState>
     <ksState>
       <x>-289.9800686764625</x>
-      <y>-407.9304550074813</y>
-      <steeringAngle>-0.14470983978079507</steeringAngle>
+      <y>-407.930455007481</y>
+      <steeringAngle>-0.14470983978079455</steeringAngle>
       <velocity>8.877299999999979</velocity>
-      <orientation>-3.612230077469367</orientation>
+      <orientation>-3.6122300774693676</orientation>
       <time>21</time>
     </ksState>
     <ksState>
       <x>-290.7301838653036</x>
-      <y>-407.46523425135246</y>
-      <steeringAngle>-0.15266860919424843</steeringAngle>
+      <y>-407.4652342513521</y>
+      <steeringAngle>-0.1526686091942481</steeringAngle>
       <velocity>8.67729999999998</velocity>
-      <orientation>-3.6556273406434387</orientation>
+      <orientation>-3.655627340643438</orientation>
       <time>22</time>
     </ksState>
     <ksState>
       <x>-291.44073409440364</x>
-      <y>-406.9760403962615</y>
-      <steeringAngle>-0.16084002162536493</steeringAngle>
+      <y>-406.97604039626117</y>
+      <steeringAngle>-0.16084002162536298</steeringAngle>
       <velocity>8.47729999999998</velocity>
-      <orientation>-3.700376833725892</orientation>
+      <orientation>-3.700376833725891</orientation>
       <time>23</time>
     </ksState>
     <ksState>
       <x>-292.1104205619552</x>
-      <y>-406.4645705757333</y>
-      <steeringAngle>-0.16939051330701976</steeringAngle>
+      <y>-406.464570575733</y>
+      <steeringAngle>-0.16939051330701638</steeringAngle>
       <velocity>8.27729999999998</velocity>
-      <orientation>-3.746450349697403</orientation>
+      <orientation>-3.746450349697401</orientation>
       <time>24</time>
     </ksState>
     <ksState>
       <x>-292.73807369748863</x>
-      <y>-405.9327579986585</y>
-      <steeringAngle>-0.17740420599634735</steeringAngle>
+      <y>-405.93275799865813</y>
+      <steeringAngle>-0.177404205996342</steeringAngle>
       <velocity>8.077299999999981</velocity>
-      <orientation>-3.7937729104008815</orientation>
+      <orientation>-3.7937729104008793</orientation>
       <time>25</time>
     </ksState>
     <ksState>
       <x>-293.32126874845596</x>
-      <y>-405.3813096416308</y>
-      <steeringAngle>-0.19600579673478805</steeringAngle>
+      <y>-405.3813096416305</y>
+      <steeringAngle>-0.1960057967347852</steeringAngle>
       <velocity>7.877299999999982</velocity>
-      <orientation>-3.8436303208230016</orientation>
+      <orientation>-3.8436303208229985</orientation>
       <time>26</time>
     </ksState>
     <ksState>
       <x>-293.85836331064604</x>
-      <y>-404.8120269992563</y>
-      <steeringAngle>-0.20013771354433213</steeringAngle>
+      <y>-404.812026999256</y>
+      <steeringAngle>-0.20013771354433457</steeringAngle>
       <velocity>7.677299999999983</velocity>
-      <orientation>-3.895495967492087</orientation>
+      <orientation>-3.8954959674920837</orientation>
       <time>27</time>
     </ksState>
     <ksState>
       <x>-294.35114449249613</x>
-      <y>-404.22994502078427</y>
-      <steeringAngle>-0.20348891734724592</steeringAngle>
+      <y>-404.22994502078393</y>
+      <steeringAngle>-0.20348891734724786</steeringAngle>
       <velocity>7.477299999999984</velocity>
-      <orientation>-3.9470483297156034</orientation>
+      <orientation>-3.947048329715601</orientation>
       <time>28</time>
     </ksState>
     <ksState>
       <x>-294.80026723915955</x>
-      <y>-403.63847156167134</y>
-      <steeringAngle>-0.2062119310042271</steeringAngle>
+      <y>-403.638471561671</y>
+      <steeringAngle>-0.20621193100422971</steeringAngle>
       <velocity>7.277299999999984</velocity>
-      <orientation>-3.9980537299255094</orientation>
+      <orientation>-3.998053729925508</orientation>
       <time>29</time>
     </ksState>
     <ksState>
       <x>-295.2067049194063</x>
-      <y>-403.0409265878581</y>
-      <steeringAngle>-0.20833163396483262</steeringAngle>
+      <y>-403.04092658785777</y>
+      <steeringAngle>-0.20833163396483337</steeringAngle>
       <velocity>7.077299999999985</velocity>
-      <orientation>-4.048315339309732</orientation>
+      <orientation>-4.04831533930973</orientation>
       <time>30</time>
     </ksState>
     <ksState>
       <x>-295.5711613871932</x>
-      <y>-402.4401685994216</y>
-      <steeringAngle>-0.21337599269197402</steeringAngle>
+      <y>-402.44016859942127</y>
+      <steeringAngle>-0.21337599269197544</steeringAngle>
       <velocity>6.927299999999986</velocity>
-      <orientation>-4.098096340110626</orientation>
+      <orientation>-4.098096340110624</orientation>
       <time>31</time>
     </ksState>
     <ksState>
       <x>-295.89839394914503</x>
-      <y>-401.83249887353077</y>
-      <steeringAngle>-0.21309526086932667</steeringAngle>
+      <y>-401.8324988735304</y>
+      <steeringAngle>-0.21309526086932112</steeringAngle>
       <velocity>6.827299999999986</velocity>
-      <orientation>-4.14766345940463</orientation>
+      <orientation>-4.1476634594046295</orientation>
       <time>32</time>
     </ksState>
   </ksTrajectory>

@@ -10,235 +10,235 @@
       <time>0</time>
     </ksState>
     <ksState>
-      <x>336.8747772227261</x>
-      <y>-5862.698724850545</y>
-      <steeringAngle>0.000013545712497789048</steeringAngle>
+      <x>336.87477722272405</x>
+      <y>-5862.698724850542</y>
+      <steeringAngle>0.000013545712503298249</steeringAngle>
       <velocity>28.06028692718382</velocity>
-      <orientation>-0.006211774649034621</orientation>
+      <orientation>-0.006211774649025228</orientation>
       <time>1</time>
     </ksState>
     <ksState>
-      <x>342.46619619749345</x>
-      <y>-5862.733333029894</y>
-      <steeringAngle>0.000040967248267723534</steeringAngle>
+      <x>342.4661961974914</x>
+      <y>-5862.733333029892</y>
+      <steeringAngle>0.00004096724827124267</steeringAngle>
       <velocity>27.786536163428917</velocity>
-      <orientation>-0.006171634005604319</orientation>
+      <orientation>-0.00617163400558618</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>348.0028709113944</x>
-      <y>-5862.766806509713</y>
-      <steeringAngle>0.00041077293465746384</steeringAngle>
-      <velocity>27.534553978131314</velocity>
-      <orientation>-0.005908172777479867</orientation>
+      <x>348.00287091139234</x>
+      <y>-5862.7668065097105</y>
+      <steeringAngle>0.00041077293465256374</steeringAngle>
+      <velocity>27.53455397813132</velocity>
+      <orientation>-0.0059081727774594585</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>353.49570563661945</x>
-      <y>-5862.795494711184</y>
-      <steeringAngle>0.001093141447023939</steeringAngle>
-      <velocity>27.347877528205615</velocity>
-      <orientation>-0.004699407847820415</orientation>
+      <x>353.4957056366174</x>
+      <y>-5862.795494711181</y>
+      <steeringAngle>0.001093141447020803</steeringAngle>
+      <velocity>27.34787752820565</velocity>
+      <orientation>-0.004699407847807716</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>358.9512505444617</x>
-      <y>-5862.813125893122</y>
-      <steeringAngle>0.0016113985157846162</steeringAngle>
-      <velocity>27.161201078279916</velocity>
-      <orientation>-0.0023208738903882226</orientation>
+      <x>358.9512505444597</x>
+      <y>-5862.813125893119</y>
+      <steeringAngle>0.001611398515776009</steeringAngle>
+      <velocity>27.16120107827998</velocity>
+      <orientation>-0.0023208738903870035</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>364.37188859252734</x>
-      <y>-5862.814357523758</y>
-      <steeringAngle>0.001997124179667659</steeringAngle>
-      <velocity>27.022549648584985</velocity>
-      <orientation>0.0009879453888493816</orientation>
+      <x>364.3718885925254</x>
+      <y>-5862.8143575237555</y>
+      <steeringAngle>0.0019971241796622333</steeringAngle>
+      <velocity>27.022549648585066</velocity>
+      <orientation>0.0009879453888374126</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>369.76716686437135</x>
-      <y>-5862.79620038575</y>
-      <steeringAngle>0.002085520385327827</steeringAngle>
-      <velocity>26.899906558966975</velocity>
-      <orientation>0.004649496825435842</orientation>
+      <x>369.7671668643694</x>
+      <y>-5862.796200385748</y>
+      <steeringAngle>0.002085520385324406</steeringAngle>
+      <velocity>26.89990655896707</velocity>
+      <orientation>0.0046494968254156156</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>375.137809818635</x>
-      <y>-5862.757859325347</y>
-      <steeringAngle>0.0023525321236188062</steeringAngle>
-      <velocity>26.786858651356358</velocity>
-      <orientation>0.008537606632827693</orientation>
+      <x>375.1378098186331</x>
+      <y>-5862.757859325346</y>
+      <steeringAngle>0.0023525321236227124</steeringAngle>
+      <velocity>26.786858651356464</velocity>
+      <orientation>0.00853760663281208</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>380.4885263407837</x>
-      <y>-5862.698199163063</y>
-      <steeringAngle>0.0018150194996868403</steeringAngle>
-      <velocity>26.702596289767914</velocity>
-      <orientation>0.012416191631649972</orientation>
+      <x>380.48852634078185</x>
+      <y>-5862.698199163061</y>
+      <steeringAngle>0.0018150194996892674</steeringAngle>
+      <velocity>26.70259628976802</velocity>
+      <orientation>0.012416191631640268</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>385.82217669763935</x>
-      <y>-5862.621752164253</y>
-      <steeringAngle>0.0011868513010044833</steeringAngle>
-      <velocity>26.61833392817947</velocity>
-      <orientation>0.01519006303074322</orientation>
+      <x>385.8221766976375</x>
+      <y>-5862.621752164251</y>
+      <steeringAngle>0.0011868513010059919</steeringAngle>
+      <velocity>26.618333928179577</velocity>
+      <orientation>0.01519006303073717</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>391.1397578833852</x>
-      <y>-5862.535155015599</y>
-      <steeringAngle>0.0007271162737006494</steeringAngle>
-      <velocity>26.55286182731786</velocity>
-      <orientation>0.016732545963778895</orientation>
+      <x>391.1397578833833</x>
+      <y>-5862.535155015597</y>
+      <steeringAngle>0.0007271162737015879</steeringAngle>
+      <velocity>26.552861827317965</velocity>
+      <orientation>0.016732545963775113</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>396.4450703476498</x>
-      <y>-5862.441934906904</y>
-      <steeringAngle>0.0006350242323816725</steeringAngle>
-      <velocity>26.493653146698524</velocity>
-      <orientation>0.01799349298701366</orientation>
+      <x>396.4450703476479</x>
+      <y>-5862.441934906902</y>
+      <steeringAngle>0.0006350242323822533</steeringAngle>
+      <velocity>26.49365314669863</velocity>
+      <orientation>0.01799349298701128</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>401.738443383607</x>
-      <y>-5862.343409761608</y>
-      <steeringAngle>-0.0000068889961527126106</steeringAngle>
-      <velocity>26.43910250593233</velocity>
-      <orientation>0.018789029984191033</orientation>
+      <x>401.73844338360516</x>
+      <y>-5862.343409761606</y>
+      <steeringAngle>-0.000006888996152345947</steeringAngle>
+      <velocity>26.439102505932436</velocity>
+      <orientation>0.018789029984189527</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>407.0222952251819</x>
-      <y>-5862.244514225563</y>
-      <steeringAngle>-0.0001584774808906922</steeringAngle>
-      <velocity>26.398525984725556</velocity>
-      <orientation>0.01863631266946511</orientation>
+      <x>407.02229522518013</x>
+      <y>-5862.244514225561</y>
+      <steeringAngle>-0.00015847748089046495</steeringAngle>
+      <velocity>26.398525984725662</velocity>
+      <orientation>0.018636312669464146</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>412.2980580526941</x>
-      <y>-5862.14710849592</y>
-      <steeringAngle>-0.00007353104552296903</steeringAngle>
-      <velocity>26.357949463518782</velocity>
-      <orientation>0.018381981014680245</orientation>
+      <x>412.29805805269234</x>
+      <y>-5862.1471084959185</y>
+      <steeringAngle>-0.0000735310455228285</steeringAngle>
+      <velocity>26.35794946351889</velocity>
+      <orientation>0.01838198101467962</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>417.5661166472888</x>
-      <y>-5862.050325996682</y>
-      <steeringAngle>0.00000889467188991754</steeringAngle>
-      <velocity>26.325390741698165</velocity>
-      <orientation>0.01839083084919843</orientation>
+      <x>417.56611664728706</x>
+      <y>-5862.05032599668</y>
+      <steeringAngle>0.000008894671896310683</steeringAngle>
+      <velocity>26.32539074169827</velocity>
+      <orientation>0.018390830849208017</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>422.8280664012189</x>
-      <y>-5861.953709396354</y>
-      <steeringAngle>-0.000177054767730568</steeringAngle>
-      <velocity>26.295504619672933</velocity>
-      <orientation>0.018308947488420747</orientation>
+      <x>422.8280664012172</x>
+      <y>-5861.953709396352</y>
+      <steeringAngle>-0.00017705476773369671</steeringAngle>
+      <velocity>26.29550461967304</velocity>
+      <orientation>0.018308947488436353</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>428.084069402074</x>
-      <y>-5861.858823076693</y>
-      <steeringAngle>-0.0002802563942809967</steeringAngle>
-      <velocity>26.267951749905382</velocity>
-      <orientation>0.01788645557519621</orientation>
+      <x>428.0840694020723</x>
+      <y>-5861.858823076691</y>
+      <steeringAngle>-0.0002802563942851584</steeringAngle>
+      <velocity>26.267951749905485</velocity>
+      <orientation>0.01788645557521274</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>433.3353044666459</x>
-      <y>-5861.766371334405</y>
-      <steeringAngle>-0.00011677745602001404</steeringAngle>
-      <velocity>26.247398636910876</velocity>
-      <orientation>0.01749307552684226</orientation>
+      <x>433.33530446664423</x>
+      <y>-5861.766371334404</y>
+      <steeringAngle>-0.00011677745602267632</steeringAngle>
+      <velocity>26.247398636910965</velocity>
+      <orientation>0.01749307552685253</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>438.58244920875933</x>
-      <y>-5861.675114339011</y>
-      <steeringAngle>-0.00007243892952852755</steeringAngle>
-      <velocity>26.22684552391637</velocity>
-      <orientation>0.01735290461509229</orientation>
+      <x>438.5824492087577</x>
+      <y>-5861.675114339009</y>
+      <steeringAngle>-0.00007243892953017989</steeringAngle>
+      <velocity>26.226845523916445</velocity>
+      <orientation>0.01735290461509863</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>443.8257341374619</x>
-      <y>-5861.5849343099435</y>
-      <steeringAngle>-0.00022981345232296065</steeringAngle>
-      <velocity>26.21094807029564</velocity>
-      <orientation>0.01707907994836105</orientation>
+      <x>443.8257341374603</x>
+      <y>-5861.584934309942</y>
+      <steeringAngle>-0.00022981345232397796</steeringAngle>
+      <velocity>26.21094807029571</velocity>
+      <orientation>0.017079079948364963</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>449.0661069338048</x>
-      <y>-5861.496812748853</y>
-      <steeringAngle>-0.0001676474736477272</steeringAngle>
-      <velocity>26.196602503132834</velocity>
-      <orientation>0.016685316836474264</orientation>
+      <x>449.06610693380327</x>
+      <y>-5861.496812748851</y>
+      <steeringAngle>-0.00016764747364915155</steeringAngle>
+      <velocity>26.196602503132905</velocity>
+      <orientation>0.01668531683648014</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>454.30363311813767</x>
-      <y>-5861.410061627585</y>
-      <steeringAngle>0.00011275940832361371</steeringAngle>
-      <velocity>26.183658124331473</velocity>
-      <orientation>0.01656876612773768</orientation>
+      <x>454.30363311813613</x>
+      <y>-5861.410061627583</y>
+      <steeringAngle>0.00011275940833857168</steeringAngle>
+      <velocity>26.183658124331544</velocity>
+      <orientation>0.01656876612774829</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>459.5389807308942</x>
-      <y>-5861.322723864719</y>
-      <steeringAngle>-0.000038515280845389214</steeringAngle>
-      <velocity>26.174917310614447</velocity>
-      <orientation>0.01671584701752389</orientation>
+      <x>459.53898073089266</x>
+      <y>-5861.322723864716</y>
+      <steeringAngle>-0.00003851528084311278</steeringAngle>
+      <velocity>26.174917310614518</velocity>
+      <orientation>0.01671584701754983</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>464.77258975526087</x>
-      <y>-5861.235978134908</y>
-      <steeringAngle>-0.0003563085605304927</steeringAngle>
-      <velocity>26.16617649689742</velocity>
-      <orientation>0.016425919340170233</orientation>
+      <x>464.77258975525933</x>
+      <y>-5861.235978134905</y>
+      <steeringAngle>-0.0003563085605290852</steeringAngle>
+      <velocity>26.166176496897492</velocity>
+      <orientation>0.016425919340199508</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>470.00468999326637</x>
-      <y>-5861.152388311837</y>
-      <steeringAngle>-0.0003806574548201192</steeringAngle>
-      <velocity>26.16120157398239</velocity>
-      <orientation>0.015729890551552606</orientation>
+      <x>470.00468999326483</x>
+      <y>-5861.152388311834</y>
+      <steeringAngle>-0.000380657454826426</steeringAngle>
+      <velocity>26.16120157398246</velocity>
+      <orientation>0.015729890551580826</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>475.2360353772388</x>
-      <y>-5861.072110919633</y>
-      <steeringAngle>-0.00021245763907723893</steeringAngle>
-      <velocity>26.157481948001355</velocity>
-      <orientation>0.015190402028204446</orientation>
+      <x>475.2360353772373</x>
+      <y>-5861.072110919628</y>
+      <steeringAngle>-0.0002124576390898288</steeringAngle>
+      <velocity>26.157481948001426</velocity>
+      <orientation>0.015190402028222272</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>480.4666703164913</x>
-      <y>-5860.99405143289</y>
-      <steeringAngle>-0.0004372564799584624</steeringAngle>
-      <velocity>26.154605842411534</velocity>
-      <orientation>0.014738665506544785</orientation>
+      <x>480.46667031648974</x>
+      <y>-5860.9940514328855</y>
+      <steeringAngle>-0.0004372564799653947</steeringAngle>
+      <velocity>26.154605842411605</velocity>
+      <orientation>0.014738665506536347</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>485.69703731923556</x>
-      <y>-5860.919723289136</y>
-      <steeringAngle>-0.0004712109908048079</steeringAngle>
-      <velocity>26.154260297995357</velocity>
-      <orientation>0.01392583198987539</orientation>
+      <x>485.697037319234</x>
+      <y>-5860.919723289132</y>
+      <steeringAngle>-0.000471210990801043</steeringAngle>
+      <velocity>26.154260297995428</velocity>
+      <orientation>0.013925831989856882</orientation>
       <time>29</time>
     </ksState>
   </ksTrajectory>

@@ -10,235 +10,235 @@
       <time>0</time>
     </ksState>
     <ksState>
-      <x>336.88504262222006</x>
-      <y>-5862.698797640945</y>
-      <steeringAngle>0.000012419303861505237</steeringAngle>
+      <x>336.885042622218</x>
+      <y>-5862.698797640942</y>
+      <steeringAngle>0.000012419303861489187</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>-0.006214885089118221</orientation>
+      <orientation>-0.006214885089118154</orientation>
       <time>1</time>
     </ksState>
     <ksState>
-      <x>342.53805419550235</x>
-      <y>-5862.733810231329</y>
-      <steeringAngle>0.00008405298905601228</steeringAngle>
+      <x>342.5380541955003</x>
+      <y>-5862.733810231326</y>
+      <steeringAngle>0.00008405298905600227</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>-0.00617558549961347</orientation>
+      <orientation>-0.006175585499613429</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>348.1910730014133</x>
-      <y>-5862.767626358131</y>
-      <steeringAngle>0.0005164960759046214</steeringAngle>
+      <x>348.19107300141127</x>
+      <y>-5862.767626358128</y>
+      <steeringAngle>0.0005164960759114457</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>-0.00578839208484147</orientation>
+      <orientation>-0.005788392084838226</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>353.84412290931596</x>
-      <y>-5862.795655384614</y>
-      <steeringAngle>0.00121151578060067</steeringAngle>
+      <x>353.8441229093139</x>
+      <y>-5862.795655384612</y>
+      <steeringAngle>0.0012115157806049696</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>-0.004325602834422734</orientation>
+      <orientation>-0.004325602834408527</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>359.49722049465635</x>
-      <y>-5862.810960652899</y>
-      <steeringAngle>0.0016556975279884284</steeringAngle>
+      <x>359.4972204946543</x>
+      <y>-5862.810960652896</y>
+      <steeringAngle>0.0016556975279910938</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>-0.001688869400070766</orientation>
+      <orientation>-0.0016888694000497288</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>365.1503368075375</x>
-      <y>-5862.808109474961</y>
-      <steeringAngle>0.0020042264659466983</steeringAngle>
+      <x>365.15033680753544</x>
+      <y>-5862.808109474959</y>
+      <steeringAngle>0.0020042264659374223</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.0018303045018609162</orientation>
+      <orientation>0.0018303045018675259</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>370.80340211101094</x>
-      <y>-5862.783990135049</y>
-      <steeringAngle>0.002050998064226948</steeringAngle>
+      <x>370.8034021110089</x>
+      <y>-5862.783990135046</y>
+      <steeringAngle>0.0020509980642211974</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.005646970697628501</orientation>
+      <orientation>0.005646970697620367</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>376.45633203195445</x>
-      <y>-5862.7380465103115</y>
-      <steeringAngle>0.002093936699752854</steeringAngle>
+      <x>376.4563320319524</x>
+      <y>-5862.738046510309</y>
+      <steeringAngle>0.00209393669975612</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.009555004776075102</orientation>
+      <orientation>0.009555004776061042</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>382.1090484356431</x>
-      <y>-5862.670710022837</y>
-      <steeringAngle>0.0015089276051381655</steeringAngle>
+      <x>382.10904843564106</x>
+      <y>-5862.670710022834</y>
+      <steeringAngle>0.0015089276051402597</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.013099310838235654</orientation>
+      <orientation>0.0130993108382269</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>387.76155064023146</x>
-      <y>-5862.58722098464</y>
-      <steeringAngle>0.0011060440649637438</steeringAngle>
+      <x>387.7615506402294</x>
+      <y>-5862.5872209846375</y>
+      <steeringAngle>0.0011060440649650418</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.015604051542991687</orientation>
+      <orientation>0.015604051542986263</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>393.4138830097772</x>
-      <y>-5862.492883803886</y>
-      <steeringAngle>0.0007224300115528861</steeringAngle>
+      <x>393.41388300977513</x>
+      <y>-5862.492883803883</y>
+      <steeringAngle>0.0007224300115536911</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.017198666973813944</orientation>
+      <orientation>0.017198666973810582</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>399.0660861917733</x>
-      <y>-5862.391091705708</y>
-      <steeringAngle>0.0004360437229475646</steeringAngle>
+      <x>399.06608619177126</x>
+      <y>-5862.391091705706</y>
+      <steeringAngle>0.0004360437229480641</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.018404410841278224</orientation>
+      <orientation>0.01840441084127614</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>404.71820878655103</x>
-      <y>-5862.284905189854</y>
-      <steeringAngle>-0.00011837332770388326</steeringAngle>
+      <x>404.718208786549</x>
+      <y>-5862.284905189851</y>
+      <steeringAngle>-0.00011837332770357475</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.018850764824975767</orientation>
+      <orientation>0.01885076482497448</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>410.37034062174524</x>
-      <y>-5862.179210800299</y>
-      <steeringAngle>-0.00008302113520733898</steeringAngle>
+      <x>410.3703406217432</x>
+      <y>-5862.1792108002965</y>
+      <steeringAngle>-0.00008302113520714805</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.01861258150161914</orientation>
+      <orientation>0.018612581501618344</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>416.0224889665995</x>
-      <y>-5862.074402369095</y>
-      <steeringAngle>-0.00005802812334299544</steeringAngle>
+      <x>416.02248896659745</x>
+      <y>-5862.074402369092</y>
+      <steeringAngle>-0.00005802812334287704</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.018514180037029714</orientation>
+      <orientation>0.018514180037029218</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>421.67465649728786</x>
-      <y>-5861.970635301013</y>
-      <steeringAngle>-0.0002523481407901175</steeringAngle>
+      <x>421.6746564972858</x>
+      <y>-5861.970635301011</y>
+      <steeringAngle>-0.000252348140790045</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.01821820214789438</orientation>
+      <orientation>0.018218202147894075</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>427.32687085106</x>
-      <y>-5861.869452371298</y>
-      <steeringAngle>-0.00023205593688053276</steeringAngle>
+      <x>427.32687085105795</x>
+      <y>-5861.869452371296</y>
+      <steeringAngle>-0.0002320559368804877</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.01771765141558497</orientation>
+      <orientation>0.017717651415584783</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>432.9791255487626</x>
-      <y>-5861.770546239484</y>
-      <steeringAngle>-0.0000008111218080416461</steeringAngle>
+      <x>432.9791255487606</x>
+      <y>-5861.7705462394815</y>
+      <steeringAngle>-0.0000008111218080141311</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.017435076437809234</orientation>
+      <orientation>0.01743507643780912</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>438.6313863089163</x>
-      <y>-5861.6719864454535</y>
-      <steeringAngle>-0.000058591527734940426</steeringAngle>
+      <x>438.6313863089143</x>
+      <y>-5861.671986445451</y>
+      <steeringAngle>-0.00005859152773492417</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.017429196568308807</orientation>
+      <orientation>0.01742919656830874</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>444.2836588970446</x>
-      <y>-5861.574108102673</y>
-      <steeringAngle>-0.00016382721224334135</steeringAngle>
+      <x>444.2836588970425</x>
+      <y>-5861.57410810267</y>
+      <steeringAngle>-0.00016382721224333176</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.017219590464206066</orientation>
+      <orientation>0.017219590464206024</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>449.93595935510155</x>
-      <y>-5861.477852843482</y>
-      <steeringAngle>-0.00007075041231586378</steeringAngle>
+      <x>449.9359593550995</x>
+      <y>-5861.477852843479</y>
+      <steeringAngle>-0.00007075041231585795</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.016934261127706414</orientation>
+      <orientation>0.01693426112770639</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>455.5882732751396</x>
-      <y>-5861.382390380323</y>
-      <steeringAngle>-0.00004475274888326694</steeringAngle>
+      <x>455.58827327513757</x>
+      <y>-5861.38239038032</y>
+      <steeringAngle>-0.000044752748888735104</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.016878791785672906</orientation>
+      <orientation>0.016878791785663563</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>461.2405993130486</x>
-      <y>-5861.287649488575</y>
-      <steeringAngle>-0.0003548948505104738</steeringAngle>
+      <x>461.2405993130466</x>
+      <y>-5861.287649488572</y>
+      <steeringAngle>-0.00035489485050702865</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.016627602583187566</orientation>
+      <orientation>0.016627602583172755</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>466.89298380925294</x>
-      <y>-5861.19647173922</y>
-      <steeringAngle>-0.000442385736905693</steeringAngle>
+      <x>466.8929838092509</x>
+      <y>-5861.1964717392175</y>
+      <steeringAngle>-0.0004423857369034876</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.015816784358258187</orientation>
+      <orientation>0.01581678435824897</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>472.54543934454205</x>
-      <y>-5861.109805525509</y>
-      <steeringAngle>-0.00027350104494797546</steeringAngle>
+      <x>472.54543934454</x>
+      <y>-5861.109805525506</y>
+      <steeringAngle>-0.00027350104494660806</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.015102408797701933</orientation>
+      <orientation>0.01510240879769622</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>478.1979407144059</x>
-      <y>-5861.026178596575</y>
-      <steeringAngle>-0.00028393832814536946</steeringAngle>
+      <x>478.19794071440384</x>
+      <y>-5861.026178596572</y>
+      <steeringAngle>-0.00028393832814452194</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.014625833531164116</orientation>
+      <orientation>0.014625833531160575</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>483.8504878705415</x>
-      <y>-5860.9457102015</y>
-      <steeringAngle>-0.0004121539589623983</steeringAngle>
+      <x>483.85048787053944</x>
+      <y>-5860.945710201498</y>
+      <steeringAngle>-0.000412153958961873</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.01397314192119547</orientation>
+      <orientation>0.013973141921193274</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>489.5030915390979</x>
-      <y>-5860.869313195714</y>
-      <steeringAngle>-0.00018171341638235176</steeringAngle>
+      <x>489.50309153909586</x>
+      <y>-5860.869313195712</y>
+      <steeringAngle>-0.00018171341636836612</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.013305656549052927</orientation>
+      <orientation>0.013305656549058003</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>495.1557230959467</x>
-      <y>-5860.795002048891</y>
-      <steeringAngle>-0.00006365623795779968</steeringAngle>
+      <x>495.15572309594467</x>
+      <y>-5860.795002048888</y>
+      <steeringAngle>-0.00006365623794899409</steeringAngle>
       <velocity>28.2656</velocity>
-      <orientation>0.01309184832652251</orientation>
+      <orientation>0.01309184832655005</orientation>
       <time>29</time>
     </ksState>
   </ksTrajectory>

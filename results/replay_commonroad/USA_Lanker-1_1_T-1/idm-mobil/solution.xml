@@ -12,313 +12,313 @@
     <ksState>
       <x>0.42240264747210055</x>
       <y>0.5868794617217883</y>
-      <steeringAngle>0.000008518093107991566</steeringAngle>
-      <velocity>7.128871439173422</velocity>
+      <steeringAngle>0.000008518093108044165</steeringAngle>
+      <velocity>7.128871439173421</velocity>
       <orientation>1.1245507619303725</orientation>
       <time>1</time>
     </ksState>
     <ksState>
       <x>0.7303226845683459</x>
-      <y>1.2304886971273081</y>
-      <steeringAngle>0.000008889186968110814</steeringAngle>
-      <velocity>7.152414317520267</velocity>
+      <y>1.230488697127308</y>
+      <steeringAngle>0.000008889186968058561</steeringAngle>
+      <velocity>7.152414317520265</velocity>
       <orientation>1.1245528128344413</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>1.0392573323362626</x>
-      <y>1.8762223710369228</y>
-      <steeringAngle>0.000009176034753926946</steeringAngle>
-      <velocity>7.175957195867112</velocity>
+      <x>1.0392573323362624</x>
+      <y>1.8762223710369224</y>
+      <steeringAngle>0.000009176034753875037</steeringAngle>
+      <velocity>7.175957195867108</velocity>
       <orientation>1.1245549497166107</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>1.3492065433001272</x>
-      <y>2.524080506160073</y>
-      <steeringAngle>0.000009462994069696504</steeringAngle>
-      <velocity>7.199500074213957</velocity>
+      <x>1.3492065433001268</x>
+      <y>2.5240805061600717</y>
+      <steeringAngle>0.000009462994069593366</steeringAngle>
+      <velocity>7.199500074213951</velocity>
       <orientation>1.1245571623282464</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>1.6601702586160925</x>
-      <y>3.1740631306445657</y>
-      <steeringAngle>0.000009746153956959326</steeringAngle>
-      <velocity>7.223042952560802</velocity>
+      <x>1.6601702586160918</x>
+      <y>3.174063130644564</y>
+      <steeringAngle>0.000009746153956908104</steeringAngle>
+      <velocity>7.223042952560794</velocity>
       <orientation>1.1245594509539687</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>1.9721484082868237</x>
-      <y>3.826170277973729</y>
-      <steeringAngle>0.000010088399151120121</steeringAngle>
-      <velocity>7.250600313246932</velocity>
+      <x>1.9721484082868226</x>
+      <y>3.8261702779737266</y>
+      <steeringAngle>0.000010088399150814716</steeringAngle>
+      <velocity>7.250600313246923</velocity>
       <orientation>1.1245618237402577</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>2.2854008075475605</x>
-      <y>4.480945186201501</y>
-      <steeringAngle>0.000010333460784160816</steeringAngle>
-      <velocity>7.282172156272346</velocity>
+      <x>2.2854008075475587</x>
+      <y>4.480945186201497</y>
+      <steeringAngle>0.00001033346078400945</steeringAngle>
+      <velocity>7.282172156272337</velocity>
       <orientation>1.1245642788038355</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>2.6000140368789677</x>
-      <y>5.138568946443344</y>
-      <steeringAngle>0.000010565786661921594</steeringAngle>
-      <velocity>7.313743999297761</velocity>
+      <x>2.6000140368789655</x>
+      <y>5.138568946443341</y>
+      <steeringAngle>0.000010565786661671469</steeringAngle>
+      <velocity>7.313743999297752</velocity>
       <orientation>1.1245668032979206</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>2.9159880403611815</x>
-      <y>5.799041585446267</y>
-      <steeringAngle>0.000010783839254101595</steeringAngle>
-      <velocity>7.345315842323175</velocity>
+      <x>2.9159880403611793</x>
+      <y>5.799041585446264</y>
+      <steeringAngle>0.000010783839253804022</steeringAngle>
+      <velocity>7.345315842323166</velocity>
       <orientation>1.1245693945654756</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>3.2333227639664903</x>
-      <y>6.462363129051592</y>
-      <steeringAngle>0.000010985814663486128</steeringAngle>
-      <velocity>7.376887685348589</velocity>
+      <x>3.2333227639664877</x>
+      <y>6.462363129051589</y>
+      <steeringAngle>0.00001098581466319111</steeringAngle>
+      <velocity>7.3768876853485805</velocity>
       <orientation>1.1245720494702844</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>3.552018166761174</x>
-      <y>7.128533596836035</y>
-      <steeringAngle>0.000011109755746411532</steeringAngle>
-      <velocity>7.405782468376906</velocity>
+      <x>3.5520181667611705</x>
+      <y>7.128533596836031</y>
+      <steeringAngle>0.000011109755746557821</steeringAngle>
+      <velocity>7.405782468376896</velocity>
       <orientation>1.1245747563865076</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>3.871900911047265</x>
-      <y>7.797190768315161</y>
-      <steeringAngle>0.000011290094805816875</steeringAngle>
-      <velocity>7.4320001914081235</velocity>
+      <x>3.8719009110472604</x>
+      <y>7.797190768315156</y>
+      <steeringAngle>0.000011290094806010548</steeringAngle>
+      <velocity>7.432000191408112</velocity>
       <orientation>1.1245775112312018</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>4.1929131762757486</x>
-      <y>8.468213923088568</y>
-      <steeringAngle>0.000011452494076957747</steeringAngle>
-      <velocity>7.4582179144393415</velocity>
+      <x>4.192913176275742</x>
+      <y>8.46821392308856</y>
+      <steeringAngle>0.00001145249407715007</steeringAngle>
+      <velocity>7.458217914439328</velocity>
       <orientation>1.124580319447967</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>4.515054919887845</x>
-      <y>9.141603081509212</y>
-      <steeringAngle>0.000011595889429916267</steeringAngle>
-      <velocity>7.484435637470559</velocity>
+      <x>4.515054919887838</x>
+      <y>9.141603081509205</y>
+      <steeringAngle>0.000011595889429964053</steeringAngle>
+      <velocity>7.484435637470544</velocity>
       <orientation>1.124583176764682</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>4.838326102150041</x>
-      <y>9.817358262578107</y>
-      <steeringAngle>0.000011720523982953507</steeringAngle>
-      <velocity>7.510653360501777</velocity>
+      <x>4.838326102150034</x>
+      <y>9.8173582625781</y>
+      <steeringAngle>0.000011720523983000958</steeringAngle>
+      <velocity>7.5106533605017605</velocity>
       <orientation>1.124586078719297</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>5.1627267250707645</x>
-      <y>10.495479465327378</y>
-      <steeringAngle>0.000011596994142329134</steeringAngle>
-      <velocity>7.537962414320979</velocity>
+      <x>5.162726725070757</x>
+      <y>10.495479465327369</y>
+      <steeringAngle>0.000011596994142658684</steeringAngle>
+      <velocity>7.53796241432096</velocity>
       <orientation>1.1245889919845578</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>5.488327421654158</x>
-      <y>11.176114366910827</y>
-      <steeringAngle>0.000011740933081468842</steeringAngle>
-      <velocity>7.566362798928163</velocity>
+      <x>5.48832742165415</x>
+      <y>11.176114366910815</y>
+      <steeringAngle>0.000011740933081982787</steeringAngle>
+      <velocity>7.566362798928143</velocity>
       <orientation>1.1245919165719038</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>5.815151658594315</x>
-      <y>11.859312230183017</y>
-      <steeringAngle>0.000011865673722929878</steeringAngle>
-      <velocity>7.594763183535348</velocity>
+      <x>5.815151658594307</x>
+      <y>11.859312230183004</y>
+      <steeringAngle>0.000011865673723718205</steeringAngle>
+      <velocity>7.594763183535326</velocity>
       <orientation>1.124594887428272</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>6.143199396548074</x>
-      <y>12.545073073957028</y>
-      <steeringAngle>0.000011969001065534666</steeringAngle>
-      <velocity>7.623163568142533</velocity>
+      <x>6.143199396548065</x>
+      <y>12.545073073957015</y>
+      <steeringAngle>0.00001196900106622507</steeringAngle>
+      <velocity>7.623163568142509</velocity>
       <orientation>1.124597899640602</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>6.472470599622028</x>
-      <y>13.233396915395335</y>
-      <steeringAngle>0.000012052280668205432</steeringAngle>
-      <velocity>7.651563952749718</velocity>
+      <x>6.472470599622018</x>
+      <y>13.233396915395321</y>
+      <steeringAngle>0.000012052280668433921</steeringAngle>
+      <velocity>7.651563952749692</velocity>
       <orientation>1.1246009480677783</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>6.802965288612234</x>
-      <y>13.924283744542011</y>
-      <steeringAngle>0.00001181298563716123</steeringAngle>
-      <velocity>7.678397099581704</velocity>
+      <x>6.802965288612223</x>
+      <y>13.924283744541995</y>
+      <steeringAngle>0.000011812985636979936</steeringAngle>
+      <velocity>7.6783970995816775</velocity>
       <orientation>1.1246039880347904</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>7.134582019747512</x>
-      <y>14.617521489628357</y>
-      <steeringAngle>0.000011936898375733689</steeringAngle>
-      <velocity>7.703663008638492</velocity>
-      <orientation>1.1246070204186875</orientation>
+      <x>7.1345820197475</x>
+      <y>14.617521489628338</y>
+      <steeringAngle>0.000011936898375688725</steeringAngle>
+      <velocity>7.703663008638466</velocity>
+      <orientation>1.1246070204186873</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>7.467286887035033</x>
-      <y>15.313039503782727</y>
-      <steeringAngle>0.000012041275264455385</steeringAngle>
-      <velocity>7.7289289176952805</velocity>
-      <orientation>1.1246100935475247</orientation>
+      <x>7.467286887035018</x>
+      <y>15.313039503782704</y>
+      <steeringAngle>0.000012041275264365967</steeringAngle>
+      <velocity>7.728928917695254</velocity>
+      <orientation>1.1246100935475245</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>7.801079856100648</x>
-      <y>16.01083780343988</y>
-      <steeringAngle>0.00001212344978145497</steeringAngle>
-      <velocity>7.754194826752069</velocity>
-      <orientation>1.1246132021822968</orientation>
+      <x>7.801079856100633</x>
+      <y>16.010837803439852</y>
+      <steeringAngle>0.000012123449781366132</steeringAngle>
+      <velocity>7.754194826752042</velocity>
+      <orientation>1.1246132021822965</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>8.135960896396172</x>
-      <y>16.71091640320412</y>
-      <steeringAngle>0.0000121853442137567</steeringAngle>
-      <velocity>7.779460735808857</velocity>
+      <x>8.135960896396156</x>
+      <y>16.710916403204088</y>
+      <steeringAngle>0.000012185344213580097</steeringAngle>
+      <velocity>7.77946073580883</velocity>
       <orientation>1.1246163408627718</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>8.471930042148566</x>
-      <y>17.413275286694734</y>
-      <steeringAngle>-0.0000017802727577142757</steeringAngle>
-      <velocity>7.803196314703422</velocity>
+      <x>8.47193004214855</x>
+      <y>17.4132752866947</y>
+      <steeringAngle>-0.0000017802727578459419</steeringAngle>
+      <velocity>7.803196314703396</velocity>
       <orientation>1.1246194588633334</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>8.808896875247166</x>
-      <y>18.11770324495771</y>
-      <steeringAngle>-0.00005348579200714394</steeringAngle>
-      <velocity>7.825401563435765</velocity>
-      <orientation>1.1246166488720029</orientation>
+      <x>8.80889687524715</x>
+      <y>18.117703244957667</y>
+      <steeringAngle>-0.00005348579200762427</steeringAngle>
+      <velocity>7.825401563435738</velocity>
+      <orientation>1.1246166488720026</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>9.146847944956004</x>
-      <y>18.8241218912178</y>
-      <steeringAngle>-0.00014402038308316748</steeringAngle>
-      <velocity>7.847606812168108</velocity>
-      <orientation>1.1245978265063794</orientation>
+      <x>9.146847944955987</x>
+      <y>18.82412189121775</y>
+      <steeringAngle>-0.00014402038308355904</steeringAngle>
+      <velocity>7.847606812168081</velocity>
+      <orientation>1.1245978265063792</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>9.485810120069116</x>
-      <y>19.53251836831918</y>
-      <steeringAngle>-0.00027048595449347536</steeringAngle>
-      <velocity>7.8698120609004505</velocity>
-      <orientation>1.1245528759476213</orientation>
+      <x>9.485810120069099</x>
+      <y>19.53251836831913</y>
+      <steeringAngle>-0.00027048595449369306</steeringAngle>
+      <velocity>7.869812060900424</velocity>
+      <orientation>1.124552875947621</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>9.825816338947735</x>
-      <y>20.242876906608064</y>
-      <steeringAngle>-0.0004281277638062765</steeringAngle>
-      <velocity>7.892017309632793</velocity>
-      <orientation>1.124472498248894</orientation>
+      <x>9.825816338947716</x>
+      <y>20.24287690660801</y>
+      <steeringAngle>-0.0004281277638064943</steeringAngle>
+      <velocity>7.892017309632767</velocity>
+      <orientation>1.1244724982488936</orientation>
       <time>30</time>
     </ksState>
     <ksState>
-      <x>10.166911887723604</x>
-      <y>20.955175808572204</y>
-      <steeringAngle>-0.0006525645993522584</steeringAngle>
-      <velocity>7.912795053605669</velocity>
-      <orientation>1.124343131498974</orientation>
+      <x>10.166911887723582</x>
+      <y>20.955175808572147</y>
+      <steeringAngle>-0.0006525645993512817</steeringAngle>
+      <velocity>7.912795053605642</velocity>
+      <orientation>1.1243431314989738</orientation>
       <time>31</time>
     </ksState>
     <ksState>
-      <x>10.509050478787485</x>
-      <y>21.669199788447756</y>
-      <steeringAngle>-0.000844137774265263</steeringAngle>
-      <velocity>7.9321452928190785</velocity>
+      <x>10.509050478787461</x>
+      <y>21.669199788447695</y>
+      <steeringAngle>-0.0008441377742646318</steeringAngle>
+      <velocity>7.932145292819049</velocity>
       <orientation>1.1241591207002892</orientation>
       <time>32</time>
     </ksState>
     <ksState>
-      <x>10.852235940657472</x>
-      <y>22.384867800003654</y>
-      <steeringAngle>-0.0010495973464005725</steeringAngle>
-      <velocity>7.951495532032488</velocity>
-      <orientation>1.1239230125257775</orientation>
+      <x>10.85223594065745</x>
+      <y>22.38486780000359</y>
+      <steeringAngle>-0.0010495973463999471</steeringAngle>
+      <velocity>7.951495532032457</velocity>
+      <orientation>1.1239230125257778</orientation>
       <time>33</time>
     </ksState>
     <ksState>
-      <x>11.196511910118609</x>
-      <y>23.10215882450482</y>
-      <steeringAngle>-0.0012638644036066242</steeringAngle>
-      <velocity>7.970845771245897</velocity>
-      <orientation>1.1236311794343516</orientation>
+      <x>11.196511910118584</x>
+      <y>23.102158824504752</y>
+      <steeringAngle>-0.0012638644036057952</steeringAngle>
+      <velocity>7.970845771245864</velocity>
+      <orientation>1.123631179434352</orientation>
       <time>34</time>
     </ksState>
     <ksState>
-      <x>11.54192279813777</x>
-      <y>23.821051415039424</y>
-      <steeringAngle>-0.0014817422048423656</steeringAngle>
-      <velocity>7.990196010459306</velocity>
-      <orientation>1.1232813633637502</orientation>
+      <x>11.541922798137742</x>
+      <y>23.821051415039353</y>
+      <steeringAngle>-0.0014817422048416247</steeringAngle>
+      <velocity>7.990196010459272</velocity>
+      <orientation>1.1232813633637506</orientation>
       <time>35</time>
     </ksState>
     <ksState>
-      <x>11.888570566744374</x>
-      <y>24.54149635786501</y>
-      <steeringAngle>-0.0020120184613649766</steeringAngle>
-      <velocity>8.008244240994921</velocity>
-      <orientation>1.1228299462047606</orientation>
+      <x>11.888570566744342</x>
+      <y>24.541496357864936</y>
+      <steeringAngle>-0.0020120184613660356</steeringAngle>
+      <velocity>8.008244240994886</velocity>
+      <orientation>1.122829946204761</orientation>
       <time>36</time>
     </ksState>
     <ksState>
-      <x>12.23645028802421</x>
-      <y>25.263278982896285</y>
-      <steeringAngle>-0.0021443448098733115</steeringAngle>
-      <velocity>8.02499046285274</velocity>
-      <orientation>1.1222842770239343</orientation>
+      <x>12.236450288024177</x>
+      <y>25.263278982896207</y>
+      <steeringAngle>-0.0021443448098745327</steeringAngle>
+      <velocity>8.024990462852704</velocity>
+      <orientation>1.1222842770239347</orientation>
       <time>37</time>
     </ksState>
     <ksState>
-      <x>12.585505723305488</x>
-      <y>25.986353752789324</y>
-      <steeringAngle>-0.002274914048680927</steeringAngle>
-      <velocity>8.041736684710559</velocity>
+      <x>12.585505723305454</x>
+      <y>25.986353752789242</y>
+      <steeringAngle>-0.002274914048681814</steeringAngle>
+      <velocity>8.041736684710523</velocity>
       <orientation>1.1217023754856572</orientation>
       <time>38</time>
     </ksState>
     <ksState>
-      <x>12.93576463736835</x>
-      <y>26.710706900667258</y>
-      <steeringAngle>-0.002405440647144064</steeringAngle>
-      <velocity>8.058482906568377</velocity>
-      <orientation>1.1210842126723772</orientation>
+      <x>12.935764637368315</x>
+      <y>26.710706900667173</y>
+      <steeringAngle>-0.0024054406471447406</steeringAngle>
+      <velocity>8.058482906568342</velocity>
+      <orientation>1.121084212672377</orientation>
       <time>39</time>
     </ksState>
   </ksTrajectory>

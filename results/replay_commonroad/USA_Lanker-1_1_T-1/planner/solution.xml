@@ -12,313 +12,313 @@
     <ksState>
       <x>0.42240266829908807</x>
       <y>0.586879451757545</y>
-      <steeringAngle>0.000008323268300969794</steeringAngle>
-      <velocity>7.259644603169417</velocity>
+      <steeringAngle>0.000008323268300917195</steeringAngle>
+      <velocity>7.259644603169411</velocity>
       <orientation>1.1245507465384619</orientation>
       <time>1</time>
     </ksState>
     <ksState>
-      <x>0.7387885770304558</x>
-      <y>1.2481837564465028</y>
-      <steeringAngle>0.000008770152544643694</steeringAngle>
-      <velocity>7.544733809508252</velocity>
+      <x>0.7387885770304553</x>
+      <y>1.248183756446502</y>
+      <steeringAngle>0.000008770152544643727</steeringAngle>
+      <velocity>7.544733809508234</velocity>
       <orientation>1.1245528166757732</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>1.0674767010043709</x>
-      <y>1.9352060326503753</y>
-      <steeringAngle>0.00000913312746577491</steeringAngle>
-      <velocity>7.829823015847087</velocity>
+      <x>1.0674767010043695</x>
+      <y>1.9352060326503722</y>
+      <steeringAngle>0.000009133127465774976</steeringAngle>
+      <velocity>7.829823015847056</velocity>
       <orientation>1.124555070270641</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>1.4084668095581956</x>
-      <y>2.6479463907188774</y>
-      <steeringAngle>0.000009486743355514896</steeringAngle>
-      <velocity>8.114912222185922</velocity>
+      <x>1.408466809558193</x>
+      <y>2.647946390718871</y>
+      <steeringAngle>0.000009486743355473066</steeringAngle>
+      <velocity>8.114912222185879</velocity>
       <orientation>1.124557502426967</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>1.7617586465824329</x>
-      <y>3.3864049531744427</y>
-      <steeringAngle>0.000009824367603527202</steeringAngle>
-      <velocity>8.400001428524757</velocity>
+      <x>1.7617586465824282</x>
+      <y>3.386404953174432</y>
+      <steeringAngle>0.000009824367603488244</steeringAngle>
+      <velocity>8.400001428524703</velocity>
       <orientation>1.1245601170110084</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>2.127351908039291</x>
-      <y>4.150581865467227</y>
-      <steeringAngle>0.000010358385934740581</steeringAngle>
-      <velocity>8.556800492011115</velocity>
-      <orientation>1.124562941184538</orientation>
+      <x>2.1273519080392838</x>
+      <y>4.1505818654672115</y>
+      <steeringAngle>0.000010358385934777236</steeringAngle>
+      <velocity>8.556800492011057</velocity>
+      <orientation>1.1245629411845377</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>2.4969414486344084</x>
-      <y>4.923118047006779</y>
-      <steeringAngle>0.000010593605446028656</steeringAngle>
-      <velocity>8.585309412644998</velocity>
-      <orientation>1.124565911306131</orientation>
+      <x>2.496941448634399</x>
+      <y>4.923118047006758</y>
+      <steeringAngle>0.00001059360544588372</steeringAngle>
+      <velocity>8.58530941264494</velocity>
+      <orientation>1.1245659113061308</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>2.867758929090373</x>
-      <y>5.69822711726319</y>
-      <steeringAngle>0.000010811058453077182</steeringAngle>
-      <velocity>8.61381833327888</velocity>
-      <orientation>1.1245689574989282</orientation>
+      <x>2.867758929090361</x>
+      <y>5.698227117263165</y>
+      <steeringAngle>0.000010811058453041292</steeringAngle>
+      <velocity>8.613818333278822</velocity>
+      <orientation>1.124568957498928</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>3.239804281651028</x>
-      <y>6.475909108642089</y>
-      <steeringAngle>0.000011012430686768175</steeringAngle>
-      <velocity>8.642327253912763</velocity>
-      <orientation>1.1245720754196638</orientation>
+      <x>3.239804281651014</x>
+      <y>6.475909108642058</y>
+      <steeringAngle>0.000011012430686804109</steeringAngle>
+      <velocity>8.642327253912704</velocity>
+      <orientation>1.1245720754196635</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>3.613077441270706</x>
-      <y>7.256164052251708</y>
-      <steeringAngle>0.000011196423114883385</steeringAngle>
-      <velocity>8.670836174546645</velocity>
-      <orientation>1.1245752607363413</orientation>
+      <x>3.613077441270689</x>
+      <y>7.2561640522516715</y>
+      <steeringAngle>0.000011196423114919094</steeringAngle>
+      <velocity>8.670836174546587</velocity>
+      <orientation>1.124575260736341</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>3.987578361980215</x>
-      <y>8.038991970073534</y>
-      <steeringAngle>0.000011292411253001258</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1245784971829582</orientation>
+      <x>3.987578361980196</x>
+      <y>8.038991970073491</y>
+      <steeringAngle>0.000011292411253178032</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.124578497182958</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>4.362384267374795</x>
-      <y>8.822464066984955</y>
-      <steeringAngle>0.00001145792718097853</steeringAngle>
-      <velocity>8.685090634863586</velocity>
+      <x>4.362384267374774</x>
+      <y>8.822464066984907</y>
+      <steeringAngle>0.000011457927181190625</steeringAngle>
+      <velocity>8.685090634863528</velocity>
       <orientation>1.1245817747946765</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>4.737187532316202</x>
-      <y>9.605937427059615</y>
-      <steeringAngle>0.00001160521785338605</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.124585099074567</orientation>
+      <x>4.737187532316179</x>
+      <y>9.605937427059562</y>
+      <steeringAngle>0.000011605217853456855</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1245850990745672</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>5.111988128515962</x>
-      <y>10.389412063819295</y>
-      <steeringAngle>0.000011733798459447246</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1245884646679212</orientation>
+      <x>5.111988128515935</x>
+      <y>10.389412063819238</y>
+      <steeringAngle>0.000011733798459447414</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1245884646679216</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>5.486786031952396</x>
-      <y>11.172887988744275</y>
-      <steeringAngle>0.00001184418086488159</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1245918661873948</orientation>
+      <x>5.486786031952367</x>
+      <y>11.172887988744211</y>
+      <steeringAngle>0.000011844180865023044</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1245918661873953</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>5.861581267421389</x>
-      <y>11.956365189961518</y>
-      <steeringAngle>0.00001171484530051122</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1245952652662272</orientation>
+      <x>5.861581267421357</x>
+      <y>11.956365189961451</y>
+      <steeringAngle>0.000011714845300334749</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1245952652662279</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>6.2363738499055</x>
-      <y>12.739843660292571</y>
-      <steeringAngle>0.000011845758572970929</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.124598662287543</orientation>
+      <x>6.236373849905465</x>
+      <y>12.7398436602925</y>
+      <steeringAngle>0.00001184575857254719</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1245986622875435</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>6.61116371375537</x>
-      <y>13.523323431130839</y>
-      <steeringAngle>0.000011958220566719536</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1246020960495946</orientation>
+      <x>6.611163713755332</x>
+      <y>13.523323431130763</y>
+      <steeringAngle>0.000011958220566295806</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.124602096049595</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>6.985950838903901</x>
-      <y>14.306804512064055</y>
-      <steeringAngle>0.000012050295366822656</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1246055608790904</orientation>
+      <x>6.985950838903859</x>
+      <y>14.306804512063971</y>
+      <steeringAngle>0.000012050295366540221</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1246055608790908</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>7.360735210015838</x>
-      <y>15.090286910416184</y>
-      <steeringAngle>0.000012123449473158456</steeringAngle>
-      <velocity>8.685090634863586</velocity>
+      <x>7.360735210015793</x>
+      <y>15.090286910416095</y>
+      <steeringAngle>0.000012123449472982006</steeringAngle>
+      <velocity>8.685090634863528</velocity>
       <orientation>1.124609050971754</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>7.735516875024435</x>
-      <y>15.873770603246385</y>
-      <steeringAngle>0.000011881639811882555</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1246125170661605</orientation>
+      <x>7.735516875024388</x>
+      <y>15.873770603246292</y>
+      <steeringAngle>0.000011881639812447902</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1246125170661607</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>8.110295867953456</x>
-      <y>16.65725557426784</y>
-      <steeringAngle>0.000011995343798345266</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.124615961108958</orientation>
+      <x>8.110295867953406</x>
+      <y>16.657255574267744</y>
+      <steeringAngle>0.000011995343798663344</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1246159611089581</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>8.485072113042246</x>
-      <y>17.440741859709085</y>
-      <steeringAngle>-0.00001300046150848944</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.124619436954859</orientation>
+      <x>8.485072113042193</x>
+      <y>17.440741859708982</y>
+      <steeringAngle>-0.000013000461508489613</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1246194369548594</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>8.859861760818086</x>
-      <y>18.224221733885056</y>
-      <steeringAngle>-0.00008833897326335689</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1246120429402946</orientation>
+      <x>8.85986176081803</x>
+      <y>18.224221733884946</y>
+      <steeringAngle>-0.00008833897326353475</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.124612042940295</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>9.234695414011766</x>
-      <y>19.00768055573749</y>
-      <steeringAngle>-0.000208062612925102</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.124579565950893</orientation>
+      <x>9.234695414011705</x>
+      <y>19.007680555737377</y>
+      <steeringAngle>-0.0002080626129251402</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1245795659508935</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>9.609613807005108</x>
-      <y>19.791098829122816</y>
-      <steeringAngle>-0.0003741507474909368</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1245082827841733</orientation>
+      <x>9.609613807005045</x>
+      <y>19.7910988291227</y>
+      <steeringAngle>-0.00037415074749143633</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1245082827841737</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>9.984663447224893</x>
-      <y>20.57445427784177</y>
-      <steeringAngle>-0.0005579592646313533</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1243882273116312</orientation>
+      <x>9.984663447224829</x>
+      <y>20.574454277841646</y>
+      <steeringAngle>-0.0005579592646317135</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1243882273116317</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>10.359891820273214</x>
-      <y>21.35772412812927</y>
-      <steeringAngle>-0.0007636888346974995</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1242132720696014</orientation>
+      <x>10.359891820273146</x>
+      <y>21.35772412812914</y>
+      <steeringAngle>-0.0007636888346981455</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1242132720696016</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>10.735351050150683</x>
-      <y>22.14088334257368</y>
-      <steeringAngle>-0.0009843396290460107</steeringAngle>
-      <velocity>8.685090634863586</velocity>
+      <x>10.735351050150612</x>
+      <y>22.140883342573545</y>
+      <steeringAngle>-0.0009843396290465179</steeringAngle>
+      <velocity>8.685090634863528</velocity>
       <orientation>1.1239775726984458</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>11.111094711358875</x>
-      <y>22.923906131016206</y>
-      <steeringAngle>-0.0012134251241208878</steeringAngle>
-      <velocity>8.685090634863586</velocity>
+      <x>11.111094711358803</x>
+      <y>22.923906131016068</y>
+      <steeringAngle>-0.0012134251241211875</steeringAngle>
+      <velocity>8.685090634863528</velocity>
       <orientation>1.123677286498554</orientation>
       <time>30</time>
     </ksState>
     <ksState>
-      <x>11.487224678491994</x>
-      <y>23.706743417903994</y>
-      <steeringAngle>-0.0016862327653030796</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1232747772416858</orientation>
+      <x>11.487224678491918</x>
+      <y>23.706743417903848</y>
+      <steeringAngle>-0.0016862327653033484</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1232747772416856</orientation>
       <time>31</time>
     </ksState>
     <ksState>
-      <x>11.86382745391032</x>
-      <y>24.489353364057838</y>
-      <steeringAngle>-0.0018555796459888058</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1227753867387351</orientation>
+      <x>11.86382745391024</x>
+      <y>24.48935336405769</y>
+      <steeringAngle>-0.0018555796459891847</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.122775386738735</orientation>
       <time>32</time>
     </ksState>
     <ksState>
-      <x>12.24089648253526</x>
-      <y>25.271738769918322</y>
-      <steeringAngle>-0.0020231888964766815</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1222272403592914</orientation>
+      <x>12.240896482535181</x>
+      <y>25.271738769918166</y>
+      <steeringAngle>-0.002023188896476885</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.122227240359291</orientation>
       <time>33</time>
     </ksState>
     <ksState>
-      <x>12.618469249472676</x>
-      <y>26.053881198403605</y>
-      <steeringAngle>-0.0021890782416502594</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1216306468548924</orientation>
+      <x>12.618469249472595</x>
+      <y>26.05388119840344</y>
+      <steeringAngle>-0.0021890782416504667</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.121630646854892</orientation>
       <time>34</time>
     </ksState>
     <ksState>
-      <x>12.996582425416022</x>
-      <y>26.835762516749586</y>
-      <steeringAngle>-0.0023504202625464123</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1209863139611864</orientation>
+      <x>12.99658242541594</x>
+      <y>26.835762516749416</y>
+      <steeringAngle>-0.002350420262545875</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1209863139611858</orientation>
       <time>35</time>
     </ksState>
     <ksState>
-      <x>13.375315527226913</x>
-      <y>27.617343725434193</y>
-      <steeringAngle>-0.0027280230038531214</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1202626495882528</orientation>
+      <x>13.37531552722683</x>
+      <y>27.617343725434015</y>
+      <steeringAngle>-0.002728023003853724</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.120262649588252</orientation>
       <time>36</time>
     </ksState>
     <ksState>
-      <x>13.754732012347773</x>
-      <y>28.398593424258216</y>
-      <steeringAngle>-0.0028166530154444948</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1194674505558286</orientation>
+      <x>13.754732012347688</x>
+      <y>28.398593424258035</y>
+      <steeringAngle>-0.0028166530154451665</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1194674505558277</orientation>
       <time>37</time>
     </ksState>
     <ksState>
-      <x>14.134808512622167</x>
-      <y>29.179522238748365</y>
-      <steeringAngle>-0.002900098921372251</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.1186471342449762</orientation>
+      <x>14.13480851262208</x>
+      <y>29.17952223874818</y>
+      <steeringAngle>-0.0029000989213727145</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1186471342449749</orientation>
       <time>38</time>
     </ksState>
     <ksState>
-      <x>14.515562481933847</x>
-      <y>29.9601209656099</y>
-      <steeringAngle>-0.0029802880486835743</steeringAngle>
-      <velocity>8.685090634863586</velocity>
-      <orientation>1.117802878873958</orientation>
+      <x>14.515562481933758</x>
+      <y>29.960120965609708</y>
+      <steeringAngle>-0.002980288048683645</steeringAngle>
+      <velocity>8.685090634863528</velocity>
+      <orientation>1.1178028788739562</orientation>
       <time>39</time>
     </ksState>
   </ksTrajectory>

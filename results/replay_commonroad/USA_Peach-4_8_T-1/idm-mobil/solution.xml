@@ -10,411 +10,411 @@
       <time>0</time>
     </ksState>
     <ksState>
-      <x>-0.4169907884188135</x>
-      <y>0.029395367173003634</y>
-      <steeringAngle>0.004366752593928877</steeringAngle>
+      <x>-0.4169907884189556</x>
+      <y>0.02939536717302051</y>
+      <steeringAngle>0.004366752593928017</steeringAngle>
       <velocity>0.04869199993967062</velocity>
       <orientation>1.5033361616260368</orientation>
       <time>1</time>
     </ksState>
     <ksState>
-      <x>-0.4165541445859074</x>
-      <y>0.036075311460328</y>
-      <steeringAngle>0.004382374841579618</steeringAngle>
+      <x>-0.4165541445860495</x>
+      <y>0.03607531146034487</y>
+      <steeringAngle>0.004382374841578748</steeringAngle>
       <velocity>0.12169199981901185</velocity>
       <orientation>1.5033459100793902</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>-0.41564169849841304</x>
-      <y>0.050039733223062696</y>
-      <steeringAngle>0.004435407792306471</steeringAngle>
+      <x>-0.41564169849855515</x>
+      <y>0.05003973322307957</y>
+      <steeringAngle>0.004435407792305593</steeringAngle>
       <velocity>0.1946919996983531</velocity>
       <orientation>1.5033664103833906</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>-0.4142544402609209</x>
-      <y>0.07128869711955581</y>
-      <steeringAngle>0.004525554550283885</steeringAngle>
+      <x>-0.414254440261063</x>
+      <y>0.07128869711957268</y>
+      <steeringAngle>0.004525554550283181</steeringAngle>
       <velocity>0.26769199957769435</velocity>
-      <orientation>1.5033980492543606</orientation>
+      <orientation>1.5033980492543604</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>-0.41239401253773</x>
-      <y>0.09982231026683176</y>
-      <steeringAngle>0.004652204576823243</steeringAngle>
+      <x>-0.4123940125378721</x>
+      <y>0.09982231026684864</y>
+      <steeringAngle>0.004652204576822523</steeringAngle>
       <velocity>0.3406919994570356</velocity>
-      <orientation>1.5034414824838018</orientation>
+      <orientation>1.5034414824838016</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>-0.4100679768362867</x>
-      <y>0.1356410638664096</y>
-      <steeringAngle>0.005379728108313197</steeringAngle>
+      <x>-0.4100679768364288</x>
+      <y>0.13564106386642646</y>
+      <steeringAngle>0.0053797281083125285</steeringAngle>
       <velocity>0.4136552138870387</velocity>
-      <orientation>1.5035011379196916</orientation>
+      <orientation>1.5035011379196914</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>-0.40728163542392243</x>
-      <y>0.1787397710483158</y>
-      <steeringAngle>0.005584915582013634</steeringAngle>
+      <x>-0.4072816354240645</x>
+      <y>0.17873977104833266</y>
+      <steeringAngle>0.005584915582012918</steeringAngle>
       <velocity>0.4865816428677036</velocity>
-      <orientation>1.503579323045574</orientation>
+      <orientation>1.5035793230455738</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>-0.4040343388517474</x>
-      <y>0.22911654380233853</y>
-      <steeringAngle>0.005824279294574328</steeringAngle>
+      <x>-0.40403433885188944</x>
+      <y>0.2291165438023554</y>
+      <steeringAngle>0.005824279294573612</steeringAngle>
       <velocity>0.5595080718483685</velocity>
-      <orientation>1.5036743086868327</orientation>
+      <orientation>1.5036743086868325</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>-0.4003309762467489</x>
-      <y>0.28677169500474653</y>
-      <steeringAngle>0.006131743897470295</steeringAngle>
+      <x>-0.40033097624689096</x>
+      <y>0.2867716950047634</y>
+      <steeringAngle>0.006131743897469564</steeringAngle>
       <velocity>0.6324345008290333</velocity>
-      <orientation>1.5037878974762449</orientation>
+      <orientation>1.5037878974762446</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>-0.3961783332250722</x>
-      <y>0.35170565664059594</y>
-      <steeringAngle>0.006486490892026496</steeringAngle>
+      <x>-0.39617833322521423</x>
+      <y>0.35170565664061276</y>
+      <steeringAngle>0.006486490892025737</steeringAngle>
       <velocity>0.7053609298096981</velocity>
-      <orientation>1.5039228189089835</orientation>
+      <orientation>1.5039228189089833</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>-0.39148730925393954</x>
-      <y>0.4239126381224084</y>
-      <steeringAngle>0.0016336877900834056</steeringAngle>
+      <x>-0.3914873092540816</x>
+      <y>0.42391263812242524</y>
+      <steeringAngle>0.0016336877900831363</steeringAngle>
       <velocity>0.7776482564515828</velocity>
-      <orientation>1.5040173314828882</orientation>
+      <orientation>1.504017331482888</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>-0.3862488860134057</x>
-      <y>0.5032960180077863</y>
-      <steeringAngle>0.0020976204441295215</steeringAngle>
+      <x>-0.38624888601354773</x>
+      <y>0.5032960180078031</y>
+      <steeringAngle>0.0020976204441292435</steeringAngle>
       <velocity>0.8492964807546872</velocity>
-      <orientation>1.5040637278946218</orientation>
+      <orientation>1.5040637278946216</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>-0.3805641598863043</x>
-      <y>0.5898303481927303</y>
-      <steeringAngle>0.0026515400658668545</steeringAngle>
+      <x>-0.3805641598864464</x>
+      <y>0.589830348192747</y>
+      <steeringAngle>0.002651540065866568</steeringAngle>
       <velocity>0.9209447050577917</velocity>
-      <orientation>1.5041283869438196</orientation>
+      <orientation>1.5041283869438193</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>-0.3744426672202963</x>
-      <y>0.6835162459112397</y>
-      <steeringAngle>0.003236286406796165</steeringAngle>
+      <x>-0.3744426672204383</x>
+      <y>0.6835162459112565</y>
+      <steeringAngle>0.00323628640679585</steeringAngle>
       <velocity>0.9925929293608962</velocity>
-      <orientation>1.5042159731190021</orientation>
+      <orientation>1.504215973119002</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>-0.36789332830549615</x>
-      <y>0.7843542809410621</y>
-      <steeringAngle>0.003847346567009749</steeringAngle>
+      <x>-0.36789332830563815</x>
+      <y>0.7843542809410788</y>
+      <steeringAngle>0.0038473465670094335</steeringAngle>
       <velocity>1.0642411536640008</velocity>
-      <orientation>1.504330167747602</orientation>
+      <orientation>1.5043301677476018</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>-0.3612935537445255</x>
-      <y>0.8923675141618709</y>
-      <steeringAngle>0.017992654209845443</steeringAngle>
-      <velocity>1.133062676384817</velocity>
-      <orientation>1.5047201575267675</orientation>
+      <x>-0.3612935537446675</x>
+      <y>0.8923675141618876</y>
+      <steeringAngle>0.017992654209844576</steeringAngle>
+      <velocity>1.1330626763848173</velocity>
+      <orientation>1.5047201575267672</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>-0.354759392083139</x>
-      <y>1.0071377972414695</y>
-      <steeringAngle>0.018253800472148703</steeringAngle>
-      <velocity>1.1990574975233448</velocity>
-      <orientation>1.5054123909879855</orientation>
+      <x>-0.35475939208328094</x>
+      <y>1.007137797241486</y>
+      <steeringAngle>0.018253800472147804</steeringAngle>
+      <velocity>1.1990574975233455</velocity>
+      <orientation>1.5054123909879853</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>-0.3479508030140549</x>
-      <y>1.1285025832098965</y>
-      <steeringAngle>0.018487402604242035</steeringAngle>
-      <velocity>1.2650523186618725</velocity>
-      <orientation>1.5061544851957849</orientation>
+      <x>-0.3479508030141968</x>
+      <y>1.1285025832099131</y>
+      <steeringAngle>0.0184874026042411</steeringAngle>
+      <velocity>1.2650523186618736</velocity>
+      <orientation>1.5061544851957847</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>-0.3408838886840759</x>
-      <y>1.256462687049787</y>
-      <steeringAngle>0.018646512710543326</steeringAngle>
-      <velocity>1.3310471398004002</velocity>
-      <orientation>1.5069467275863289</orientation>
+      <x>-0.34088388868421765</x>
+      <y>1.2564626870498037</y>
+      <steeringAngle>0.01864651271054238</steeringAngle>
+      <velocity>1.3310471398004018</velocity>
+      <orientation>1.5069467275863286</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>-0.3335684402219098</x>
-      <y>1.3910185545034497</y>
-      <steeringAngle>0.0186590974263672</steeringAngle>
-      <velocity>1.397041960938928</velocity>
-      <orientation>1.5077845589437824</orientation>
+      <x>-0.33356844022205145</x>
+      <y>1.3910185545034663</y>
+      <steeringAngle>0.018659097426366258</steeringAngle>
+      <velocity>1.39704196093893</velocity>
+      <orientation>1.5077845589437822</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>-0.3267700242423971</x>
-      <y>1.5322068993061384</y>
-      <steeringAngle>0.039929832691980444</steeringAngle>
-      <velocity>1.456138569245925</velocity>
-      <orientation>1.509167663299608</orientation>
+      <x>-0.32677002424253865</x>
+      <y>1.532206899306155</y>
+      <steeringAngle>0.03992983269197947</steeringAngle>
+      <velocity>1.4561385692459272</velocity>
+      <orientation>1.5091676632996078</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>-0.3207101149498811</x>
-      <y>1.6790006760248954</y>
-      <steeringAngle>0.03911989283819781</steeringAngle>
-      <velocity>1.5083369647213913</velocity>
-      <orientation>1.511114827361498</orientation>
+      <x>-0.32071011495002255</x>
+      <y>1.6790006760249123</y>
+      <steeringAngle>0.03911989283819682</steeringAngle>
+      <velocity>1.5083369647213936</velocity>
+      <orientation>1.5111148273614978</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>-0.3146651866807396</x>
-      <y>1.8310191830440348</y>
-      <steeringAngle>0.03811568304186169</steeringAngle>
-      <velocity>1.5605353601968577</velocity>
-      <orientation>1.513086615102393</orientation>
+      <x>-0.31466518668088095</x>
+      <y>1.8310191830440519</y>
+      <steeringAngle>0.038115683041860846</steeringAngle>
+      <velocity>1.56053536019686</velocity>
+      <orientation>1.5130866151023925</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>-0.3086437410707065</x>
-      <y>1.9882624184975903</y>
-      <steeringAngle>0.036992748938708644</steeringAngle>
-      <velocity>1.612733755672324</velocity>
-      <orientation>1.5150728482607019</orientation>
+      <x>-0.3086437410708477</x>
+      <y>1.9882624184976077</y>
+      <steeringAngle>0.03699274893870782</steeringAngle>
+      <velocity>1.6127337556723262</velocity>
+      <orientation>1.5150728482607014</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>-0.30264886832948124</x>
-      <y>2.1507301804586234</y>
-      <steeringAngle>0.03569568078931044</steeringAngle>
-      <velocity>1.6649321511477904</velocity>
-      <orientation>1.5170605355758868</orientation>
+      <x>-0.3026488683296223</x>
+      <y>2.150730180458641</y>
+      <steeringAngle>0.03569568078930975</steeringAngle>
+      <velocity>1.6649321511477926</velocity>
+      <orientation>1.5170605355758862</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>-0.2966408694808156</x>
-      <y>2.318420762630255</y>
-      <steeringAngle>0.03329749960701898</steeringAngle>
-      <velocity>1.7065508796453277</velocity>
-      <orientation>1.5190095784959192</orientation>
+      <x>-0.2966408694809564</x>
+      <y>2.3184207626302733</y>
+      <steeringAngle>0.03329749960701798</steeringAngle>
+      <velocity>1.70655087964533</velocity>
+      <orientation>1.5190095784959186</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>-0.29066741366269655</x>
-      <y>2.4897477172853</y>
-      <steeringAngle>0.03174818553090363</steeringAngle>
-      <velocity>1.737589941164936</velocity>
-      <orientation>1.5208905785012405</orientation>
+      <x>-0.2906674136628371</x>
+      <y>2.489747717285318</y>
+      <steeringAngle>0.03174818553090265</steeringAngle>
+      <velocity>1.7375899411649383</velocity>
+      <orientation>1.5208905785012399</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>-0.2847761125359345</x>
-      <y>2.664183225139969</y>
-      <steeringAngle>0.030094805261073023</steeringAngle>
-      <velocity>1.7686290026845444</velocity>
-      <orientation>1.5227153492514849</orientation>
+      <x>-0.2847761125360748</x>
+      <y>2.664183225139987</y>
+      <steeringAngle>0.03009480526107206</steeringAngle>
+      <velocity>1.7686290026845466</velocity>
+      <orientation>1.5227153492514842</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>-0.2789495590090383</x>
-      <y>2.8417265163492083</y>
-      <steeringAngle>0.028337809975765165</steeringAngle>
-      <velocity>1.7996680642041527</velocity>
-      <orientation>1.5244714850242542</orientation>
+      <x>-0.2789495590091784</x>
+      <y>2.841726516349227</y>
+      <steeringAngle>0.028337809975764225</steeringAngle>
+      <velocity>1.799668064204155</velocity>
+      <orientation>1.5244714850242536</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>-0.2731716060996517</x>
-      <y>3.022376918519803</y>
-      <steeringAngle>0.026375528001775218</steeringAngle>
-      <velocity>1.830707125723761</velocity>
-      <orientation>1.526149288688371</orientation>
+      <x>-0.2731716060997915</x>
+      <y>3.022376918519822</y>
+      <steeringAngle>0.02637552800177442</steeringAngle>
+      <velocity>1.8307071257237633</velocity>
+      <orientation>1.52614928868837</orientation>
       <time>30</time>
     </ksState>
     <ksState>
-      <x>-0.267210218141763</x>
-      <y>3.206126844007975</y>
-      <steeringAngle>0.019727223723448085</steeringAngle>
-      <velocity>1.8520573097670132</velocity>
-      <orientation>1.5275969033682142</orientation>
+      <x>-0.2672102181419026</x>
+      <y>3.206126844007994</y>
+      <steeringAngle>0.019727223723447866</steeringAngle>
+      <velocity>1.8520573097670154</velocity>
+      <orientation>1.5275969033682133</orientation>
       <time>31</time>
     </ksState>
     <ksState>
-      <x>-0.2610373731907327</x>
-      <y>3.3915213712000027</y>
-      <steeringAngle>0.017659369806343278</steeringAngle>
-      <velocity>1.8637186163339092</velocity>
-      <orientation>1.528785431050903</orientation>
+      <x>-0.2610373731908721</x>
+      <y>3.391521371200022</y>
+      <steeringAngle>0.017659369806343077</steeringAngle>
+      <velocity>1.8637186163339114</velocity>
+      <orientation>1.5287854310509021</orientation>
       <time>32</time>
     </ksState>
     <ksState>
-      <x>-0.25484619368064604</x>
-      <y>3.578082063912439</y>
-      <steeringAngle>0.01550941487173463</steeringAngle>
-      <velocity>1.8753799229008052</velocity>
-      <orientation>1.5298509527895425</orientation>
+      <x>-0.25484619368078526</x>
+      <y>3.5780820639124586</y>
+      <steeringAngle>0.015509414871734472</steeringAngle>
+      <velocity>1.8753799229008075</velocity>
+      <orientation>1.5298509527895416</orientation>
       <time>33</time>
     </ksState>
     <ksState>
-      <x>-0.248605797918537</x>
-      <y>3.7658078955127245</y>
-      <steeringAngle>0.013276057162305255</steeringAngle>
-      <velocity>1.8870412294677013</velocity>
-      <orientation>1.5307866813798967</orientation>
+      <x>-0.2486057979186761</x>
+      <y>3.765807895512744</y>
+      <steeringAngle>0.01327605716230512</steeringAngle>
+      <velocity>1.8870412294677035</velocity>
+      <orientation>1.5307866813798958</orientation>
       <time>34</time>
     </ksState>
     <ksState>
-      <x>-0.2422837041617561</x>
-      <y>3.9546977806508044</y>
-      <steeringAngle>0.010939428608880681</steeringAngle>
-      <velocity>1.8987025360345973</velocity>
-      <orientation>1.5315859137920804</orientation>
+      <x>-0.24228370416189496</x>
+      <y>3.954697780650824</y>
+      <steeringAngle>0.01093942860888061</steeringAngle>
+      <velocity>1.8987025360345995</velocity>
+      <orientation>1.5315859137920795</orientation>
       <time>35</time>
     </ksState>
     <ksState>
-      <x>-0.2353633916860553</x>
-      <y>4.144732933393247</y>
-      <steeringAngle>-0.0017659707926862731</steeringAngle>
-      <velocity>1.9055472129280397</velocity>
-      <orientation>1.5319202391494453</orientation>
+      <x>-0.235363391686194</x>
+      <y>4.144732933393267</y>
+      <steeringAngle>-0.0017659707926859908</steeringAngle>
+      <velocity>1.905547212928042</velocity>
+      <orientation>1.5319202391494444</orientation>
       <time>36</time>
     </ksState>
     <ksState>
-      <x>-0.22773129033187714</x>
-      <y>4.335185486507813</y>
-      <steeringAngle>-0.003915759007869365</steeringAngle>
-      <velocity>1.9075752601480287</velocity>
-      <orientation>1.5317743705592541</orientation>
+      <x>-0.2277312903320157</x>
+      <y>4.335185486507832</y>
+      <steeringAngle>-0.003915759007868984</steeringAngle>
+      <velocity>1.907575260148031</velocity>
+      <orientation>1.5317743705592533</orientation>
       <time>37</time>
     </ksState>
     <ksState>
-      <x>-0.21985141738007147</x>
-      <y>4.525830925013329</y>
-      <steeringAngle>-0.006095678451814508</steeringAngle>
-      <velocity>1.9096033073680176</velocity>
-      <orientation>1.53149135463881</orientation>
+      <x>-0.21985141738020988</x>
+      <y>4.525830925013349</y>
+      <steeringAngle>-0.006095678451814083</steeringAngle>
+      <velocity>1.9096033073680199</velocity>
+      <orientation>1.5314913546388091</orientation>
       <time>38</time>
     </ksState>
     <ksState>
-      <x>-0.21169377944241127</x>
-      <y>4.716667667606144</y>
-      <steeringAngle>-0.008309862809835767</steeringAngle>
-      <velocity>1.9116313545880066</velocity>
-      <orientation>1.531068753142479</orientation>
+      <x>-0.21169377944254955</x>
+      <y>4.716667667606163</y>
+      <steeringAngle>-0.008309862809835249</steeringAngle>
+      <velocity>1.9116313545880088</velocity>
+      <orientation>1.531068753142478</orientation>
       <time>39</time>
     </ksState>
     <ksState>
-      <x>-0.20322791682958513</x>
-      <y>4.9076939863745945</y>
-      <steeringAngle>-0.010551860187251128</steeringAngle>
-      <velocity>1.9136594018079955</velocity>
-      <orientation>1.5305041882366075</orientation>
+      <x>-0.2032279168297233</x>
+      <y>4.907693986374614</y>
+      <steeringAngle>-0.0105518601872505</steeringAngle>
+      <velocity>1.9136594018079978</velocity>
+      <orientation>1.5305041882366068</orientation>
       <time>40</time>
     </ksState>
     <ksState>
-      <x>-0.19366068980736834</x>
-      <y>5.098869504398764</y>
-      <steeringAngle>-0.028963888806109395</steeringAngle>
-      <velocity>1.9145560164033748</velocity>
-      <orientation>1.5292865486163305</orientation>
+      <x>-0.19366068980750645</x>
+      <y>5.098869504398784</y>
+      <steeringAngle>-0.028963888806108663</steeringAngle>
+      <velocity>1.914556016403377</velocity>
+      <orientation>1.5292865486163298</orientation>
       <time>41</time>
     </ksState>
     <ksState>
-      <x>-0.18281538135743697</x>
-      <y>5.290011759568521</y>
-      <steeringAngle>-0.030690803309750686</steeringAngle>
-      <velocity>1.9143211983741444</velocity>
-      <orientation>1.5274095491561062</orientation>
+      <x>-0.18281538135757505</x>
+      <y>5.29001175956854</y>
+      <steeringAngle>-0.03069080330974988</steeringAngle>
+      <velocity>1.9143211983741466</velocity>
+      <orientation>1.5274095491561055</orientation>
       <time>42</time>
     </ksState>
     <ksState>
-      <x>-0.1714484499138352</x>
-      <y>5.481100181272337</y>
-      <steeringAngle>-0.03216010385214736</steeringAngle>
-      <velocity>1.914086380344914</velocity>
-      <orientation>1.5254266165495804</orientation>
+      <x>-0.17144844991397323</x>
+      <y>5.481100181272357</y>
+      <steeringAngle>-0.03216010385214647</steeringAngle>
+      <velocity>1.9140863803449162</velocity>
+      <orientation>1.5254266165495798</orientation>
       <time>43</time>
     </ksState>
     <ksState>
-      <x>-0.1595651995295149</x>
-      <y>5.672133663412632</y>
-      <steeringAngle>-0.03337980354773535</steeringAngle>
-      <velocity>1.9138515623156835</velocity>
-      <orientation>1.5233541683616176</orientation>
+      <x>-0.15956519952965287</x>
+      <y>5.672133663412652</y>
+      <steeringAngle>-0.033379803547734344</steeringAngle>
+      <velocity>1.9138515623156858</velocity>
+      <orientation>1.523354168361617</orientation>
       <time>44</time>
     </ksState>
     <ksState>
-      <x>-0.14717304065374825</x>
-      <y>5.8631112784529975</y>
-      <steeringAngle>-0.03436302394353324</steeringAngle>
-      <velocity>1.9136167442864531</velocity>
-      <orientation>1.5212079451165101</orientation>
+      <x>-0.14717304065388617</x>
+      <y>5.863111278453017</y>
+      <steeringAngle>-0.034363023943532245</steeringAngle>
+      <velocity>1.9136167442864553</velocity>
+      <orientation>1.5212079451165095</orientation>
       <time>45</time>
     </ksState>
     <ksState>
-      <x>-0.1331054548585444</x>
-      <y>6.05394484280263</y>
-      <steeringAngle>-0.06015533919142953</steeringAngle>
-      <velocity>1.9133851911134137</velocity>
-      <orientation>1.5182171387289485</orientation>
+      <x>-0.13310545485868228</x>
+      <y>6.053944842802649</y>
+      <steeringAngle>-0.06015533919142802</steeringAngle>
+      <velocity>1.913385191113416</velocity>
+      <orientation>1.5182171387289478</orientation>
       <time>46</time>
     </ksState>
     <ksState>
-      <x>-0.11712611426860765</x>
-      <y>6.2446091393287295</y>
-      <steeringAngle>-0.059850209889041876</steeringAngle>
-      <velocity>1.9131569027965651</velocity>
-      <orientation>1.5143815807322778</orientation>
+      <x>-0.11712611426874556</x>
+      <y>6.244609139328749</y>
+      <steeringAngle>-0.059850209889040336</steeringAngle>
+      <velocity>1.913156902796568</velocity>
+      <orientation>1.5143815807322771</orientation>
       <time>47</time>
     </ksState>
     <ksState>
-      <x>-0.10045373528692914</x>
-      <y>6.435191174796064</y>
-      <steeringAngle>-0.059322964575776266</steeringAngle>
-      <velocity>1.9129286144797166</velocity>
-      <orientation>1.5105700276206415</orientation>
+      <x>-0.10045373528706704</x>
+      <y>6.435191174796085</y>
+      <steeringAngle>-0.05932296457577468</steeringAngle>
+      <velocity>1.91292861447972</velocity>
+      <orientation>1.510570027620641</orientation>
       <time>48</time>
     </ksState>
     <ksState>
-      <x>-0.08311349436288265</x>
-      <y>6.625690687369885</y>
-      <steeringAngle>-0.05861613355655996</steeringAngle>
-      <velocity>1.9127003261628681</velocity>
-      <orientation>1.50679554897504</orientation>
+      <x>-0.08311349436302058</x>
+      <y>6.6256906873699055</y>
+      <steeringAngle>-0.058616133556558446</steeringAngle>
+      <velocity>1.9127003261628719</velocity>
+      <orientation>1.5067955489750395</orientation>
       <time>49</time>
     </ksState>
     <ksState>
-      <x>-0.06513019829800004</x>
-      <y>6.816107646000792</y>
-      <steeringAngle>-0.057742270287876145</steeringAngle>
-      <velocity>1.9124720378460196</velocity>
-      <orientation>1.5030693997411149</orientation>
+      <x>-0.06513019829813801</x>
+      <y>6.816107646000813</y>
+      <steeringAngle>-0.057742270287874695</steeringAngle>
+      <velocity>1.9124720378460238</velocity>
+      <orientation>1.5030693997411146</orientation>
       <time>50</time>
     </ksState>
     <ksState>
-      <x>-0.04571262439012297</x>
-      <y>7.006358324595212</y>
-      <steeringAngle>-0.07407799889536103</steeringAngle>
-      <velocity>1.9123312798130454</velocity>
-      <orientation>1.4988548449784234</orientation>
+      <x>-0.045712624390261004</x>
+      <y>7.006358324595234</y>
+      <steeringAngle>-0.07407799889535914</steeringAngle>
+      <velocity>1.9123312798130496</velocity>
+      <orientation>1.4988548449784231</orientation>
       <time>51</time>
     </ksState>
   </ksTrajectory>

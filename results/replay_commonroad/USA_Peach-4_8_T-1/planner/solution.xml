@@ -10,410 +10,410 @@
       <time>0</time>
     </ksState>
     <ksState>
-      <x>-0.4169905082917405</x>
-      <y>0.029395348795602044</y>
-      <steeringAngle>0.0034457700122037774</steeringAngle>
+      <x>-0.4169905082918826</x>
+      <y>0.02939534879561892</y>
+      <steeringAngle>0.0034457700122033693</steeringAngle>
       <velocity>0.16219200000000003</velocity>
       <orientation>1.5033359744735668</orientation>
       <time>1</time>
     </ksState>
     <ksState>
-      <x>-0.4154325622356006</x>
-      <y>0.05306332827655624</y>
-      <steeringAngle>0.00349368512425818</steeringAngle>
+      <x>-0.4154325622357427</x>
+      <y>0.05306332827657312</y>
+      <steeringAngle>0.0034936851242577728</steeringAngle>
       <velocity>0.46219200000000005</velocity>
       <orientation>1.5033632356119706</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>-0.4119086181114467</x>
-      <y>0.10666681942223893</y>
-      <steeringAngle>0.003705943087681725</steeringAngle>
+      <x>-0.4119086181115888</x>
+      <y>0.1066668194222558</y>
+      <steeringAngle>0.0037059430876813086</steeringAngle>
       <velocity>0.7621920000000001</velocity>
       <orientation>1.5034266698975831</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>-0.406433470434483</x>
-      <y>0.19020679294998077</y>
-      <steeringAngle>0.004078061563984185</steeringAngle>
+      <x>-0.40643347043462513</x>
+      <y>0.19020679294999762</y>
+      <steeringAngle>0.0040780615639837686</steeringAngle>
       <velocity>1.062192</velocity>
       <orientation>1.5035326221587553</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>-0.39903315011496976</x>
-      <y>0.3036849476184836</y>
-      <steeringAngle>0.004600106956025357</steeringAngle>
+      <x>-0.39903315011511187</x>
+      <y>0.3036849476185004</y>
+      <steeringAngle>0.00460010695602492</steeringAngle>
       <velocity>1.3621919999999998</velocity>
       <orientation>1.5036921190310306</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>-0.389793290238947</x>
-      <y>0.44710680561311555</y>
-      <steeringAngle>0.006603932406018017</steeringAngle>
-      <velocity>1.5671851578199754</velocity>
+      <x>-0.38979329023908904</x>
+      <y>0.44710680561313243</y>
+      <steeringAngle>0.006603932406017544</steeringAngle>
+      <velocity>1.5671851578199756</velocity>
       <orientation>1.5039521377997553</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>-0.37969881791138227</x>
-      <y>0.6062551611507889</y>
-      <steeringAngle>0.0074813809980388115</steeringAngle>
-      <velocity>1.6771714734599266</velocity>
+      <x>-0.37969881791152427</x>
+      <y>0.6062551611508058</y>
+      <steeringAngle>0.007481380998038301</steeringAngle>
+      <velocity>1.6771714734599272</velocity>
       <orientation>1.5043150062643431</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>-0.3690477991909124</x>
-      <y>0.7763888913345776</y>
-      <steeringAngle>0.008462671619274068</steeringAngle>
-      <velocity>1.7871577890998778</velocity>
+      <x>-0.3690477991910544</x>
+      <y>0.7763888913345945</y>
+      <steeringAngle>0.008462671619273504</steeringAngle>
+      <velocity>1.7871577890998789</velocity>
       <orientation>1.5047528616835544</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>-0.3578863042704177</x>
-      <y>0.9575107385260077</y>
-      <steeringAngle>0.009545564572345793</steeringAngle>
-      <velocity>1.897144104739829</velocity>
-      <orientation>1.5052814223234214</orientation>
+      <x>-0.35788630427055956</x>
+      <y>0.9575107385260246</y>
+      <steeringAngle>0.009545564572345207</steeringAngle>
+      <velocity>1.8971441047398305</velocity>
+      <orientation>1.5052814223234212</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>-0.34625837627026007</x>
-      <y>1.1496232209245005</y>
-      <steeringAngle>0.010590492457996044</steeringAngle>
-      <velocity>2.00713042037978</velocity>
-      <orientation>1.5059112802092718</orientation>
+      <x>-0.3462583762704018</x>
+      <y>1.1496232209245176</y>
+      <steeringAngle>0.01059049245799562</steeringAngle>
+      <velocity>2.007130420379782</velocity>
+      <orientation>1.5059112802092716</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>-0.3343943215615059</x>
-      <y>1.3527395716511632</y>
-      <steeringAngle>0.015093187521228908</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5067741810688347</orientation>
+      <x>-0.3343943215616475</x>
+      <y>1.3527395716511805</y>
+      <steeringAngle>0.015093187521228063</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5067741810688344</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>-0.322815633617084</x>
-      <y>1.5586265959425263</y>
-      <steeringAngle>0.015347337599919181</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5078167638910096</orientation>
+      <x>-0.3228156336172255</x>
+      <y>1.558626595942544</y>
+      <steeringAngle>0.015347337599918316</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5078167638910094</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>-0.31147562754585995</x>
-      <y>1.764526905088861</y>
-      <steeringAngle>0.015486137905340373</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5088747843414927</orientation>
+      <x>-0.3114756275460012</x>
+      <y>1.7645269050888788</y>
+      <steeringAngle>0.01548613790533953</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5088747843414925</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>-0.300365523886949</x>
-      <y>1.9704397480606444</y>
-      <steeringAngle>0.015517139959284448</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5099405212407178</orientation>
+      <x>-0.30036552388709015</x>
+      <y>1.9704397480606621</y>
+      <steeringAngle>0.015517139959283579</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5099405212407175</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>-0.2894755227858992</x>
-      <y>2.176364349462542</y>
-      <steeringAngle>0.015443269001109374</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5110066170891086</orientation>
+      <x>-0.2894755227860402</x>
+      <y>2.17636434946256</y>
+      <steeringAngle>0.01544326900110866</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.511006617089108</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>-0.2789444617788063</x>
-      <y>2.382307527876679</y>
-      <steeringAngle>0.018168212686592806</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5121659364546285</orientation>
+      <x>-0.27894446177894705</x>
+      <y>2.382307527876698</y>
+      <steeringAngle>0.018168212686592432</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5121659364546278</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>-0.2687840359612291</x>
-      <y>2.5882694163981665</y>
-      <steeringAngle>0.017662290074242068</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.513406841935235</orientation>
+      <x>-0.2687840359613696</x>
+      <y>2.588269416398185</y>
+      <steeringAngle>0.017662290074241697</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5134068419352342</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>-0.25882268210644455</x>
-      <y>2.7942410300912552</y>
-      <steeringAngle>0.017059299034285116</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5146112238600902</orientation>
+      <x>-0.25882268210658493</x>
+      <y>2.794241030091274</y>
+      <steeringAngle>0.017059299034284776</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5146112238600895</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>-0.24904284943144403</x>
-      <y>3.0002213434640925</y>
-      <steeringAngle>0.016367516283945116</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.515772612899409</orientation>
+      <x>-0.24904284943158422</x>
+      <y>3.0002213434641116</y>
+      <steeringAngle>0.016367516283944828</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5157726128994082</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>-0.23942634310894464</x>
-      <y>3.2062093475153146</y>
-      <steeringAngle>0.015591350592532164</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5168849812177843</orientation>
+      <x>-0.23942634310908473</x>
+      <y>3.206209347515334</y>
+      <steeringAngle>0.015591350592531894</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5168849812177836</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>-0.23000612423661304</x>
-      <y>3.412206407188289</y>
-      <steeringAngle>0.015727342496818116</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.517977258863004</orientation>
+      <x>-0.23000612423675298</x>
+      <y>3.412206407188309</y>
+      <steeringAngle>0.01572734249681764</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5179772588630034</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>-0.2207688974165874</x>
-      <y>3.6182117694048954</y>
-      <steeringAngle>0.014693822273672203</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5190411755110134</orientation>
+      <x>-0.22076889741672714</x>
+      <y>3.618211769404916</y>
+      <steeringAngle>0.01469382227367177</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5190411755110127</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>-0.2116389017003551</x>
-      <y>3.8242219125953842</y>
-      <steeringAngle>0.01359195261972185</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5200328327222008</orientation>
+      <x>-0.21163890170049468</x>
+      <y>3.8242219125954047</y>
+      <steeringAngle>0.013591952619721457</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5200328327222001</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>-0.2025941501161704</x>
-      <y>4.030235816563634</y>
-      <steeringAngle>0.012427380658214152</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5209476519041203</orientation>
+      <x>-0.20259415011630982</x>
+      <y>4.030235816563654</y>
+      <steeringAngle>0.012427380658213737</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5209476519041196</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>-0.19361224442725433</x>
-      <y>4.236252470530328</y>
-      <steeringAngle>0.011204332557842476</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5217813969000837</orientation>
+      <x>-0.19361224442739353</x>
+      <y>4.236252470530349</y>
+      <steeringAngle>0.011204332557842263</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5217813969000829</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>-0.18466484488739848</x>
-      <y>4.442270626417465</y>
+      <x>-0.18466484488753748</x>
+      <y>4.442270626417487</y>
       <steeringAngle>0.009820862485967821</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5225264398265956</orientation>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5225264398265947</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>-0.17572796520666126</x>
-      <y>4.648289238918468</y>
-      <steeringAngle>0.008502712142671578</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5231793476483904</orientation>
+      <x>-0.17572796520680006</x>
+      <y>4.64828923891849</y>
+      <steeringAngle>0.008502712142671615</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5231793476483895</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>-0.1667839324411542</x>
-      <y>4.854307540961837</y>
-      <steeringAngle>0.00713816567572032</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.523740838897413</orientation>
+      <x>-0.1667839324412928</x>
+      <y>4.85430754096186</y>
+      <steeringAngle>0.007138165675720378</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.523740838897412</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>-0.15780906481904092</x>
-      <y>5.060324501824742</y>
-      <steeringAngle>0.005730953700267326</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5242077876008917</orientation>
+      <x>-0.15780906481917936</x>
+      <y>5.060324501824765</y>
+      <steeringAngle>0.00573095370026739</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5242077876008908</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>-0.14877943945469066</x>
-      <y>5.266339069558029</y>
-      <steeringAngle>0.004284871249342242</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5245773275317207</orientation>
+      <x>-0.14877943945482888</x>
+      <y>5.266339069558052</y>
+      <steeringAngle>0.004284871249342334</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5245773275317198</orientation>
       <time>30</time>
     </ksState>
     <ksState>
-      <x>-0.13957440177322686</x>
-      <y>5.472345840430648</y>
-      <steeringAngle>0.0010372114099770364</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5247824246137671</orientation>
+      <x>-0.1395744017733649</x>
+      <y>5.4723458404306715</y>
+      <steeringAngle>0.0010372114099771936</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5247824246137662</orientation>
       <time>31</time>
     </ksState>
     <ksState>
-      <x>-0.13017108505975014</x>
-      <y>5.678343688800794</y>
-      <steeringAngle>-0.000031806549284014</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5248346786769393</orientation>
+      <x>-0.13017108505988798</x>
+      <y>5.678343688800817</y>
+      <steeringAngle>-0.0000318065492838196</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5248346786769384</orientation>
       <time>32</time>
     </ksState>
     <ksState>
-      <x>-0.12066785726609881</x>
-      <y>5.884336952115852</y>
-      <steeringAngle>-0.000977970155482776</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5248155970990787</orientation>
+      <x>-0.1206678572662365</x>
+      <y>5.884336952115875</y>
+      <steeringAngle>-0.000977970155482517</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5248155970990778</orientation>
       <time>33</time>
     </ksState>
     <ksState>
-      <x>-0.1110629560527408</x>
-      <y>6.090325499679516</y>
-      <steeringAngle>-0.001805167320267957</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.524733518850027</orientation>
+      <x>-0.1110629560528783</x>
+      <y>6.0903254996795395</y>
+      <steeringAngle>-0.0018051673202676797</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5247335188500262</orientation>
       <time>34</time>
     </ksState>
     <ksState>
-      <x>-0.10135604060858848</x>
-      <y>6.296309265185002</y>
-      <steeringAngle>-0.0025150398537604843</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5245965943375643</orientation>
+      <x>-0.10135604060872584</x>
+      <y>6.296309265185025</y>
+      <steeringAngle>-0.002515039853760188</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5245965943375637</orientation>
       <time>35</time>
     </ksState>
     <ksState>
-      <x>-0.09132305467176131</x>
-      <y>6.5022772550976145</y>
-      <steeringAngle>-0.007416618842404202</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5242625363925555</orientation>
+      <x>-0.09132305467189852</x>
+      <y>6.502277255097638</y>
+      <steeringAngle>-0.007416618842403961</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5242625363925548</orientation>
       <time>36</time>
     </ksState>
     <ksState>
-      <x>-0.0809384273761897</x>
-      <y>6.708227965761853</y>
-      <steeringAngle>-0.007462343251468154</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.523751272902694</orientation>
+      <x>-0.08093842737632677</x>
+      <y>6.708227965761877</y>
+      <steeringAngle>-0.007462343251467875</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5237512729026936</orientation>
       <time>37</time>
     </ksState>
     <ksState>
-      <x>-0.07044631985443145</x>
-      <y>6.914173229179918</y>
-      <steeringAngle>-0.007409504222878303</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5232386578947228</orientation>
+      <x>-0.07044631985456845</x>
+      <y>6.914173229179943</y>
+      <steeringAngle>-0.0074095042228782045</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5232386578947223</orientation>
       <time>38</time>
     </ksState>
     <ksState>
-      <x>-0.05985658833283266</x>
-      <y>7.120113496137857</y>
-      <steeringAngle>-0.007266936899726041</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5227312218659756</orientation>
+      <x>-0.05985658833296955</x>
+      <y>7.120113496137883</y>
+      <steeringAngle>-0.007266936899725893</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5227312218659752</orientation>
       <time>39</time>
     </ksState>
     <ksState>
-      <x>-0.0491797799319502</x>
-      <y>7.326049267319002</y>
-      <steeringAngle>-0.007037716962608153</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5222350800925941</orientation>
+      <x>-0.049179779932087005</x>
+      <y>7.326049267319028</y>
+      <steeringAngle>-0.007037716962607969</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5222350800925937</orientation>
       <time>40</time>
     </ksState>
     <ksState>
-      <x>-0.03830786608449466</x>
-      <y>7.531974785726166</y>
-      <steeringAngle>-0.009008798873383014</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5216763545915042</orientation>
+      <x>-0.03830786608463138</x>
+      <y>7.5319747857261925</y>
+      <steeringAngle>-0.009008798873382746</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5216763545915037</orientation>
       <time>41</time>
     </ksState>
     <ksState>
-      <x>-0.027238583295321153</x>
-      <y>7.737889834281035</y>
-      <steeringAngle>-0.008380725239798983</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5210673325946134</orientation>
+      <x>-0.027238583295457777</x>
+      <y>7.737889834281062</y>
+      <steeringAngle>-0.008380725239798742</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.521067332594613</orientation>
       <time>42</time>
     </ksState>
     <ksState>
-      <x>-0.016112671074618494</x>
-      <y>7.943801831113591</y>
-      <steeringAngle>-0.007682737217209716</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.520502743858038</orientation>
+      <x>-0.016112671074755034</x>
+      <y>7.943801831113618</y>
+      <steeringAngle>-0.007682737217209475</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5205027438580376</orientation>
       <time>43</time>
     </ksState>
     <ksState>
-      <x>-0.004946482594188362</x>
-      <y>8.149711647982185</y>
-      <steeringAngle>-0.00692135498501709</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5199872323777517</orientation>
+      <x>-0.0049464825943248405</x>
+      <y>8.149711647982212</y>
+      <steeringAngle>-0.00692135498501682</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5199872323777512</orientation>
       <time>44</time>
     </ksState>
     <ksState>
-      <x>0.006243213219745187</x>
-      <y>8.35562018886515</y>
-      <steeringAngle>-0.006099973516530191</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
-      <orientation>1.5195250970624106</orientation>
+      <x>0.006243213219608793</x>
+      <y>8.355620188865176</y>
+      <steeringAngle>-0.006099973516530097</steeringAngle>
+      <velocity>2.062123578199758</velocity>
+      <orientation>1.5195250970624103</orientation>
       <time>45</time>
     </ksState>
     <ksState>
-      <x>0.017479591424679298</x>
-      <y>8.56152618368735</y>
-      <steeringAngle>-0.0059955413599412834</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
+      <x>0.017479591424542945</x>
+      <y>8.561526183687377</y>
+      <steeringAngle>-0.005995541359941176</steeringAngle>
+      <velocity>2.062123578199758</velocity>
       <orientation>1.5190933852486554</orientation>
       <time>46</time>
     </ksState>
     <ksState>
-      <x>0.028749849579339702</x>
-      <y>8.76743033076083</y>
-      <steeringAngle>-0.004984835927268973</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
+      <x>0.028749849579203342</x>
+      <y>8.767430330760856</y>
+      <steeringAngle>-0.004984835927269051</steeringAngle>
+      <velocity>2.062123578199758</velocity>
       <orientation>1.5186981558943504</orientation>
       <time>47</time>
     </ksState>
     <ksState>
-      <x>0.03999259045505073</x>
-      <y>8.973335982007624</y>
-      <steeringAngle>-0.003926505149286849</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
+      <x>0.03999259045491441</x>
+      <y>8.97333598200765</y>
+      <steeringAngle>-0.003926505149286916</steeringAngle>
+      <velocity>2.062123578199758</velocity>
       <orientation>1.5183732449009941</orientation>
       <time>48</time>
     </ksState>
     <ksState>
-      <x>0.05118840099267619</x>
-      <y>9.179244190083823</y>
-      <steeringAngle>-0.0028248980529995784</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
+      <x>0.05118840099253989</x>
+      <y>9.179244190083852</y>
+      <steeringAngle>-0.002824898052999625</steeringAngle>
+      <velocity>2.062123578199758</velocity>
       <orientation>1.5181218338922593</orientation>
       <time>49</time>
     </ksState>
     <ksState>
-      <x>0.062317621680106856</x>
-      <y>9.385156007647574</y>
-      <steeringAngle>-0.001683253923001178</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
+      <x>0.06231762167997057</x>
+      <y>9.385156007647602</y>
+      <steeringAngle>-0.0016832539230012427</steeringAngle>
+      <velocity>2.062123578199758</velocity>
       <orientation>1.5179468414218817</orientation>
       <time>50</time>
     </ksState>
     <ksState>
-      <x>0.0733296689132994</x>
-      <y>9.591074118470871</y>
-      <steeringAngle>0.0000823922871286153</steeringAngle>
-      <velocity>2.0621235781997553</velocity>
+      <x>0.0733296689131631</x>
+      <y>9.5910741184709</y>
+      <steeringAngle>0.00008239228712870789</steeringAngle>
+      <velocity>2.062123578199758</velocity>
       <orientation>1.5178714371582065</orientation>
       <time>51</time>
     </ksState>

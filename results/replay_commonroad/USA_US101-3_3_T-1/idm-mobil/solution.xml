@@ -20,7 +20,7 @@
     <ksState>
       <x>1.54471716134594</x>
       <y>-1.1174264359031862</y>
-      <steeringAngle>-0.0001408847916227854</steeringAngle>
+      <steeringAngle>-0.00014088479162284809</steeringAngle>
       <velocity>9.004887044897908</velocity>
       <orientation>-0.7222596430692548</orientation>
       <time>2</time>
@@ -60,7 +60,7 @@
     <ksState>
       <x>4.573727570982743</x>
       <y>-3.7870714545214543</y>
-      <steeringAngle>-0.00015248128854590645</steeringAngle>
+      <steeringAngle>-0.00015248128854600582</steeringAngle>
       <velocity>7.2335787133527765</velocity>
       <orientation>-0.7224564981753507</orientation>
       <time>7</time>
@@ -68,185 +68,185 @@
     <ksState>
       <x>5.113011723975223</x>
       <y>-4.262491290834256</y>
-      <steeringAngle>-0.00015533956156889886</steeringAngle>
+      <steeringAngle>-0.00015533956156921216</steeringAngle>
       <velocity>7.056215533592611</velocity>
-      <orientation>-0.7224931995675019</orientation>
+      <orientation>-0.722493199567502</orientation>
       <time>8</time>
     </ksState>
     <ksState>
       <x>5.638973737123683</x>
       <y>-4.726202229012734</y>
-      <steeringAngle>-0.0001580844950233967</steeringAngle>
+      <steeringAngle>-0.00015808449502334186</steeringAngle>
       <velocity>6.878852353832445</velocity>
-      <orientation>-0.7225296581429527</orientation>
+      <orientation>-0.7225296581429529</orientation>
       <time>9</time>
     </ksState>
     <ksState>
       <x>6.151614645674213</x>
       <y>-5.178203093310343</y>
-      <steeringAngle>-0.0001606985325113357</steeringAngle>
+      <steeringAngle>-0.00016069853251156688</steeringAngle>
       <velocity>6.70148917407228</velocity>
-      <orientation>-0.7225658135041427</orientation>
+      <orientation>-0.7225658135041431</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>6.650935702365112</x>
+      <x>6.6509357023651114</x>
       <y>-5.618492461485937</y>
-      <steeringAngle>-0.00016110942841246462</steeringAngle>
-      <velocity>6.594563387434626</velocity>
-      <orientation>-0.7226014039733792</orientation>
+      <steeringAngle>-0.00016110942841197706</steeringAngle>
+      <velocity>6.594563387434621</velocity>
+      <orientation>-0.7226014039733796</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>7.144862603979411</x>
+      <x>7.14486260397941</x>
       <y>-6.054057135835878</y>
-      <steeringAngle>-0.00016363784509360873</steeringAngle>
-      <velocity>6.558074993919483</velocity>
-      <orientation>-0.7226368905905214</orientation>
+      <steeringAngle>-0.000163637845092993</steeringAngle>
+      <velocity>6.55807499391947</velocity>
+      <orientation>-0.7226368905905216</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>7.6360368231132725</x>
-      <y>-6.487226533072185</y>
-      <steeringAngle>-0.0001659916031376442</steeringAngle>
-      <velocity>6.521586600404341</velocity>
-      <orientation>-0.7226727236858745</orientation>
+      <x>7.63603682311327</x>
+      <y>-6.487226533072184</y>
+      <steeringAngle>-0.00016599160313727124</steeringAngle>
+      <velocity>6.521586600404318</velocity>
+      <orientation>-0.7226727236858747</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>8.124458435848071</x>
-      <y>-6.918000565575006</y>
-      <steeringAngle>-0.00016810752994496215</steeringAngle>
-      <velocity>6.485098206889198</velocity>
+      <x>8.124458435848066</x>
+      <y>-6.918000565575003</y>
+      <steeringAngle>-0.00016810752994490054</steeringAngle>
+      <velocity>6.485098206889167</velocity>
       <orientation>-0.7227088533348566</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>8.61012755063661</x>
-      <y>-7.346379109020455</y>
-      <steeringAngle>-0.00016998330053329415</steeringAngle>
-      <velocity>6.4486098133740555</velocity>
+      <x>8.610127550636602</x>
+      <y>-7.346379109020449</y>
+      <steeringAngle>-0.00016998330053329602</steeringAngle>
+      <velocity>6.4486098133740155</velocity>
       <orientation>-0.7227452223916238</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>9.093044546727784</x>
-      <y>-7.772361732105676</y>
-      <steeringAngle>-0.00016281066030824216</steeringAngle>
-      <velocity>6.381908939784479</velocity>
+      <x>9.093044546727771</x>
+      <y>-7.772361732105668</y>
+      <steeringAngle>-0.00016281066030837327</steeringAngle>
+      <velocity>6.381908939784438</velocity>
       <orientation>-0.7227815273641462</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>9.569813733587774</x>
-      <y>-8.192947239147648</y>
-      <steeringAngle>-0.0001387451473220741</steeringAngle>
-      <velocity>6.284995586120468</velocity>
-      <orientation>-0.7228151355047333</orientation>
+      <x>9.569813733587758</x>
+      <y>-8.192947239147637</y>
+      <steeringAngle>-0.00013874514732247428</steeringAngle>
+      <velocity>6.284995586120434</velocity>
+      <orientation>-0.7228151355047334</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>10.039307927633075</x>
-      <y>-8.607129888535757</y>
-      <steeringAngle>-0.000094876329901996</steeringAngle>
-      <velocity>6.188082232456457</velocity>
-      <orientation>-0.7228421977259251</orientation>
+      <x>10.039307927633057</x>
+      <y>-8.607129888535745</y>
+      <steeringAngle>-0.00009487632990302451</steeringAngle>
+      <velocity>6.188082232456431</velocity>
+      <orientation>-0.7228421977259253</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>10.501534406802827</x>
-      <y>-9.014901430239759</y>
-      <steeringAngle>-0.00003245104710973437</steeringAngle>
-      <velocity>6.0911688787924465</velocity>
-      <orientation>-0.722858887983733</orientation>
+      <x>10.501534406802806</x>
+      <y>-9.014901430239746</y>
+      <steeringAngle>-0.00003245104711072423</steeringAngle>
+      <velocity>6.091168878792427</velocity>
+      <orientation>-0.7228588879837334</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>10.956501325604396</x>
-      <y>-9.416252620572267</y>
-      <steeringAngle>0.000046726107356691394</steeringAngle>
-      <velocity>5.994255525128436</velocity>
-      <orientation>-0.7228618536252043</orientation>
+      <x>10.956501325604375</x>
+      <y>-9.416252620572253</y>
+      <steeringAngle>0.00004672610735479432</steeringAngle>
+      <velocity>5.994255525128423</velocity>
+      <orientation>-0.7228618536252049</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>11.40421593505898</x>
-      <y>-9.81117523900482</y>
-      <steeringAngle>0.000131274144741158</steeringAngle>
-      <velocity>5.86120465912254</velocity>
-      <orientation>-0.7228497148661084</orientation>
+      <x>11.404215935058957</x>
+      <y>-9.811175239004806</y>
+      <steeringAngle>0.0001312741447414541</steeringAngle>
+      <velocity>5.861204659122532</velocity>
+      <orientation>-0.7228497148661092</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>11.840623104874227</x>
-      <y>-10.196072153023215</y>
-      <steeringAngle>0.00025564956835740524</steeringAngle>
-      <velocity>5.6920162807747605</velocity>
-      <orientation>-0.7228183747112448</orientation>
+      <x>11.840623104874204</x>
+      <y>-10.196072153023199</y>
+      <steeringAngle>0.00025564956835770133</steeringAngle>
+      <velocity>5.692016280774754</velocity>
+      <orientation>-0.7228183747112455</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>12.264379041103163</x>
-      <y>-10.569735337019747</y>
-      <steeringAngle>0.0003911286124139616</steeringAngle>
-      <velocity>5.522827902426981</velocity>
-      <orientation>-0.7227640096809509</orientation>
+      <x>12.26437904110314</x>
+      <y>-10.569735337019731</y>
+      <steeringAngle>0.00039112861241433173</steeringAngle>
+      <velocity>5.522827902426976</velocity>
+      <orientation>-0.7227640096809516</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>12.675491654705967</x>
-      <y>-10.93215580818364</y>
-      <steeringAngle>0.0005297923565592644</steeringAngle>
-      <velocity>5.353639524079201</velocity>
-      <orientation>-0.7226862747599564</orientation>
+      <x>12.675491654705942</x>
+      <y>-10.932155808183625</y>
+      <steeringAngle>0.000529792356559339</steeringAngle>
+      <velocity>5.353639524079198</velocity>
+      <orientation>-0.722686274759957</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>13.07396649481947</x>
-      <y>-11.283327255424098</y>
-      <steeringAngle>0.0006678943440908802</steeringAngle>
-      <velocity>5.184451145731421</velocity>
-      <orientation>-0.7225863992932914</orientation>
+      <x>13.073966494819445</x>
+      <y>-11.283327255424082</y>
+      <steeringAngle>0.0006678943440905843</steeringAngle>
+      <velocity>5.18445114573142</velocity>
+      <orientation>-0.7225863992932919</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>13.459825557884253</x>
-      <y>-11.623224686523162</y>
-      <steeringAngle>0.001014929237667374</steeringAngle>
+      <x>13.459825557884228</x>
+      <y>-11.623224686523146</y>
+      <steeringAngle>0.0010149292376650059</steeringAngle>
       <velocity>5.00710283390484</velocity>
-      <orientation>-0.7224477557725035</orientation>
+      <orientation>-0.7224477557725042</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>13.832157634596616</x>
-      <y>-11.951030766186474</y>
-      <steeringAngle>0.0010995208679483446</steeringAngle>
+      <x>13.83215763459659</x>
+      <y>-11.95103076618646</y>
+      <steeringAngle>0.0010995208679454587</steeringAngle>
       <velocity>4.821594588599458</velocity>
-      <orientation>-0.7222764039076727</orientation>
+      <orientation>-0.7222764039076737</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>14.190633991866983</x>
-      <y>-12.26650140655261</y>
-      <steeringAngle>0.0011803919514902386</steeringAngle>
+      <x>14.190633991866955</x>
+      <y>-12.266501406552598</y>
+      <steeringAngle>0.00118039195148787</steeringAngle>
       <velocity>4.636086343294076</velocity>
-      <orientation>-0.7220981898848363</orientation>
+      <orientation>-0.7220981898848378</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>14.53525084931832</x>
-      <y>-12.569640869245047</y>
-      <steeringAngle>0.001256532422727754</steeringAngle>
+      <x>14.535250849318292</x>
+      <y>-12.569640869245035</y>
+      <steeringAngle>0.0012565324227248663</steeringAngle>
       <velocity>4.450578097988695</velocity>
-      <orientation>-0.7219146048710812</orientation>
+      <orientation>-0.7219146048710829</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>14.866002898244979</x>
-      <y>-12.860455155825905</y>
-      <steeringAngle>0.001308632243805831</steeringAngle>
+      <x>14.86600289824495</x>
+      <y>-12.860455155825893</y>
+      <steeringAngle>0.0013086322438027966</steeringAngle>
       <velocity>4.265069852683313</velocity>
-      <orientation>-0.7217280006735507</orientation>
+      <orientation>-0.7217280006735529</orientation>
       <time>30</time>
     </ksState>
   </ksTrajectory>

@@ -132,121 +132,121 @@
     <ksState>
       <x>11.30883348114721</x>
       <y>-9.726199490750044</y>
-      <steeringAngle>0.0003720821330256756</steeringAngle>
+      <steeringAngle>0.0003720821330243935</steeringAngle>
       <velocity>8.499999999999986</velocity>
-      <orientation>-0.72265973086272</orientation>
+      <orientation>-0.7226597308627201</orientation>
       <time>16</time>
     </ksState>
     <ksState>
       <x>11.940874898550383</x>
       <y>-10.283272103285057</y>
-      <steeringAngle>0.0004695008638671072</steeringAngle>
+      <steeringAngle>0.00046950086386573126</steeringAngle>
       <velocity>8.199999999999985</velocity>
-      <orientation>-0.722548494097697</orientation>
+      <orientation>-0.7225484940976975</orientation>
       <time>17</time>
     </ksState>
     <ksState>
       <x>12.550499320802711</x>
-      <y>-10.82040738653081</y>
-      <steeringAngle>0.0005698917943464473</steeringAngle>
+      <y>-10.820407386530812</y>
+      <steeringAngle>0.0005698917943445147</steeringAngle>
       <velocity>7.899999999999984</velocity>
-      <orientation>-0.7224148675442982</orientation>
+      <orientation>-0.7224148675442992</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>13.137712845064732</x>
-      <y>-11.337598381584728</y>
-      <steeringAngle>0.0006740083407342865</steeringAngle>
+      <x>13.13771284506473</x>
+      <y>-11.337598381584732</y>
+      <steeringAngle>0.0006740083407324229</steeringAngle>
       <velocity>7.599999999999984</velocity>
-      <orientation>-0.7222595340447993</orientation>
+      <orientation>-0.7222595340448008</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>13.702519375567</x>
-      <y>-11.834840607576787</y>
-      <steeringAngle>0.0007819057048760025</steeringAngle>
+      <x>13.702519375566997</x>
+      <y>-11.83484060757679</y>
+      <steeringAngle>0.0007819057048748018</steeringAngle>
       <velocity>7.299999999999983</velocity>
-      <orientation>-0.7220837266095499</orientation>
+      <orientation>-0.7220837266095519</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>14.244926960501408</x>
-      <y>-12.312124861362422</y>
-      <steeringAngle>0.000894102373648084</steeringAngle>
+      <x>14.2449269605014</x>
+      <y>-12.312124861362427</y>
+      <steeringAngle>0.0008941023736455829</steeringAngle>
       <velocity>6.849999999999983</velocity>
-      <orientation>-0.721882597709767</orientation>
+      <orientation>-0.7218825977097696</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>14.748024162827742</x>
-      <y>-12.754610119694783</y>
-      <steeringAngle>0.0008943026287047647</steeringAngle>
+      <x>14.748024162827733</x>
+      <y>-12.754610119694789</y>
+      <steeringAngle>0.0008943026287023431</steeringAngle>
       <velocity>6.249999999999983</velocity>
-      <orientation>-0.7216829033847222</orientation>
+      <orientation>-0.7216829033847253</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>15.206146629651162</x>
-      <y>-13.15738028316072</y>
-      <steeringAngle>0.0008931480069042044</steeringAngle>
+      <x>15.206146629651151</x>
+      <y>-13.157380283160727</y>
+      <steeringAngle>0.0008931480069016881</steeringAngle>
       <velocity>5.6499999999999835</velocity>
-      <orientation>-0.7215009881171451</orientation>
+      <orientation>-0.7215009881171487</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>15.619270116422381</x>
-      <y>-13.520462896722568</y>
-      <steeringAngle>0.0008473919489243907</steeringAngle>
+      <x>15.619270116422369</x>
+      <y>-13.520462896722577</y>
+      <steeringAngle>0.0008473919489224665</steeringAngle>
       <velocity>5.049999999999984</velocity>
-      <orientation>-0.721339154043496</orientation>
+      <orientation>-0.7213391540435</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>15.98736821630822</x>
-      <y>-13.843887986430426</y>
-      <steeringAngle>0.0007977930310726585</steeringAngle>
+      <x>15.987368216308207</x>
+      <y>-13.843887986430436</y>
+      <steeringAngle>0.0007977930310708076</steeringAngle>
       <velocity>4.449999999999984</velocity>
-      <orientation>-0.7212027168035275</orientation>
+      <orientation>-0.7212027168035319</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>16.310494375159617</x>
-      <y>-14.12759464935872</y>
-      <steeringAngle>0.0019062177450500086</steeringAngle>
+      <x>16.310494375159603</x>
+      <y>-14.12759464935873</y>
+      <steeringAngle>0.0019062177450488971</steeringAngle>
       <velocity>4.0999999999999845</velocity>
-      <orientation>-0.7210180287046305</orientation>
+      <orientation>-0.7210180287046352</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>16.616856488432767</x>
-      <y>-14.396292443794387</y>
-      <steeringAngle>0.0019407742094833327</steeringAngle>
+      <x>16.61685648843275</x>
+      <y>-14.396292443794401</y>
+      <steeringAngle>0.0019407742094832597</steeringAngle>
       <velocity>3.999999999999985</velocity>
-      <orientation>-0.7207577556178025</orientation>
+      <orientation>-0.7207577556178074</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>16.915772722269978</x>
-      <y>-14.65831407346617</y>
-      <steeringAngle>0.0019675055382087836</steeringAngle>
+      <x>16.91577272226996</x>
+      <y>-14.658314073466185</y>
+      <steeringAngle>0.001967505538208193</steeringAngle>
       <velocity>3.8999999999999853</velocity>
-      <orientation>-0.7204997058170735</orientation>
+      <orientation>-0.7204997058170783</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>17.20723814092763</x>
-      <y>-14.91366512407757</y>
-      <steeringAngle>0.001994369875779245</steeringAngle>
+      <x>17.207238140927608</x>
+      <y>-14.913665124077585</y>
+      <steeringAngle>0.001994369875778283</steeringAngle>
       <velocity>3.7999999999999856</velocity>
-      <orientation>-0.7202447296829413</orientation>
+      <orientation>-0.7202447296829463</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>17.491248448060322</x>
-      <y>-15.16235045700344</y>
-      <steeringAngle>0.0020206267657622273</steeringAngle>
+      <x>17.4912484480603</x>
+      <y>-15.162350457003457</y>
+      <steeringAngle>0.002020626765761931</steeringAngle>
       <velocity>3.699999999999986</velocity>
-      <orientation>-0.7199929380670681</orientation>
+      <orientation>-0.7199929380670732</orientation>
       <time>30</time>
     </ksState>
   </ksTrajectory>

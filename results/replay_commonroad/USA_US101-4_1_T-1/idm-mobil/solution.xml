@@ -10,323 +10,323 @@
       <time>0</time>
     </ksState>
     <ksState>
-      <x>0.2744447564086893</x>
-      <y>-0.4920612008447827</y>
-      <steeringAngle>0.0004250180395833941</steeringAngle>
+      <x>0.27444475640895694</x>
+      <y>-0.492061200845091</y>
+      <steeringAngle>0.0004250180395577111</steeringAngle>
       <velocity>5.031000000000001</velocity>
-      <orientation>-0.7324238850420007</orientation>
+      <orientation>-0.7324238850420035</orientation>
       <time>1</time>
     </ksState>
     <ksState>
-      <x>0.6374482539396304</x>
-      <y>-0.8183587195769918</y>
-      <steeringAngle>0.00039524726237923243</steeringAngle>
+      <x>0.6374482539398927</x>
+      <y>-0.8183587195773061</y>
+      <steeringAngle>0.0003952472623550295</steeringAngle>
       <velocity>4.431000000000001</velocity>
-      <orientation>-0.7323558059036197</orientation>
+      <orientation>-0.7323558059036266</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>0.9558434968643846</x>
-      <y>-1.104530135448503</y>
-      <steeringAngle>0.0003651250417942843</steeringAngle>
+      <x>0.9558434968646412</x>
+      <y>-1.1045301354488237</y>
+      <steeringAngle>0.00036512504177207966</steeringAngle>
       <velocity>3.8310000000000013</velocity>
-      <orientation>-0.7323004749333436</orientation>
+      <orientation>-0.7323004749333539</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>1.2296236393056104</x>
-      <y>-1.350583063891946</y>
-      <steeringAngle>0.0003391684522538433</steeringAngle>
+      <x>1.2296236393058615</x>
+      <y>-1.3505830638922727</y>
+      <steeringAngle>0.0003391684522329712</steeringAngle>
       <velocity>3.2310000000000016</velocity>
-      <orientation>-0.7322564695615313</orientation>
+      <orientation>-0.7322564695615443</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>1.4587838291948263</x>
-      <y>-1.5565229030833665</y>
-      <steeringAngle>0.00032547556379970466</steeringAngle>
+      <x>1.4587838291950728</x>
+      <y>-1.5565229030836987</y>
+      <steeringAngle>0.0003254755637795966</steeringAngle>
       <velocity>2.631000000000002</velocity>
-      <orientation>-0.7322221917031161</orientation>
+      <orientation>-0.7322221917031312</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>1.6433637142165347</x>
-      <y>-1.7223055056620296</y>
-      <steeringAngle>0.001456428795587487</steeringAngle>
-      <velocity>2.3217101042409016</velocity>
-      <orientation>-0.7321532378090617</orientation>
+      <x>1.6433637142167767</x>
+      <y>-1.7223055056623664</y>
+      <steeringAngle>0.0014564287955652073</steeringAngle>
+      <velocity>2.3217101042408967</velocity>
+      <orientation>-0.7321532378090786</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>1.815809522248002</x>
-      <y>-1.8770645203811336</y>
-      <steeringAngle>0.0014582622172493985</steeringAngle>
-      <velocity>2.3031303127227005</velocity>
-      <orientation>-0.7320406912485475</orientation>
+      <x>1.8158095222482389</x>
+      <y>-1.877064520381475</y>
+      <steeringAngle>0.001458262217228008</steeringAngle>
+      <velocity>2.303130312722686</velocity>
+      <orientation>-0.7320406912485661</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>1.9868898598174578</x>
-      <y>-2.030563275359752</y>
-      <steeringAngle>0.0014578922577526722</steeringAngle>
-      <velocity>2.2845505212044994</velocity>
-      <orientation>-0.731928978547388</orientation>
+      <x>1.9868898598176887</x>
+      <y>-2.0305632753600973</y>
+      <steeringAngle>0.0014578922577318735</steeringAngle>
+      <velocity>2.284550521204475</velocity>
+      <orientation>-0.7319289785474082</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>2.156604216541586</x>
-      <y>-2.1828023351134402</y>
-      <steeringAngle>0.001457323084478189</steeringAngle>
-      <velocity>2.2659707296862983</velocity>
-      <orientation>-0.7318181955251719</orientation>
+      <x>2.1566042165418104</x>
+      <y>-2.1828023351137893</y>
+      <steeringAngle>0.0014573230844585003</steeringAngle>
+      <velocity>2.265970729686264</velocity>
+      <orientation>-0.7318181955251937</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>2.3249520779043404</x>
-      <y>-2.3337822690523007</y>
-      <steeringAngle>0.0014505299445190254</steeringAngle>
-      <velocity>2.247390938168097</velocity>
-      <orientation>-0.7317084369288335</orientation>
+      <x>2.3249520779045576</x>
+      <y>-2.333782269052653</y>
+      <steeringAngle>0.0014505299445006694</steeringAngle>
+      <velocity>2.2473909381680532</velocity>
+      <orientation>-0.7317084369288566</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>2.4919315202003296</x>
-      <y>-2.483505218533716</y>
-      <steeringAngle>0.0014091384312555717</steeringAngle>
-      <velocity>2.2488193020544665</velocity>
-      <orientation>-0.7316011773991832</orientation>
+      <x>2.4919315202005388</x>
+      <y>-2.483505218534071</y>
+      <steeringAngle>0.0014091384312416569</steeringAngle>
+      <velocity>2.2488193020544163</velocity>
+      <orientation>-0.7316011773992075</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>2.6597758996990963</x>
-      <y>-2.633976040518475</y>
-      <steeringAngle>0.0013872947797791356</steeringAngle>
-      <velocity>2.270255821345406</velocity>
-      <orientation>-0.7314956558679601</orientation>
+      <x>2.659775899699297</x>
+      <y>-2.6339760405188315</y>
+      <steeringAngle>0.0013872947797664798</steeringAngle>
+      <velocity>2.270255821345353</velocity>
+      <orientation>-0.7314956558679853</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>2.829230601686717</x>
-      <y>-2.7858619780087186</y>
-      <steeringAngle>0.00135801569369354</steeringAngle>
-      <velocity>2.2916923406363456</velocity>
-      <orientation>-0.7313909561415366</orientation>
+      <x>2.8292306016869087</x>
+      <y>-2.785861978009077</y>
+      <steeringAngle>0.0013580156936818459</steeringAngle>
+      <velocity>2.29169234063629</velocity>
+      <orientation>-0.7313909561415628</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>3.000295168681457</x>
-      <y>-2.9391635385824464</y>
-      <steeringAngle>0.0013204573699491275</steeringAngle>
-      <velocity>2.3131288599272852</velocity>
-      <orientation>-0.731287686062082</orientation>
+      <x>3.00029516868164</x>
+      <y>-2.9391635385828065</y>
+      <steeringAngle>0.0013204573699386918</steeringAngle>
+      <velocity>2.313128859927227</velocity>
+      <orientation>-0.7312876860621091</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>3.172968998150345</x>
-      <y>-3.093881392049363</y>
-      <steeringAngle>0.0012747543867974898</steeringAngle>
-      <velocity>2.334565379218225</velocity>
-      <orientation>-0.7311864972979564</orientation>
+      <x>3.1729689981505182</x>
+      <y>-3.0938813920497243</y>
+      <steeringAngle>0.0012747543867885336</steeringAngle>
+      <velocity>2.334565379218164</velocity>
+      <orientation>-0.7311864972979842</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>3.347251588634202</x>
-      <y>-3.250016095791376</y>
-      <steeringAngle>0.001227996153792243</steeringAngle>
-      <velocity>2.35245260159614</velocity>
-      <orientation>-0.7310878319300486</orientation>
+      <x>3.3472515886343652</x>
+      <y>-3.250016095791739</y>
+      <steeringAngle>0.0012279961537866914</steeringAngle>
+      <velocity>2.3524526015960787</velocity>
+      <orientation>-0.731087831930077</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>3.5227456783181186</x>
-      <y>-3.4072132071916013</y>
-      <steeringAngle>0.001169753576122653</steeringAngle>
-      <velocity>2.3667905270610308</velocity>
-      <orientation>-0.7309924767192726</orientation>
+      <x>3.5227456783182727</x>
+      <y>-3.407213207191966</y>
+      <steeringAngle>0.0011697535761187301</steeringAngle>
+      <velocity>2.3667905270609713</velocity>
+      <orientation>-0.7309924767193015</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>3.699317906253469</x>
-      <y>-3.565355627543834</y>
-      <steeringAngle>0.001104356742414222</steeringAngle>
-      <velocity>2.3811284525259215</velocity>
-      <orientation>-0.7309013095399917</orientation>
+      <x>3.699317906253614</x>
+      <y>-3.5653556275441995</y>
+      <steeringAngle>0.0011043567424115577</steeringAngle>
+      <velocity>2.381128452525864</velocity>
+      <orientation>-0.7309013095400209</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>3.876967138551215</x>
-      <y>-3.724444621585611</y>
-      <steeringAngle>0.0010321340848677503</steeringAngle>
-      <velocity>2.3954663779908123</velocity>
-      <orientation>-0.7308149525381434</orientation>
+      <x>3.8769671385513513</x>
+      <y>-3.724444621585978</y>
+      <steeringAngle>0.001032134084866418</steeringAngle>
+      <velocity>2.3954663779907563</velocity>
+      <orientation>-0.7308149525381729</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>4.055692146325899</x>
-      <y>-3.8844815605942378</y>
-      <steeringAngle>0.0009528407829170428</steeringAngle>
-      <velocity>2.409804303455703</velocity>
-      <orientation>-0.7307340116991042</orientation>
+      <x>4.055692146326026</x>
+      <y>-3.8844815605946064</y>
+      <steeringAngle>0.0009528407829171902</steeringAngle>
+      <velocity>2.409804303455649</velocity>
+      <orientation>-0.7307340116991337</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>4.23548971130764</x>
-      <y>-4.045470038110667</y>
-      <steeringAngle>0.0008211177540674644</steeringAngle>
-      <velocity>2.4234743674286885</velocity>
-      <orientation>-0.7306609685166572</orientation>
+      <x>4.235489711307758</x>
+      <y>-4.045470038111038</y>
+      <steeringAngle>0.000821117754074792</steeringAngle>
+      <velocity>2.423474367428635</velocity>
+      <orientation>-0.7306609685166863</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>4.4162834311113635</x>
-      <y>-4.207345203458633</y>
-      <steeringAngle>0.0007338298314664229</steeringAngle>
-      <velocity>2.4364765699097686</velocity>
-      <orientation>-0.7305963141212618</orientation>
+      <x>4.416283431111474</x>
+      <y>-4.2073452034590035</y>
+      <steeringAngle>0.0007338298314743423</steeringAngle>
+      <velocity>2.4364765699097153</velocity>
+      <orientation>-0.7305963141212902</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>4.59804888738032</x>
-      <y>-4.370084268016358</y>
-      <steeringAngle>0.0006410266417482463</steeringAngle>
-      <velocity>2.4494787723908487</velocity>
-      <orientation>-0.7305384989709726</orientation>
+      <x>4.598048887380422</x>
+      <y>-4.370084268016729</y>
+      <steeringAngle>0.000641026641757128</steeringAngle>
+      <velocity>2.4494787723907954</velocity>
+      <orientation>-0.7305384989710003</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>4.780784527362804</x>
-      <y>-4.53368896599199</y>
-      <steeringAngle>0.00054300798967085</steeringAngle>
-      <velocity>2.4624809748719287</velocity>
-      <orientation>-0.7304880442302085</orientation>
+      <x>4.780784527362899</x>
+      <y>-4.533688965992363</y>
+      <steeringAngle>0.0005430079896802495</steeringAngle>
+      <velocity>2.4624809748718754</velocity>
+      <orientation>-0.7304880442302356</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>4.964488716165771</x>
-      <y>-4.698161123435774</y>
-      <steeringAngle>0.0004401655609635319</steeringAngle>
-      <velocity>2.475483177353009</velocity>
-      <orientation>-0.7304454501278111</orientation>
+      <x>4.964488716165858</x>
+      <y>-4.698161123436147</y>
+      <steeringAngle>0.0004401655609738937</steeringAngle>
+      <velocity>2.4754831773529555</velocity>
+      <orientation>-0.7304454501278375</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>5.149154869214402</x>
-      <y>-4.863508094356897</y>
-      <steeringAngle>0.00021837764320889973</steeringAngle>
-      <velocity>2.48691089728646</velocity>
-      <orientation>-0.7304160625399868</orientation>
+      <x>5.149154869214482</x>
+      <y>-4.863508094357271</y>
+      <steeringAngle>0.0002183776432177075</steeringAngle>
+      <velocity>2.486910897286407</velocity>
+      <orientation>-0.7304160625400125</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>5.334604458781113</x>
-      <y>-5.029575216727696</y>
-      <steeringAngle>0.00011954527884209607</steeringAngle>
-      <velocity>2.496764134672283</velocity>
-      <orientation>-0.7303999443774383</orientation>
+      <x>5.334604458781185</x>
+      <y>-5.02957521672807</y>
+      <steeringAngle>0.00011954527885171797</steeringAngle>
+      <velocity>2.4967641346722296</velocity>
+      <orientation>-0.7303999443774633</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>5.52078213408606</x>
-      <y>-5.196306291759619</y>
-      <steeringAngle>0.000016898267857460015</steeringAngle>
-      <velocity>2.5066173720581055</velocity>
-      <orientation>-0.7303920496204157</orientation>
+      <x>5.520782134086125</x>
+      <y>-5.196306291759993</y>
+      <steeringAngle>0.000016898267868118162</steeringAngle>
+      <velocity>2.5066173720580522</velocity>
+      <orientation>-0.7303920496204398</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>5.7076861157915655</x>
-      <y>-5.363703305684057</y>
-      <steeringAngle>-0.00008939832182143243</steeringAngle>
-      <velocity>2.516470609443928</velocity>
-      <orientation>-0.73039278294492</orientation>
+      <x>5.707686115791623</x>
+      <y>-5.363703305684431</y>
+      <steeringAngle>-0.00008939832181055215</steeringAngle>
+      <velocity>2.516470609443875</velocity>
+      <orientation>-0.7303927829449433</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>5.895314552703245</x>
-      <y>-5.53176832441092</y>
-      <steeringAngle>-0.000198931834929692</steeringAngle>
-      <velocity>2.526323846829751</velocity>
-      <orientation>-0.7304025366286716</orientation>
+      <x>5.895314552703296</x>
+      <y>-5.531768324411294</y>
+      <steeringAngle>-0.00019893183491821967</steeringAngle>
+      <velocity>2.5263238468296976</velocity>
+      <orientation>-0.7304025366286938</orientation>
       <time>30</time>
     </ksState>
     <ksState>
-      <x>6.083655804896408</x>
-      <y>-5.700514338191173</y>
-      <steeringAngle>-0.0005398496218270403</steeringAngle>
-      <velocity>2.530355306271049</velocity>
-      <orientation>-0.7304313998435437</orientation>
+      <x>6.083655804896453</x>
+      <y>-5.700514338191546</y>
+      <steeringAngle>-0.0005398496218077222</steeringAngle>
+      <velocity>2.5303553062709954</velocity>
+      <orientation>-0.7304313998435645</orientation>
       <time>31</time>
     </ksState>
     <ksState>
-      <x>6.2720559607639155</x>
-      <y>-5.869362531226662</y>
-      <steeringAngle>-0.00062801782398522</steeringAngle>
-      <velocity>2.528564987767823</velocity>
-      <orientation>-0.7304787255746377</orientation>
+      <x>6.2720559607639546</x>
+      <y>-5.869362531227034</y>
+      <steeringAngle>-0.0006280178239663465</steeringAngle>
+      <velocity>2.5285649877677683</velocity>
+      <orientation>-0.730478725574657</orientation>
       <time>32</time>
     </ksState>
     <ksState>
-      <x>6.4603070184534515</x>
-      <y>-6.038108836475249</y>
-      <steeringAngle>-0.0007186086545253482</steeringAngle>
-      <velocity>2.5267746692645967</velocity>
-      <orientation>-0.7305334860350763</orientation>
+      <x>6.460307018453485</x>
+      <y>-6.038108836475619</y>
+      <steeringAngle>-0.0007186086545069184</steeringAngle>
+      <velocity>2.526774669264541</velocity>
+      <orientation>-0.730533486035094</orientation>
       <time>33</time>
     </ksState>
     <ksState>
-      <x>6.648407520118213</x>
-      <y>-6.206754876653008</y>
-      <steeringAngle>-0.0008117333866163497</steeringAngle>
-      <velocity>2.5249843507613705</velocity>
-      <orientation>-0.7305958869144623</orientation>
+      <x>6.648407520118241</x>
+      <y>-6.206754876653374</y>
+      <steeringAngle>-0.0008117333865980675</steeringAngle>
+      <velocity>2.524984350761314</velocity>
+      <orientation>-0.7305958869144785</orientation>
       <time>34</time>
     </ksState>
     <ksState>
-      <x>6.836355976863549</x>
-      <y>-6.375302308087331</y>
-      <steeringAngle>-0.000907036352065179</steeringAngle>
-      <velocity>2.5231940322581443</velocity>
-      <orientation>-0.7306661320893567</orientation>
+      <x>6.8363559768635715</x>
+      <y>-6.375302308087694</y>
+      <steeringAngle>-0.0009070363520480077</steeringAngle>
+      <velocity>2.523194032258087</velocity>
+      <orientation>-0.7306661320893714</orientation>
       <time>35</time>
     </ksState>
     <ksState>
-      <x>7.024139400248225</x>
-      <y>-6.543765603551777</y>
-      <steeringAngle>-0.001271902816218011</steeringAngle>
-      <velocity>2.517869284111082</velocity>
-      <orientation>-0.7307558746435244</orientation>
+      <x>7.024139400248242</x>
+      <y>-6.543765603552136</y>
+      <steeringAngle>-0.001271902816202764</steeringAngle>
+      <velocity>2.517869284111024</velocity>
+      <orientation>-0.7307558746435378</orientation>
       <time>36</time>
     </ksState>
     <ksState>
-      <x>7.211360029117185</x>
-      <y>-6.7117942057696025</y>
-      <steeringAngle>-0.0013379884721817707</steeringAngle>
-      <velocity>2.5090101063201833</velocity>
-      <orientation>-0.7308638754762378</orientation>
+      <x>7.2113600291171975</x>
+      <y>-6.7117942057699596</y>
+      <steeringAngle>-0.0013379884721671897</steeringAngle>
+      <velocity>2.5090101063201256</velocity>
+      <orientation>-0.7308638754762499</orientation>
       <time>37</time>
     </ksState>
     <ksState>
-      <x>7.397897489743077</x>
-      <y>-6.879257643742297</y>
-      <steeringAngle>-0.0014060546495175284</steeringAngle>
-      <velocity>2.5001509285292847</velocity>
-      <orientation>-0.7309770332435281</orientation>
+      <x>7.397897489743084</x>
+      <y>-6.87925764374265</y>
+      <steeringAngle>-0.0014060546495035394</steeringAngle>
+      <velocity>2.500150928529227</velocity>
+      <orientation>-0.730977033243539</orientation>
       <time>38</time>
     </ksState>
     <ksState>
-      <x>7.583750860879854</x>
-      <y>-7.0461569356739515</y>
-      <steeringAngle>-0.001476352531499843</steeringAngle>
-      <velocity>2.491291750738386</velocity>
-      <orientation>-0.7310955284185475</orientation>
+      <x>7.5837508608798565</x>
+      <y>-7.046156935674302</y>
+      <steeringAngle>-0.001476352531486447</steeringAngle>
+      <velocity>2.4912917507383283</velocity>
+      <orientation>-0.7310955284185573</orientation>
       <time>39</time>
     </ksState>
     <ksState>
-      <x>7.768919242629337</x>
-      <y>-7.212493075002333</y>
-      <steeringAngle>-0.001548545902668355</steeringAngle>
-      <velocity>2.4824325729474874</velocity>
-      <orientation>-0.7312194981351543</orientation>
+      <x>7.768919242629335</x>
+      <y>-7.21249307500268</y>
+      <steeringAngle>-0.0015485459026554017</steeringAngle>
+      <velocity>2.4824325729474297</velocity>
+      <orientation>-0.731219498135163</orientation>
       <time>40</time>
     </ksState>
   </ksTrajectory>

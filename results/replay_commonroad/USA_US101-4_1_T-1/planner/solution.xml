@@ -10,795 +10,795 @@
       <time>0</time>
     </ksState>
     <ksState>
-      <x>0.27448591154263746</x>
-      <y>-0.4920154110425685</y>
-      <steeringAngle>0.000956613841970716</steeringAngle>
+      <x>0.27448591154290597</x>
+      <y>-0.49201541104287577</y>
+      <steeringAngle>0.0009566138419551726</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7323828406180651</orientation>
+      <orientation>-0.7323828406180671</orientation>
       <time>1</time>
     </ksState>
     <ksState>
-      <x>0.671077533036686</x>
-      <y>-0.848260684860673</y>
-      <steeringAngle>0.0009906381357501447</steeringAngle>
+      <x>0.671077533036951</x>
+      <y>-0.8482606848609844</y>
+      <steeringAngle>0.0009906381357354156</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7322110491779261</orientation>
+      <orientation>-0.7322110491779309</orientation>
       <time>2</time>
     </ksState>
     <ksState>
-      <x>1.0677363437184482</x>
-      <y>-1.2044311458346342</y>
-      <steeringAngle>0.0010176940582560736</steeringAngle>
+      <x>1.0677363437187086</x>
+      <y>-1.2044311458349506</y>
+      <steeringAngle>0.0010176940582423807</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7320338128127556</orientation>
+      <orientation>-0.7320338128127629</orientation>
       <time>3</time>
     </ksState>
     <ksState>
-      <x>1.4644635486467499</x>
-      <y>-1.560525422953248</y>
-      <steeringAngle>0.0010453655155751487</steeringAngle>
+      <x>1.4644635486470052</x>
+      <y>-1.5605254229535703</y>
+      <steeringAngle>0.0010453655155622705</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.731851739807757</orientation>
+      <orientation>-0.7318517398077667</orientation>
       <time>4</time>
     </ksState>
     <ksState>
-      <x>1.8612609638140598</x>
-      <y>-1.9165414627709831</y>
-      <steeringAngle>0.0010733601756414898</steeringAngle>
+      <x>1.8612609638143092</x>
+      <y>-1.916541462771312</y>
+      <steeringAngle>0.0010733601756292776</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7316647313709073</orientation>
+      <orientation>-0.7316647313709193</orientation>
       <time>5</time>
     </ksState>
     <ksState>
-      <x>2.258131473100845</x>
-      <y>-2.2724760185831046</y>
-      <steeringAngle>0.0011134214759631693</steeringAngle>
+      <x>2.258131473101088</x>
+      <y>-2.2724760185834403</y>
+      <steeringAngle>0.0011134214759582844</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7314716516515057</orientation>
+      <orientation>-0.7314716516515192</orientation>
       <time>6</time>
     </ksState>
     <ksState>
-      <x>2.655077235468272</x>
-      <y>-2.6283266486960013</y>
-      <steeringAngle>0.001138381429731997</steeringAngle>
+      <x>2.655077235468509</x>
+      <y>-2.6283266486963432</y>
+      <steeringAngle>0.00113838142972763</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7312726760924507</orientation>
+      <orientation>-0.731272676092465</orientation>
       <time>7</time>
     </ksState>
     <ksState>
-      <x>3.052097384060714</x>
-      <y>-2.984094284794049</y>
-      <steeringAngle>0.0011221297220460795</steeringAngle>
+      <x>3.052097384060945</x>
+      <y>-2.984094284794398</y>
+      <steeringAngle>0.0011221297220422306</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.73107050989006</orientation>
+      <orientation>-0.731070509890075</orientation>
       <time>8</time>
     </ksState>
     <ksState>
-      <x>3.4491838819212575</x>
-      <y>-3.3397878645768886</y>
-      <steeringAngle>0.0010527133396061453</steeringAngle>
+      <x>3.449183881921482</x>
+      <y>-3.3397878645772443</y>
+      <steeringAngle>0.0010527133396033327</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7308736494968036</orientation>
+      <orientation>-0.7308736494968192</orientation>
       <time>9</time>
     </ksState>
     <ksState>
-      <x>3.846324780192494</x>
-      <y>-3.6954207041760676</y>
-      <steeringAngle>0.000935915408248509</steeringAngle>
+      <x>3.8463247801927123</x>
+      <y>-3.69542070417643</y>
+      <steeringAngle>0.0009359154082466582</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7306912972814908</orientation>
+      <orientation>-0.730691297281507</orientation>
       <time>10</time>
     </ksState>
     <ksState>
-      <x>4.243505032562645</x>
-      <y>-4.051009591813286</y>
-      <steeringAngle>0.0007668664441268859</steeringAngle>
+      <x>4.243505032562858</x>
+      <y>-4.051009591813655</y>
+      <steeringAngle>0.0007668664441285141</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7305325783368211</orientation>
+      <orientation>-0.7305325783368372</orientation>
       <time>11</time>
     </ksState>
     <ksState>
-      <x>4.64070845278081</x>
-      <y>-4.406572600197887</y>
-      <steeringAngle>0.0005763551293373338</steeringAngle>
+      <x>4.640708452781018</x>
+      <y>-4.406572600198262</y>
+      <steeringAngle>0.0005763551293397023</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7304044427196359</orientation>
+      <orientation>-0.7304044427196517</orientation>
       <time>12</time>
     </ksState>
     <ksState>
-      <x>5.037919243399433</x>
-      <y>-4.762127374903357</y>
-      <steeringAngle>0.00035780970269652304</steeringAngle>
+      <x>5.037919243399635</x>
+      <y>-4.762127374903738</y>
+      <steeringAngle>0.0003578097027001495</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7303114715005222</orientation>
+      <orientation>-0.7303114715005375</orientation>
       <time>13</time>
     </ksState>
     <ksState>
-      <x>5.435119742015816</x>
-      <y>-5.117693646990808</y>
-      <steeringAngle>0.0001172723411849345</steeringAngle>
+      <x>5.435119742016014</x>
+      <y>-5.117693646991194</y>
+      <steeringAngle>0.00011727234118930136</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7302583790342816</orientation>
+      <orientation>-0.7302583790342962</orientation>
       <time>14</time>
     </ksState>
     <ksState>
-      <x>5.832291773256844</x>
-      <y>-5.473291717008421</y>
-      <steeringAngle>-0.00013943703452963375</steeringAngle>
+      <x>5.832291773257037</x>
+      <y>-5.473291717008812</y>
+      <steeringAngle>-0.0001394370345248228</steeringAngle>
       <velocity>5.331</velocity>
-      <orientation>-0.7302488105595756</orientation>
+      <orientation>-0.7302488105595893</orientation>
       <time>15</time>
     </ksState>
     <ksState>
-      <x>6.229385733451317</x>
-      <y>-5.828976960133097</y>
-      <steeringAngle>-0.0007561411770841789</steeringAngle>
+      <x>6.2293857334515055</x>
+      <y>-5.828976960133492</y>
+      <steeringAngle>-0.0007561411770754454</steeringAngle>
       <velocity>5.281000000000001</velocity>
-      <orientation>-0.7303166045513155</orientation>
+      <orientation>-0.7303166045513283</orientation>
       <time>16</time>
     </ksState>
     <ksState>
-      <x>6.620785423675042</x>
-      <y>-6.1797783876534025</y>
-      <steeringAngle>-0.000960826096110108</steeringAngle>
+      <x>6.620785423675229</x>
+      <y>-6.1797783876537995</y>
+      <steeringAngle>-0.0009608260961018191</steeringAngle>
       <velocity>5.181000000000001</velocity>
-      <orientation>-0.7304578453967686</orientation>
+      <orientation>-0.7304578453967798</orientation>
       <time>17</time>
     </ksState>
     <ksState>
-      <x>7.004651658428333</x>
-      <y>-6.524002257580172</y>
-      <steeringAngle>-0.0011620371807057664</steeringAngle>
+      <x>7.004651658428517</x>
+      <y>-6.5240022575805705</y>
+      <steeringAngle>-0.001162037180697921</steeringAngle>
       <velocity>5.081000000000001</velocity>
-      <orientation>-0.730631665665061</orientation>
+      <orientation>-0.7306316656650708</orientation>
       <time>18</time>
     </ksState>
     <ksState>
-      <x>7.380977339325034</x>
-      <y>-6.861656430431012</y>
-      <steeringAngle>-0.0013686945694271594</steeringAngle>
+      <x>7.3809773393252165</x>
+      <y>-6.861656430431412</y>
+      <steeringAngle>-0.0013686945694197576</steeringAngle>
       <velocity>4.981000000000002</velocity>
-      <orientation>-0.7308363011073123</orientation>
+      <orientation>-0.7308363011073208</orientation>
       <time>19</time>
     </ksState>
     <ksState>
-      <x>7.749755956340347</x>
-      <y>-7.192748094483248</y>
-      <steeringAngle>-0.0015687539018512926</steeringAngle>
+      <x>7.749755956340527</x>
+      <y>-7.19274809448365</y>
+      <steeringAngle>-0.001568753901844409</steeringAngle>
       <velocity>4.881000000000002</velocity>
-      <orientation>-0.7310704921188221</orientation>
+      <orientation>-0.7310704921188295</orientation>
       <time>20</time>
     </ksState>
     <ksState>
-      <x>8.110947701709863</x>
-      <y>-7.517321466639544</y>
-      <steeringAngle>-0.0021889050395896745</steeringAngle>
+      <x>8.110947701710042</x>
+      <y>-7.517321466639948</y>
+      <steeringAngle>-0.00218890503958627</steeringAngle>
       <velocity>4.831000000000002</velocity>
-      <orientation>-0.7313673619294717</orientation>
+      <orientation>-0.7313673619294782</orientation>
       <time>21</time>
     </ksState>
     <ksState>
-      <x>8.470114607030752</x>
-      <y>-7.8404077426387655</y>
-      <steeringAngle>-0.002288525033007391</steeringAngle>
+      <x>8.470114607030927</x>
+      <y>-7.840407742639171</y>
+      <steeringAngle>-0.002288525033003766</steeringAngle>
       <velocity>4.831000000000002</velocity>
-      <orientation>-0.7317240130297027</orientation>
+      <orientation>-0.7317240130297086</orientation>
       <time>22</time>
     </ksState>
     <ksState>
-      <x>8.82914898526701</x>
-      <y>-8.1636412846587</y>
-      <steeringAngle>-0.002388499661008991</steeringAngle>
+      <x>8.829148985267185</x>
+      <y>-8.163641284659107</y>
+      <steeringAngle>-0.0023884996610052892</steeringAngle>
       <velocity>4.831000000000002</velocity>
-      <orientation>-0.7320965856379861</orientation>
+      <orientation>-0.7320965856379914</orientation>
       <time>23</time>
     </ksState>
     <ksState>
-      <x>9.188045336797217</x>
-      <y>-8.48702807487011</y>
-      <steeringAngle>-0.002491314842397367</steeringAngle>
+      <x>9.188045336797392</x>
+      <y>-8.48702807487052</y>
+      <steeringAngle>-0.0024913148423935183</steeringAngle>
       <velocity>4.831000000000002</velocity>
-      <orientation>-0.7324853644207623</orientation>
+      <orientation>-0.7324853644207672</orientation>
       <time>24</time>
     </ksState>
     <ksState>
-      <x>9.546797905732122</x>
-      <y>-8.810574364113858</y>
-      <steeringAngle>-0.002595751796167602</steeringAngle>
+      <x>9.546797905732298</x>
+      <y>-8.810574364114267</y>
+      <steeringAngle>-0.00259575179616464</steeringAngle>
       <velocity>4.831000000000002</velocity>
-      <orientation>-0.7328907575816883</orientation>
+      <orientation>-0.7328907575816925</orientation>
       <time>25</time>
     </ksState>
     <ksState>
-      <x>9.905397120118252</x>
-      <y>-9.13429061258073</y>
-      <steeringAngle>-0.0026557571933499384</steeringAngle>
+      <x>9.905397120118428</x>
+      <y>-9.13429061258114</y>
+      <steeringAngle>-0.0026557571933462365</steeringAngle>
       <velocity>4.781000000000002</velocity>
-      <orientation>-0.7333168454259354</orientation>
+      <orientation>-0.7333168454259392</orientation>
       <time>26</time>
     </ksState>
     <ksState>
-      <x>10.258297731234466</x>
-      <y>-9.453126804045883</y>
-      <steeringAngle>-0.0024735796001630014</steeringAngle>
+      <x>10.25829773123464</x>
+      <y>-9.453126804046294</y>
+      <steeringAngle>-0.0024735796001594487</steeringAngle>
       <velocity>4.681000000000003</velocity>
-      <orientation>-0.7337317284555126</orientation>
+      <orientation>-0.7337317284555159</orientation>
       <time>27</time>
     </ksState>
     <ksState>
-      <x>10.603683540723976</x>
-      <y>-9.765363896118984</y>
-      <steeringAngle>-0.0022107588160832263</steeringAngle>
+      <x>10.60368354072415</x>
+      <y>-9.765363896119396</y>
+      <steeringAngle>-0.0022107588160798957</steeringAngle>
       <velocity>4.581000000000003</velocity>
-      <orientation>-0.7341061365138176</orientation>
+      <orientation>-0.7341061365138203</orientation>
       <time>28</time>
     </ksState>
     <ksState>
-      <x>10.941583577773322</x>
-      <y>-10.070969728126698</y>
-      <steeringAngle>-0.0018719373239985647</steeringAngle>
+      <x>10.941583577773496</x>
+      <y>-10.07096972812711</y>
+      <steeringAngle>-0.0018719373239950864</steeringAngle>
       <velocity>4.481000000000003</velocity>
-      <orientation>-0.7344297260087254</orientation>
+      <orientation>-0.7344297260087275</orientation>
       <time>29</time>
     </ksState>
     <ksState>
-      <x>11.272027408623844</x>
-      <y>-10.369911586275217</y>
-      <steeringAngle>-0.001481045866292076</steeringAngle>
+      <x>11.272027408624018</x>
+      <y>-10.369911586275629</y>
+      <steeringAngle>-0.001481045866288672</steeringAngle>
       <velocity>4.381000000000004</velocity>
-      <orientation>-0.734693736673558</orientation>
+      <orientation>-0.7346937366735596</orientation>
       <time>30</time>
     </ksState>
     <ksState>
-      <x>11.595046173633875</x>
-      <y>-10.662155041997181</y>
-      <steeringAngle>-0.0009867952622382777</steeringAngle>
+      <x>11.59504617363405</x>
+      <y>-10.662155041997593</y>
+      <steeringAngle>-0.000986795262236057</steeringAngle>
       <velocity>4.281000000000004</velocity>
-      <orientation>-0.7348890289573944</orientation>
+      <orientation>-0.7348890289573955</orientation>
       <time>31</time>
     </ksState>
     <ksState>
-      <x>11.91066600304732</x>
-      <y>-10.947671211775067</y>
-      <steeringAngle>-0.0005349430665198601</steeringAngle>
+      <x>11.910666003047494</x>
+      <y>-10.947671211775479</y>
+      <steeringAngle>-0.0005349430665183797</steeringAngle>
       <velocity>4.1810000000000045</velocity>
-      <orientation>-0.7350132997283856</orientation>
+      <orientation>-0.7350132997283865</orientation>
       <time>32</time>
     </ksState>
     <ksState>
-      <x>12.218903681151854</x>
-      <y>-11.2264415357348</y>
-      <steeringAngle>-0.00005790171369384617</steeringAngle>
+      <x>12.218903681152028</x>
+      <y>-11.226441535735212</y>
+      <steeringAngle>-0.00005790171369236588</steeringAngle>
       <velocity>4.081000000000005</velocity>
-      <orientation>-0.735071262912626</orientation>
+      <orientation>-0.7350712629126267</orientation>
       <time>33</time>
     </ksState>
     <ksState>
-      <x>12.519779036527288</x>
-      <y>-11.498444072390342</y>
-      <steeringAngle>0.00043515030790815566</steeringAngle>
+      <x>12.519779036527462</x>
+      <y>-11.498444072390754</y>
+      <steeringAngle>0.00043515030790941393</steeringAngle>
       <velocity>3.981000000000005</velocity>
-      <orientation>-0.7350625962018396</orientation>
+      <orientation>-0.73506259620184</orientation>
       <time>34</time>
     </ksState>
     <ksState>
-      <x>12.813308593451854</x>
-      <y>-11.763660509083442</y>
-      <steeringAngle>0.000933538227934626</steeringAngle>
+      <x>12.813308593452028</x>
+      <y>-11.763660509083854</y>
+      <steeringAngle>0.0009335382279361065</steeringAngle>
       <velocity>3.8810000000000056</velocity>
-      <orientation>-0.7349889096363629</orientation>
+      <orientation>-0.7349889096363631</orientation>
       <time>35</time>
     </ksState>
     <ksState>
-      <x>13.099497144758088</x>
-      <y>-12.022085493533947</y>
-      <steeringAngle>0.0010848533504618798</steeringAngle>
+      <x>13.099497144758262</x>
+      <y>-12.022085493534359</y>
+      <steeringAngle>0.001084853350462323</steeringAngle>
       <velocity>3.7310000000000056</velocity>
-      <orientation>-0.7348616278931978</orientation>
+      <orientation>-0.7348616278931979</orientation>
       <time>36</time>
     </ksState>
     <ksState>
-      <x>13.37274290705617</x>
-      <y>-12.268731724324066</y>
-      <steeringAngle>0.0011346078957401391</steeringAngle>
+      <x>13.372742907056343</x>
+      <y>-12.268731724324478</y>
+      <steeringAngle>0.001134607895739843</steeringAngle>
       <velocity>3.5310000000000055</velocity>
-      <orientation>-0.7347268564065461</orientation>
+      <orientation>-0.7347268564065462</orientation>
       <time>37</time>
     </ksState>
     <ksState>
-      <x>13.631178997677123</x>
-      <y>-12.501936348829263</y>
+      <x>13.631178997677297</x>
+      <y>-12.501936348829675</y>
       <steeringAngle>0.0011668678253604374</steeringAngle>
       <velocity>3.3310000000000053</velocity>
-      <orientation>-0.7345941732799058</orientation>
+      <orientation>-0.734594173279906</orientation>
       <time>38</time>
     </ksState>
     <ksState>
-      <x>13.874798804789265</x>
-      <y>-12.721706682245648</y>
-      <steeringAngle>0.0011857136022000872</steeringAngle>
+      <x>13.874798804789439</x>
+      <y>-12.72170668224606</y>
+      <steeringAngle>0.0011857136022003078</steeringAngle>
       <velocity>3.131000000000005</velocity>
-      <orientation>-0.734465970290043</orientation>
+      <orientation>-0.7344659702900431</orientation>
       <time>39</time>
     </ksState>
     <ksState>
-      <x>14.103596091794715</x>
-      <y>-12.928049628236149</y>
-      <steeringAngle>0.0011942465174269144</steeringAngle>
+      <x>14.10359609179489</x>
+      <y>-12.928049628236561</y>
+      <steeringAngle>0.0011942465174268398</steeringAngle>
       <velocity>2.931000000000005</velocity>
-      <orientation>-0.7343439254490506</orientation>
+      <orientation>-0.7343439254490507</orientation>
       <time>40</time>
     </ksState>
     <ksState>
-      <x>14.317711307359641</x>
-      <y>-13.120809144595638</y>
-      <steeringAngle>0.004415904957025392</steeringAngle>
+      <x>14.317711307359815</x>
+      <y>-13.12080914459605</y>
+      <steeringAngle>0.004415904957025831</steeringAngle>
       <velocity>2.781000000000005</velocity>
-      <orientation>-0.734083456421714</orientation>
+      <orientation>-0.7340834564217141</orientation>
       <time>41</time>
     </ksState>
     <ksState>
-      <x>14.522754094129867</x>
-      <y>-13.30496346811984</y>
-      <steeringAngle>0.004366118007819877</steeringAngle>
+      <x>14.522754094130041</x>
+      <y>-13.304963468120253</y>
+      <steeringAngle>0.004366118007820244</steeringAngle>
       <velocity>2.6810000000000054</velocity>
-      <orientation>-0.7336786754513963</orientation>
+      <orientation>-0.7336786754513962</orientation>
       <time>42</time>
     </ksState>
     <ksState>
-      <x>14.720422968501024</x>
-      <y>-13.482362384529898</y>
-      <steeringAngle>0.004296919310839455</steeringAngle>
+      <x>14.720422968501198</x>
+      <y>-13.48236238453031</y>
+      <steeringAngle>0.00429691931083938</steeringAngle>
       <velocity>2.5810000000000057</velocity>
-      <orientation>-0.7332935890092432</orientation>
+      <orientation>-0.733293589009243</orientation>
       <time>43</time>
     </ksState>
     <ksState>
-      <x>14.910708245212419</x>
-      <y>-13.65301663445565</y>
-      <steeringAngle>0.004219091428900934</steeringAngle>
+      <x>14.910708245212593</x>
+      <y>-13.653016634456062</y>
+      <steeringAngle>0.004219091428901747</steeringAngle>
       <velocity>2.481000000000006</velocity>
-      <orientation>-0.7329290931899791</orientation>
+      <orientation>-0.7329290931899789</orientation>
       <time>44</time>
     </ksState>
     <ksState>
-      <x>15.093601266308417</x>
-      <y>-13.816935829420055</y>
-      <steeringAngle>0.004135143174448072</steeringAngle>
+      <x>15.09360126630859</x>
+      <y>-13.816935829420467</y>
+      <steeringAngle>0.004135143174448517</steeringAngle>
       <velocity>2.3810000000000064</velocity>
-      <orientation>-0.7325853642889881</orientation>
+      <orientation>-0.7325853642889878</orientation>
       <time>45</time>
     </ksState>
     <ksState>
-      <x>15.269088600182908</x>
-      <y>-13.974134924764678</y>
-      <steeringAngle>0.003896243278094484</steeringAngle>
+      <x>15.269088600183082</x>
+      <y>-13.97413492476509</y>
+      <steeringAngle>0.0038962432780954483</steeringAngle>
       <velocity>2.281000000000007</velocity>
-      <orientation>-0.7322677520389343</orientation>
+      <orientation>-0.7322677520389339</orientation>
       <time>46</time>
     </ksState>
     <ksState>
-      <x>15.437161007752186</x>
-      <y>-14.12462421216151</y>
-      <steeringAngle>0.0037962472480655095</steeringAngle>
+      <x>15.437161007752362</x>
+      <y>-14.124624212161923</y>
+      <steeringAngle>0.0037962472480668422</steeringAngle>
       <velocity>2.181000000000007</velocity>
-      <orientation>-0.7319766175059441</orientation>
+      <orientation>-0.7319766175059434</orientation>
       <time>47</time>
     </ksState>
     <ksState>
-      <x>15.597817364581156</x>
-      <y>-14.268404930137375</y>
-      <steeringAngle>0.003697241246306552</steeringAngle>
+      <x>15.597817364581331</x>
+      <y>-14.268404930137786</y>
+      <steeringAngle>0.0036972412463072216</steeringAngle>
       <velocity>2.0810000000000075</velocity>
-      <orientation>-0.7317055570489271</orientation>
+      <orientation>-0.7317055570489264</orientation>
       <time>48</time>
     </ksState>
     <ksState>
-      <x>15.751051863086042</x>
-      <y>-14.405483551206245</y>
-      <steeringAngle>0.003600001975717562</steeringAngle>
+      <x>15.75105186308622</x>
+      <y>-14.405483551206656</y>
+      <steeringAngle>0.003600001975717934</steeringAngle>
       <velocity>1.9810000000000076</velocity>
-      <orientation>-0.7314538271734635</orientation>
+      <orientation>-0.7314538271734627</orientation>
       <time>49</time>
     </ksState>
     <ksState>
-      <x>15.896859237746598</x>
-      <y>-14.535865948055925</y>
-      <steeringAngle>0.0035053379973654228</steeringAngle>
+      <x>15.896859237746776</x>
+      <y>-14.535865948056335</y>
+      <steeringAngle>0.0035053379973659466</steeringAngle>
       <velocity>1.8810000000000076</velocity>
-      <orientation>-0.7312206414984969</orientation>
+      <orientation>-0.7312206414984959</orientation>
       <time>50</time>
     </ksState>
     <ksState>
-      <x>16.03523080597356</x>
-      <y>-14.65956182147974</y>
-      <steeringAngle>0.0032834565106020686</steeringAngle>
+      <x>16.035230805973736</x>
+      <y>-14.65956182148015</y>
+      <steeringAngle>0.003283456510603328</steeringAngle>
       <velocity>1.7810000000000075</velocity>
-      <orientation>-0.7310091155721855</orientation>
+      <orientation>-0.7310091155721844</orientation>
       <time>51</time>
     </ksState>
     <ksState>
-      <x>16.166161894448564</x>
-      <y>-14.776576393331773</y>
+      <x>16.166161894448745</x>
+      <y>-14.776576393332183</y>
       <steeringAngle>0.003200398703184761</steeringAngle>
       <velocity>1.6810000000000074</velocity>
-      <orientation>-0.7308181365119618</orientation>
+      <orientation>-0.7308181365119605</orientation>
       <time>52</time>
     </ksState>
     <ksState>
-      <x>16.289652887871927</x>
-      <y>-14.886909228471959</y>
-      <steeringAngle>0.0031212874135072735</steeringAngle>
+      <x>16.28965288787211</x>
+      <y>-14.88690922847237</y>
+      <steeringAngle>0.0031212874135074227</steeringAngle>
       <velocity>1.5810000000000073</velocity>
-      <orientation>-0.7306425629249931</orientation>
+      <orientation>-0.7306425629249917</orientation>
       <time>53</time>
     </ksState>
     <ksState>
-      <x>16.40570046551553</x>
-      <y>-14.990564038774503</y>
-      <steeringAngle>0.003046298862276248</steeringAngle>
+      <x>16.40570046551571</x>
+      <y>-14.990564038774913</y>
+      <steeringAngle>0.0030462988622768426</steeringAngle>
       <velocity>1.4810000000000072</velocity>
-      <orientation>-0.7304816421201744</orientation>
+      <orientation>-0.7304816421201731</orientation>
       <time>54</time>
     </ksState>
     <ksState>
-      <x>16.514301655092115</x>
-      <y>-15.087544148102044</y>
-      <steeringAngle>0.002975666195800505</steeringAngle>
+      <x>16.514301655092297</x>
+      <y>-15.087544148102454</y>
+      <steeringAngle>0.0029756661958014676</steeringAngle>
       <velocity>1.381000000000007</velocity>
-      <orientation>-0.7303346503677619</orientation>
+      <orientation>-0.7303346503677606</orientation>
       <time>55</time>
     </ksState>
     <ksState>
-      <x>16.615600294454783</x>
-      <y>-15.177687887159518</y>
-      <steeringAngle>0.00970523794646927</steeringAngle>
+      <x>16.615600294454964</x>
+      <y>-15.177687887159928</y>
+      <steeringAngle>0.009705237946468007</steeringAngle>
       <velocity>1.331000000000007</velocity>
-      <orientation>-0.7300539836033553</orientation>
+      <orientation>-0.7300539836033539</orientation>
       <time>56</time>
     </ksState>
     <ksState>
-      <x>16.715217056138616</x>
-      <y>-15.265960819573385</y>
-      <steeringAngle>0.009677210691156067</steeringAngle>
+      <x>16.715217056138798</x>
+      <y>-15.265960819573795</y>
+      <steeringAngle>0.009677210691154502</steeringAngle>
       <velocity>1.331000000000007</velocity>
-      <orientation>-0.7296236362542119</orientation>
+      <orientation>-0.7296236362542106</orientation>
       <time>57</time>
     </ksState>
     <ksState>
-      <x>16.81487036476118</x>
-      <y>-15.354192491290693</y>
-      <steeringAngle>0.009637419558595072</steeringAngle>
+      <x>16.81487036476136</x>
+      <y>-15.354192491291103</y>
+      <steeringAngle>0.009637419558593364</steeringAngle>
       <velocity>1.331000000000007</velocity>
-      <orientation>-0.7291947013379432</orientation>
+      <orientation>-0.729194701337942</orientation>
       <time>58</time>
     </ksState>
     <ksState>
-      <x>16.914559628582705</x>
-      <y>-15.44238353673953</y>
-      <steeringAngle>0.009589778381029755</steeringAngle>
+      <x>16.914559628582886</x>
+      <y>-15.442383536739941</y>
+      <steeringAngle>0.009589778381027822</steeringAngle>
       <velocity>1.331000000000007</velocity>
-      <orientation>-0.7287676201180967</orientation>
+      <orientation>-0.7287676201180956</orientation>
       <time>59</time>
     </ksState>
     <ksState>
-      <x>17.014284318326613</x>
-      <y>-15.530534521302146</y>
-      <steeringAngle>0.009534680685201203</steeringAngle>
+      <x>17.014284318326794</x>
+      <y>-15.530534521302556</y>
+      <steeringAngle>0.009534680685199722</steeringAngle>
       <velocity>1.331000000000007</velocity>
-      <orientation>-0.7283427364830202</orientation>
+      <orientation>-0.7283427364830192</orientation>
       <time>60</time>
     </ksState>
     <ksState>
-      <x>17.11388932926391</x>
-      <y>-15.61882043981207</y>
-      <steeringAngle>0.0023199492455570404</steeringAngle>
+      <x>17.11388932926409</x>
+      <y>-15.618820439812481</y>
+      <steeringAngle>0.0023199492455569667</steeringAngle>
       <velocity>1.281000000000007</velocity>
-      <orientation>-0.7280757400270533</orientation>
+      <orientation>-0.7280757400270524</orientation>
       <time>61</time>
     </ksState>
     <ksState>
-      <x>17.207742586174245</x>
-      <y>-15.702288554456297</y>
-      <steeringAngle>0.0022694465037804137</steeringAngle>
+      <x>17.207742586174426</x>
+      <y>-15.702288554456707</y>
+      <steeringAngle>0.0022694465037797484</steeringAngle>
       <velocity>1.181000000000007</velocity>
-      <orientation>-0.7279791735980043</orientation>
+      <orientation>-0.7279791735980035</orientation>
       <time>62</time>
     </ksState>
     <ksState>
-      <x>17.29412884219086</x>
-      <y>-15.779105055077338</y>
-      <steeringAngle>0.0022260498537615882</steeringAngle>
+      <x>17.294128842191043</x>
+      <y>-15.779105055077748</y>
+      <steeringAngle>0.0022260498537612907</steeringAngle>
       <velocity>1.0810000000000068</velocity>
-      <orientation>-0.7278921415798976</orientation>
+      <orientation>-0.7278921415798967</orientation>
       <time>63</time>
     </ksState>
     <ksState>
-      <x>17.373046694938964</x>
-      <y>-15.849271517971896</y>
-      <steeringAngle>0.002186237989436845</steeringAngle>
+      <x>17.373046694939145</x>
+      <y>-15.849271517972307</y>
+      <steeringAngle>0.002186237989436548</steeringAngle>
       <velocity>0.9810000000000068</velocity>
-      <orientation>-0.7278141343385609</orientation>
+      <orientation>-0.72781413433856</orientation>
       <time>64</time>
     </ksState>
     <ksState>
-      <x>17.444494847460327</x>
-      <y>-15.912789401277973</y>
-      <steeringAngle>0.0021500454273596587</steeringAngle>
+      <x>17.444494847460508</x>
+      <y>-15.912789401278383</y>
+      <steeringAngle>0.0021500454273600303</steeringAngle>
       <velocity>0.8810000000000067</velocity>
-      <orientation>-0.7277447539902846</orientation>
+      <orientation>-0.7277447539902837</orientation>
       <time>65</time>
     </ksState>
     <ksState>
-      <x>17.508451021567218</x>
-      <y>-15.969683748840039</y>
+      <x>17.5084510215674</x>
+      <y>-15.969683748840449</y>
       <steeringAngle>0.0005748098471225507</steeringAngle>
       <velocity>0.6810000000000066</velocity>
-      <orientation>-0.7277048482322156</orientation>
+      <orientation>-0.7277048482322147</orientation>
       <time>66</time>
     </ksState>
     <ksState>
-      <x>17.55371288391646</x>
-      <y>-16.009979205366314</y>
-      <steeringAngle>0.0005672452299220638</steeringAngle>
+      <x>17.553712883916642</x>
+      <y>-16.009979205366726</y>
+      <steeringAngle>0.000567245229922212</steeringAngle>
       <velocity>0.38100000000000656</velocity>
-      <orientation>-0.727693275130489</orientation>
+      <orientation>-0.7276932751304881</orientation>
       <time>67</time>
     </ksState>
     <ksState>
-      <x>17.576568021170672</x>
-      <y>-16.030326261691243</y>
-      <steeringAngle>0.0005628941620603019</steeringAngle>
+      <x>17.576568021170853</x>
+      <y>-16.030326261691656</y>
+      <steeringAngle>0.000562894162061116</steeringAngle>
       <velocity>0.08100000000000651</velocity>
-      <orientation>-0.7276874989926931</orientation>
+      <orientation>-0.7276874989926922</orientation>
       <time>68</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>0.000562032031468539</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0.0005620320314691329</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>69</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>0.000562032031468539</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0.0005620320314691329</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>70</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>71</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>72</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>73</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>74</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>75</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>76</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>77</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>78</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>79</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>80</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>81</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>82</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>83</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>84</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>85</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>86</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>87</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>88</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>89</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>90</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>91</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>92</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>93</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>94</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>95</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>96</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>97</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>98</time>
     </ksState>
     <ksState>
-      <x>17.579592973131238</x>
-      <y>-16.033019246213343</y>
-      <steeringAngle>-0.00000000000000007401486830834381</steeringAngle>
+      <x>17.57959297313142</x>
+      <y>-16.033019246213755</y>
+      <steeringAngle>0</steeringAngle>
       <velocity>0</velocity>
-      <orientation>-0.7276867390855242</orientation>
+      <orientation>-0.7276867390855233</orientation>
       <time>99</time>
     </ksState>
   </ksTrajectory>
