@@ -41,6 +41,8 @@ const MAX_HEADING_ERROR: f64 = 1.0;
 /// The ego's id in the simulator (the obstacles keep their file ids, which are positive and
 /// never 0 in CommonRoad).
 pub const EGO_ID: u32 = 0;
+/// Longest replay, s.
+pub const MAX_DURATION: f64 = 600.0;
 /// Speed the ego wants where the map gives no speed limit and the recording has no traffic:
 /// 50 km/h.
 const FALLBACK_DESIRED_SPEED: f64 = 13.9;
@@ -331,12 +333,21 @@ pub fn from_commonroad(
         idm_mobil: None,
     };
     vehicles.insert(0, ego);
+    // Until the last goal's window closes (else the recording's end), at most
+    // MAX_DURATION: a file's time steps bound the work a replay does.
+    let recording_end = cr
+        .obstacles
+        .iter()
+        .filter_map(|o| o.states.last().map(|s| s.time_step))
+        .max();
     let duration = problem
         .goals
         .iter()
         .map(|g| g.time_steps.1)
         .max()
-        .map_or(0.0, |end| (end - start_step).max(0) as f64 * dt);
+        .or(recording_end)
+        .map_or(0.0, |end| end.saturating_sub(start_step).max(0) as f64 * dt)
+        .min(MAX_DURATION);
     let scenario = Scenario {
         name: cr.benchmark_id.clone(),
         description: format!(
