@@ -280,3 +280,103 @@ fn recorded_traffic_replays_with_another_ego() {
         let _ = std::fs::remove_dir_all(d);
     }
 }
+
+fn map(name: &str) -> String {
+    format!("{}/params/maps/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).expect("read")).expect("json")
+}
+
+/// `--map`: the ego on a drawn route of the motorway map among IDM/MOBIL traffic, driven by
+/// its commands; summary.json holds the run's judgement, the same seed gives the same run,
+/// and every vehicle starts on one of the map's lanelets.
+#[test]
+fn a_map_run_drives_a_route_among_traffic() {
+    let (a, b) = (out_dir("map-a"), out_dir("map-b"));
+    for d in [&a, &b] {
+        let o = simulate(&[
+            "--map",
+            &map("motorway_ramps.osm"),
+            "--traffic-density",
+            "25",
+            "--duration",
+            "12",
+            "--seed",
+            "4",
+            "--no-figures",
+            "--out",
+            d.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let s = json(&a.join("summary.json"));
+    assert_eq!(s, json(&b.join("summary.json")), "same seed, same run");
+    for key in [
+        "collision_count",
+        "ego_at_fault_collisions",
+        "off_road_steps",
+        "ego_mean_speed",
+        "junctions_crossed",
+        "ego_route_completed",
+        "hard_brakes",
+    ] {
+        assert!(s.get(key).is_some(), "summary.json lacks {key}: {s}");
+    }
+    assert_eq!(s["ego_at_fault_collisions"], 0, "{s}");
+    assert_eq!(s["off_road_steps"], 0, "{s}");
+    assert!(s["traffic_vehicles"].as_u64().unwrap() >= 5, "{s}");
+    assert!(s["ego_mean_speed"].as_f64().unwrap() > 20.0, "{s}");
+    assert!(s["corridor_fit_error"].as_f64().unwrap() <= 0.4, "{s}");
+    // The run's scenario is a scenario file in map coordinates.
+    let yaml = std::fs::read_to_string(a.join("scenario.yaml")).expect("scenario.yaml");
+    assert!(yaml.contains("origin:"), "{yaml}");
+    let log = std::fs::read_to_string(a.join("log.csv")).expect("log.csv");
+    assert!(log.lines().count() > 100);
+}
+
+#[test]
+fn bad_map_input_is_an_error_not_a_panic() {
+    let d = out_dir("map-bad");
+    let out = d.to_str().unwrap();
+    for (args, expect) in [
+        (vec!["--map", "/nonexistent.osm"], "/nonexistent.osm"),
+        (
+            vec![
+                "--map",
+                &map("paper_highway.osm"),
+                "--traffic-density",
+                "-1",
+            ],
+            "traffic density",
+        ),
+        (
+            vec![
+                "--map",
+                &map("paper_highway.osm"),
+                "--start-x",
+                "-5000",
+                "--start-y",
+                "0",
+                "--goal-x",
+                "100",
+                "--goal-y",
+                "0",
+            ],
+            "start",
+        ),
+        (
+            vec!["--map", &map("paper_highway.osm"), "--solver", "brd"],
+            "cannot be used with",
+        ),
+    ] {
+        let o = simulate(&[args.clone(), vec!["--out", out]].concat());
+        assert!(!o.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains(expect) && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+}

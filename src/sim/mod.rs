@@ -14,6 +14,7 @@
 
 pub mod behaviour;
 pub mod log;
+pub mod map_traffic;
 pub mod recorded;
 pub mod replay;
 pub mod scenario;

@@ -7,6 +7,7 @@ pub mod avoidable;
 pub mod blame;
 pub mod highway;
 pub mod metrics;
+pub mod on_map;
 pub mod recorded;
 pub mod rl_env;
 pub mod runner;

@@ -5,6 +5,7 @@ mod bench;
 mod maps;
 mod replay;
 mod simulate;
+mod simulate_map;
 mod study;
 mod train_rl;
 

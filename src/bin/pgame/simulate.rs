@@ -31,27 +31,37 @@ pub enum EgoPlantArg {
 #[derive(Args)]
 pub struct SimulateArgs {
     /// How the ego moves: `lane-driver` (default) or `command`.
-    #[arg(long, value_enum, default_value = "lane-driver")]
+    #[arg(
+        long,
+        value_enum,
+        default_value = "lane-driver",
+        conflicts_with = "map"
+    )]
     ego_plant: EgoPlantArg,
     /// `--ego-plant command`: delay from command to effect, s.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, conflicts_with = "map")]
     command_latency: f64,
     /// The ego's centre of mass to front axle, m (default: the scenario's game bicycle): the
     /// command plant's and the game's model (as `vehicle.lf` on both ROS nodes).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "map")]
     vehicle_lf: Option<f64>,
     /// The ego's centre of mass to rear axle, m (default: the scenario's game bicycle): the
     /// command plant's and the game's model (as `vehicle.lr` on both ROS nodes).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "map")]
     vehicle_lr: Option<f64>,
     /// Scenario file (params/scenarios/*.yaml).
-    #[arg(long)]
-    scenario: PathBuf,
+    #[arg(long, required_unless_present = "map", conflicts_with = "map")]
+    scenario: Option<PathBuf>,
+    /// Simulate on a map instead (`.xml` CommonRoad, `.osm` Lanelet2, `.xodr` OpenDRIVE): the
+    /// ego on a route of the map among IDM/MOBIL traffic; writes summary.json, log.csv,
+    /// scenario.yaml and figures.
+    #[command(flatten)]
+    pub map: crate::simulate_map::MapArgs,
     /// Output directory (created if missing).
     #[arg(long)]
     out: PathBuf,
     /// Equilibrium seeker of the `ne` vehicles (default: the scenario's `solver`).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, conflicts_with = "map")]
     solver: Option<SolverArg>,
     /// Seed of the random behaviours (default: the scenario's `seed`).
     #[arg(long)]
@@ -60,7 +70,7 @@ pub struct SimulateArgs {
     #[arg(long)]
     duration: Option<f64>,
     /// Also write animation.gif of the whole episode.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "map")]
     animate: bool,
     /// Leave the wall-clock decision times out of summary.json (they stay in timing.json), so
     /// that summary.json is byte-identical between runs.
@@ -72,12 +82,12 @@ pub struct SimulateArgs {
     /// Also write the run's traffic as replay files into DIR (created if missing): one
     /// `vehicle_<id>.csv` per vehicle but the ego, for `behaviour: {replay: {file: ...}}`,
     /// so that the recorded traffic can meet a different ego.
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, value_name = "DIR", conflicts_with = "map")]
     record_replay: Option<PathBuf>,
     /// Also write the run as an MCAP file (ROS 2 schemas, CDR messages: /clock, /ego/state,
     /// /traffic/vehicles) for `ros2 bag play` and Foxglove.
     #[cfg(feature = "mcap")]
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "map")]
     mcap: Option<PathBuf>,
 }
 
@@ -118,7 +128,16 @@ fn record_replay(log: &str, ego: u32, dir: &Path) -> Result<usize> {
 }
 
 pub fn run(args: SimulateArgs) -> Result<()> {
-    let mut scenario = Scenario::load(&args.scenario)?;
+    let Some(scenario_path) = &args.scenario else {
+        return crate::simulate_map::run(
+            &args.map,
+            &args.out,
+            args.seed,
+            args.duration,
+            args.no_figures,
+        );
+    };
+    let mut scenario = Scenario::load(scenario_path)?;
     // The planner knows its vehicle: the game models the ego (and, the model being common,
     // every agent) with the given geometry, as the ROS planner's `vehicle.*` do.
     for (name, v) in [
