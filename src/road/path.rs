@@ -6,6 +6,8 @@
 use super::geometry::{
     heading_vector, left_normal, length as length_of, Point2, UnitComplex, Vector2,
 };
+use rstar::primitives::{GeomWithData, Rectangle};
+use rstar::RTree;
 use std::f64::consts::PI;
 
 /// One piece of a path.
@@ -76,6 +78,45 @@ struct Placed {
 pub struct Path {
     placed: Vec<Placed>,
     length: f64,
+    /// Bounding boxes of the pieces, for paths of many pieces (a map's road fitted by arcs of
+    /// a few metres has hundreds): a projection visits the pieces near the point instead of
+    /// all of them.
+    index: Option<PieceIndex>,
+}
+
+/// Paths with more pieces than this get a [`PieceIndex`]; for fewer, a scan is as fast.
+const INDEX_FROM: usize = 16;
+
+type PieceBox = GeomWithData<Rectangle<[f64; 2]>, usize>;
+
+/// An R*-tree of the pieces' bounding boxes. It is derived from the pieces, so two paths with
+/// equal pieces are equal whatever their trees.
+#[derive(Debug, Clone)]
+struct PieceIndex(RTree<PieceBox>);
+
+impl PartialEq for PieceIndex {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl PieceIndex {
+    /// Every point of a piece lies within half its length of its middle: that square holds it.
+    fn new(placed: &[Placed]) -> Self {
+        let boxes = placed
+            .iter()
+            .enumerate()
+            .map(|(i, pl)| {
+                let half = pl.piece.length() / 2.0;
+                let m = pl.pose_at(half).position();
+                PieceBox::new(
+                    Rectangle::from_corners([m.x - half, m.y - half], [m.x + half, m.y + half]),
+                    i,
+                )
+            })
+            .collect();
+        Self(RTree::bulk_load(boxes))
+    }
 }
 
 fn wrap(a: f64) -> f64 {
@@ -161,7 +202,12 @@ impl Path {
             s += piece.length();
             placed.push(pl);
         }
-        Self { placed, length: s }
+        let index = (placed.len() > INDEX_FROM).then(|| PieceIndex::new(&placed));
+        Self {
+            placed,
+            length: s,
+            index,
+        }
     }
 
     pub fn length(&self) -> f64 {
@@ -201,11 +247,12 @@ impl Path {
             let at = p.position() + dir * s;
             return (PathPose::at(s, at, p.heading, 0.0), dir);
         }
-        for pl in &self.placed {
-            let t = s - pl.s0;
-            if t <= pl.piece.length() {
-                return pl.pose_dir_at(t);
-            }
+        // The first piece that ends at or past `s` (ends are non-decreasing).
+        let k = self
+            .placed
+            .partition_point(|pl| s - pl.s0 > pl.piece.length());
+        if let Some(pl) = self.placed.get(k) {
+            return pl.pose_dir_at(s - pl.s0);
         }
         let last = &self.placed[self.placed.len() - 1];
         let (p, dir) = last.pose_dir_at(last.piece.length());
@@ -218,41 +265,69 @@ impl Path {
         self.project_point(&Point2::new(x, y))
     }
 
-    /// Nearest-piece projection of a point: station, left offset, heading and curvature there.
-    pub fn project_point(&self, q: &Point2<f64>) -> PathPose {
+    /// The projection of `q` onto piece `idx` and its score (the distance to the piece), if
+    /// `q` lies beside it: points past an interior joint belong to the neighbouring piece; the
+    /// first and last pieces extend straight so that every point has a projection.
+    fn candidate(&self, idx: usize, q: &Point2<f64>) -> Option<(f64, PathPose)> {
         let n = self.placed.len();
-        let mut best: Option<(f64, PathPose)> = None;
-        for (idx, pl) in self.placed.iter().enumerate() {
-            let (t, d) = pl.local(q);
-            let len = pl.piece.length();
-            let before_start = t < 0.0 && idx > 0;
-            let after_end = t > len && idx + 1 < n;
-            // Points past an interior joint belong to the neighbouring piece; the first and
-            // last pieces extend straight (lines) so every point has a projection.
-            let (t, d) = if before_start || after_end {
-                continue;
-            } else if t > len && matches!(pl.piece, Piece::Arc { .. }) {
-                // Past the end of a final arc: continue along the end tangent.
-                let end = pl.pose_at(len);
-                let (t, d) = along_and_left(&end.position(), &heading_vector(end.heading), q);
-                (len + t, d)
-            } else if t < 0.0 && matches!(pl.piece, Piece::Arc { .. }) {
-                along_and_left(&pl.start, &pl.dir0, q)
-            } else {
-                (t, d)
-            };
-            let score = d.abs();
-            if best.as_ref().is_none_or(|(b, _)| score < *b) {
-                let tc = t.clamp(0.0, len);
-                let mut p = pl.pose_at(tc);
-                if t != tc {
-                    p.curvature = 0.0;
+        let pl = &self.placed[idx];
+        let (t, d) = pl.local(q);
+        let len = pl.piece.length();
+        let before_start = t < 0.0 && idx > 0;
+        let after_end = t > len && idx + 1 < n;
+        let (t, d) = if before_start || after_end {
+            return None;
+        } else if t > len && matches!(pl.piece, Piece::Arc { .. }) {
+            // Past the end of a final arc: continue along the end tangent.
+            let end = pl.pose_at(len);
+            let (t, d) = along_and_left(&end.position(), &heading_vector(end.heading), q);
+            (len + t, d)
+        } else if t < 0.0 && matches!(pl.piece, Piece::Arc { .. }) {
+            along_and_left(&pl.start, &pl.dir0, q)
+        } else {
+            (t, d)
+        };
+        let tc = t.clamp(0.0, len);
+        let mut p = pl.pose_at(tc);
+        if t != tc {
+            p.curvature = 0.0;
+        }
+        p.s = pl.s0 + t;
+        p.offset = d;
+        Some((d.abs(), p))
+    }
+
+    /// Nearest-piece projection of a point: station, left offset, heading and curvature there.
+    /// The nearest piece is the one with the smallest distance, the first of equals.
+    pub fn project_point(&self, q: &Point2<f64>) -> PathPose {
+        let mut best: Option<(f64, usize, PathPose)> = None;
+        let consider = |idx: usize, best: &mut Option<(f64, usize, PathPose)>| {
+            if let Some((score, p)) = self.candidate(idx, q) {
+                if best
+                    .as_ref()
+                    .is_none_or(|(b, i, _)| score < *b || (score == *b && idx < *i))
+                {
+                    *best = Some((score, idx, p));
                 }
-                p.s = pl.s0 + t;
-                p.offset = d;
-                best = Some((score, p));
+            }
+        };
+        match &self.index {
+            None => (0..self.placed.len()).for_each(|i| consider(i, &mut best)),
+            Some(index) => {
+                // The end pieces reach to infinity; the others lie in their boxes, and a
+                // piece beside the point is as far as its box or further, so the boxes beyond
+                // the best distance so far hold nothing nearer.
+                consider(0, &mut best);
+                consider(self.placed.len() - 1, &mut best);
+                for (entry, d2) in index.0.nearest_neighbor_iter_with_distance_2([q.x, q.y]) {
+                    if best.as_ref().is_some_and(|(b, _, _)| d2 > b * b) {
+                        break;
+                    }
+                    consider(entry.data, &mut best);
+                }
             }
         }
+        let best = best.map(|(score, _, p)| (score, p));
         match best {
             Some((_, p)) => p,
             None => {
@@ -277,6 +352,47 @@ impl Path {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The indexed projection of a path of many pieces is the scan's, point for point, near
+    /// the path, far from it and at its ends.
+    #[test]
+    fn indexed_projection_equals_the_scan() {
+        let pieces: Vec<Piece> = (0..300)
+            .map(|k| match k % 3 {
+                0 => Piece::Line {
+                    length: 2.5 + (k % 7) as f64,
+                },
+                1 => Piece::Arc {
+                    length: 5.0,
+                    curvature: 0.02 * ((k as f64) * 0.37).sin(),
+                },
+                _ => Piece::Arc {
+                    length: 2.5,
+                    curvature: -0.05 * ((k as f64) * 0.11).cos(),
+                },
+            })
+            .collect();
+        let indexed = Path::new(Point2::new(3.0, -7.0), 0.4, pieces);
+        assert!(indexed.index.is_some());
+        let mut scan = indexed.clone();
+        scan.index = None;
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..4000 {
+            let s = (next() * 1.4 - 0.2) * indexed.length();
+            let base = indexed.pose(s);
+            let q = Point2::new(
+                base.x + (next() - 0.5) * 60.0,
+                base.y + (next() - 0.5) * 60.0,
+            );
+            assert_eq!(indexed.project_point(&q), scan.project_point(&q), "{q:?}");
+        }
+    }
 
     #[test]
     fn arc_geometry_closes_a_circle() {

@@ -74,7 +74,9 @@ pub struct BenchArgs {
     paper_planner: bool,
     /// Time loading the map FILE (.xml CommonRoad, .osm Lanelet2, .xodr OpenDRIVE) and matching
     /// --samples vehicle poses to it (points on its lane centrelines, moved sideways by up to
-    /// half a lane, with the lane's heading).
+    /// half a lane, with the lane's heading). With --decision: time the ego's decision on
+    /// --samples drawn routes of the map (`pgame simulate --map`'s traffic), among the
+    /// --vehicles vehicles nearest to it, in map coordinates.
     #[arg(long, value_name = "FILE")]
     map: Option<std::path::PathBuf>,
 }
@@ -115,6 +117,9 @@ pub fn run(args: BenchArgs) -> Result<()> {
         return scaling(&args);
     }
     if args.decision {
+        if let Some(path) = &args.map {
+            return map_decision(path, &args);
+        }
         return decision(&args);
     }
     if let Some(path) = &args.map {
@@ -472,6 +477,96 @@ fn map_matching(path: &std::path::Path, args: &BenchArgs) -> Result<()> {
             "{}: {} lanelets, loaded in {load_ms:.1} ms; {} poses, {matched} matched, locate median {:.2} us, p99 {:.2} us, max {:.2} us",
             path.display(), lanelets.len(), poses.len(), q(0.5), q(0.99), q(1.0)
         );
+    }
+    Ok(())
+}
+
+/// `--decision --map FILE`: the ego's whole decision (envelope, game building, exact solve) on
+/// a drawn route of the map, among the `--vehicles` vehicles nearest to it (the ego counted),
+/// each sample a route and its traffic drawn from `--seed` + sample.
+fn map_decision(path: &std::path::Path, args: &BenchArgs) -> Result<()> {
+    use pgame::planner::decider::{DecideRequest, Decider};
+    use pgame::planner::intentions::Intentions;
+    use pgame::sim::map_traffic::{on_map, MapTraffic, RouteChoice};
+    use pgame::sim::recorded::EgoDriver;
+    use pgame::sim::PlannerConfig;
+    if args.vehicles == 0 {
+        bail!("--vehicles must be >= 1");
+    }
+    let graph = crate::maps::load(path)?;
+    let cfg = PlannerConfig::highway_safe();
+    let solver = ExactPfo {
+        time_budget: Some(Duration::from_millis(args.budget_ms)),
+        ..ExactPfo::default()
+    };
+    let (mut total, mut cpu) = (Vec::new(), Vec::new());
+    let mut in_game = Vec::new();
+    for k in 0..args.samples as u64 {
+        let spec = MapTraffic {
+            route: RouteChoice::Random,
+            // Dense enough that the route holds --vehicles vehicles near the ego.
+            density: 60.0,
+            duration: 30.0,
+            seed: args.seed.wrapping_add(k),
+            driver: EgoDriver::Planner,
+        };
+        let run = on_map(&graph, &spec, &cfg).with_context(|| format!("sample {k}"))?;
+        let world = run
+            .scenario
+            .build_world(Default::default())
+            .with_context(|| format!("sample {k}"))?;
+        let me = world.ego();
+        let mut observed = world.observed();
+        let ego_at = observed
+            .iter()
+            .find(|o| o.id == me)
+            .map(|o| pgame::planner::scene::position(&o.kinematics))
+            .context("the ego is in its world")?;
+        let dist = |o: &pgame::planner::Observed| {
+            let (x, y) = pgame::planner::scene::position(&o.kinematics);
+            (x - ego_at.0).hypot(y - ego_at.1)
+        };
+        observed.sort_by(|a, b| dist(a).total_cmp(&dist(b)));
+        observed.truncate(args.vehicles);
+        let env = world.env();
+        let mut decider = Decider::new(Some(Intentions::default()));
+        for v in &observed {
+            decider
+                .observe(0.0, env, v)
+                .with_context(|| format!("sample {k}"))?;
+        }
+        let announced = |_| false;
+        let cpu0 = thread_cpu_seconds();
+        let start = Instant::now();
+        let decided = decider
+            .decide(&DecideRequest {
+                given: &announced,
+                ..DecideRequest::new(env, &cfg, 0.0, me, &observed, &solver)
+            })
+            .with_context(|| format!("deciding sample {k}"))?;
+        total.push(start.elapsed().as_secs_f64() * 1e3);
+        cpu.push((thread_cpu_seconds() - cpu0) * 1e3);
+        in_game.push(observed.len());
+        std::hint::black_box(decided);
+    }
+    let (t, c) = (sorted(total), sorted(cpu));
+    let out = json!({
+        "map": path.display().to_string(),
+        "decision": "highway_safe",
+        "vehicles": args.vehicles,
+        "mean_vehicles_present": in_game.iter().sum::<usize>() as f64 / in_game.len().max(1) as f64,
+        "samples": args.samples,
+        "seed": args.seed,
+        "median_ms": percentile(&t, 0.5),
+        "p99_ms": percentile(&t, 0.99),
+        "max_ms": t.last().copied().unwrap_or(f64::NAN),
+        "cpu_median_ms": percentile(&c, 0.5),
+        "cpu_p99_ms": percentile(&c, 0.99),
+    });
+    if args.json {
+        println!("{out}");
+    } else {
+        println!("{}", serde_json::to_string_pretty(&out)?);
     }
     Ok(())
 }
