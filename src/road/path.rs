@@ -7,7 +7,7 @@ use super::geometry::{
     heading_vector, left_normal, length as length_of, Point2, UnitComplex, Vector2,
 };
 use rstar::primitives::{GeomWithData, Rectangle};
-use rstar::RTree;
+use rstar::{RTree, AABB};
 use std::f64::consts::PI;
 
 /// One piece of a path.
@@ -86,6 +86,9 @@ pub struct Path {
 
 /// Paths with more pieces than this get a [`PieceIndex`]; for fewer, a scan is as fast.
 const INDEX_FROM: usize = 16;
+/// Half the side of the square a projection searches first, m: about two lanes (a vehicle
+/// further from the edge is found by the nearest-box search after it).
+const NEAR: f64 = 8.0;
 
 type PieceBox = GeomWithData<Rectangle<[f64; 2]>, usize>;
 
@@ -319,11 +322,19 @@ impl Path {
                 // the best distance so far hold nothing nearer.
                 consider(0, &mut best);
                 consider(self.placed.len() - 1, &mut best);
-                for (entry, d2) in index.0.nearest_neighbor_iter_with_distance_2([q.x, q.y]) {
-                    if best.as_ref().is_some_and(|(b, _, _)| d2 > b * b) {
-                        break;
-                    }
+                // First the boxes within NEAR of the point (vehicles are on the road): a
+                // piece at most NEAR away has its box there, so a best within NEAR is final.
+                let near = AABB::from_corners([q.x - NEAR, q.y - NEAR], [q.x + NEAR, q.y + NEAR]);
+                for entry in index.0.locate_in_envelope_intersecting(near) {
                     consider(entry.data, &mut best);
+                }
+                if best.as_ref().is_none_or(|(b, _, _)| *b > NEAR) {
+                    for (entry, d2) in index.0.nearest_neighbor_iter_with_distance_2([q.x, q.y]) {
+                        if best.as_ref().is_some_and(|(b, _, _)| d2 > b * b) {
+                            break;
+                        }
+                        consider(entry.data, &mut best);
+                    }
                 }
             }
         }
