@@ -20,7 +20,12 @@ pub struct MapArgs {
     #[arg(long, value_name = "FILE")]
     pub map: Option<PathBuf>,
     /// `--map`: traffic density, vehicles per km and lane.
-    #[arg(long, default_value_t = 20.0, requires = "map", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 20.0,
+        requires = "map",
+        allow_negative_numbers = true
+    )]
     traffic_density: f64,
     /// `--map`: who drives the ego.
     #[arg(long, value_enum, default_value = "planner", requires = "map")]

@@ -219,7 +219,15 @@ impl RosNode {
 
     /// A publisher on `topic` (remapped) with the default QoS.
     pub fn publisher<M: RosMessage>(&mut self, topic: &str) -> Result<Publisher<M>, NodeError> {
-        let qos = default_qos();
+        self.publisher_with_qos(topic, default_qos())
+    }
+
+    /// A publisher on `topic` (remapped) with `qos`.
+    pub fn publisher_with_qos<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: QosProfile,
+    ) -> Result<Publisher<M>, NodeError> {
         let (t, resolved) = self.topic::<M>(topic, &qos)?;
         log::debug!(target: "pgame::ros", "publishing {} on {resolved}", M::ros_type());
         self.node

@@ -32,6 +32,14 @@ pub fn clock_qos() -> QosProfile {
         .history(History::KeepLast { depth: 1 })
 }
 
+/// A latched topic (the map, `/planner/map`): reliable, transient local, keep last 1, so a
+/// viewer started later still receives the one sample (RViz's map displays subscribe so).
+pub fn latched_qos() -> QosProfile {
+    default_qos()
+        .durability(Durability::TransientLocal)
+        .history(History::KeepLast { depth: 1 })
+}
+
 /// `/parameter_events` as rclcpp declares it: reliable, volatile, keep last 1000.
 pub fn parameter_events_qos() -> QosProfile {
     default_qos().history(History::KeepLast { depth: 1000 })

@@ -50,8 +50,8 @@ pub use crate::planner::input::{
     MAX_HEADING, MAX_ROUTE_BYTES, MIN_BODY_SIZE, OFF_ROAD_MARGIN, STATION_AGREEMENT,
 };
 pub use params::{
-    apply_scenario_defaults, solver_kind, solver_names, PlannerConfig, MIN_FALLBACK_DECELERATION,
-    MIN_PLAUSIBLE_SPEED_BOUND, PLANNER_PARAMS,
+    apply_scenario_defaults, map_route, solver_kind, solver_names, PlannerConfig,
+    MIN_FALLBACK_DECELERATION, MIN_PLAUSIBLE_SPEED_BOUND, PLANNER_PARAMS,
 };
 pub use status::{manoeuvre_name, status_name};
 

@@ -802,8 +802,14 @@ pub fn apply_scenario_defaults(p: &mut Params) -> Result<Vec<(String, ParamValue
 /// How far from a lanelet the route's start and goal may lie, m.
 const MAP_POINT_TOLERANCE: f64 = 2.0;
 
-fn map_road(path: &str, start: (f64, f64), goal: (f64, f64)) -> Result<Highway, String> {
-    use crate::map::{parse_by_extension, Corridor};
+/// The map at `path` and the shortest route on it from the lanelet under `start` to the one
+/// under `goal`, or why there is none.
+pub fn map_route(
+    path: &str,
+    start: (f64, f64),
+    goal: (f64, f64),
+) -> Result<(crate::map::LaneGraph, Vec<crate::map::LaneletId>), String> {
+    use crate::map::parse_by_extension;
     use crate::road::geometry::Point2;
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
     let ext = Path::new(path)
@@ -823,6 +829,12 @@ fn map_road(path: &str, start: (f64, f64), goal: (f64, f64)) -> Result<Highway, 
     let route = graph.shortest_route(from, to, 50.0).ok_or_else(|| {
         format!("{path}: lanelet {to} (the goal) cannot be reached from lanelet {from} (the start)")
     })?;
-    let corridor = Corridor::along(&graph, &route).map_err(|e| format!("{path}: {e}"))?;
+    Ok((graph, route))
+}
+
+fn map_road(path: &str, start: (f64, f64), goal: (f64, f64)) -> Result<Highway, String> {
+    let (graph, route) = map_route(path, start, goal)?;
+    let corridor =
+        crate::map::Corridor::along(&graph, &route).map_err(|e| format!("{path}: {e}"))?;
     corridor.highway().map_err(|e| format!("{path}: {e}"))
 }

@@ -59,6 +59,7 @@
 mod control_loop;
 mod decision_loop;
 mod inputs;
+mod map_topic;
 mod outbox;
 mod readers;
 mod shared;
@@ -129,12 +130,16 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             &ros.fully_qualified_name(),
         )?,
     };
+    let mut map = map_topic::MapTopic::new(ros, &cfg)?;
     let clock = if use_sim_time {
         RosClock::Sim(ros.sim_clock()?)
     } else {
         RosClock::System
     };
     ros.start()?;
+    if let Some(map) = &mut map {
+        map.publish()?;
+    }
     log::info!(
         target: "pgame::planner",
         "{} ready: {} game, solver {}, decision every {} s ({} time), budget {} s, timeout {} s",
