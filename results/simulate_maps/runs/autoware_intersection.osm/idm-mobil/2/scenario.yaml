@@ -1,0 +1,177 @@
+name: map
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 1 lanelets, seed 2
+duration: 60.0
+sim_dt: 0.05
+decision_period: 0.5
+seed: 2
+ego: 0
+solver: pfo
+game:
+  horizon:
+    dt: 0.5
+    steps: 8
+    substeps: 5
+  bicycle:
+    lf: 1.5
+    lr: 1.5
+    max_steer: 0.3490658503988659
+  steering:
+    lane_change_steer: 0.015707963267948967
+    centring_gain: 0.5
+    arrive_tolerance: 0.05
+  off_road_penalty: 1000.0
+  tie_break: 1.0e-6
+  tie_break_seed: 0
+  saturate_at_desired: true
+  return_after_box: false
+tanh_box:
+  dxc: 7.0
+  dyc: 4.5
+  beta: 1000.0
+  footprints: true
+  margin_x: 2.5
+  margin_y: 2.0
+  swept: true
+inverse_distance:
+  delta: 0.01
+  clearance: 2.5
+  body: null
+actions:
+  kind: finite
+  accelerations:
+  - -3.0
+  - -2.0
+  - -1.0
+  - 0.0
+  - 1.0
+  - 2.0
+  - 3.0
+  accel_min: -3.0
+  accel_max: 3.0
+  lane_changes: true
+idm:
+  max_accel: 1.0
+  comfort_decel: 1.5
+  time_headway: 1.5
+  min_gap: 2.0
+  exponent: 4.0
+  max_brake: 3.0
+  threat_distance: 20.0
+  yield_brake: 3.0
+  yield_accel: 2.0
+idm_mobil:
+  idm:
+    max_accel: 0.73
+    comfort_decel: 1.67
+    time_headway: 1.6
+    min_gap: 2.0
+    exponent: 4.0
+  mobil:
+    politeness: 0.2
+    threshold: 0.1
+    safe_decel: 4.0
+  max_brake: 9.0
+weights:
+  speed: 1.0
+  off_road: 1.0
+  pair: 4.0
+vehicle_size:
+  length: 4.5
+  width: 2.0
+planning_range: 100.0
+road:
+  highway:
+    lanes: 1
+    lane_width: 3.999848532757309
+    segments:
+    - length: 336.51885270035035
+      curvature: 0.0
+    origin:
+      x: 563.3096593895218
+      "y": 688.8541411632026
+      heading: 0.0210922099028633
+vehicles:
+- id: 0
+  lane: 1
+  route: null
+  s: 5.00022193122104
+  speed: 13.333333333333336
+  desired_speed: 16.666666666666668
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 1
+  lane: 1
+  route: null
+  s: 46.89706052888906
+  speed: 15.762696650798219
+  desired_speed: 17.5141073897758
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 2
+  lane: 1
+  route: null
+  s: 77.27405579900388
+  speed: 15.913488150517036
+  desired_speed: 17.681653500574484
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 110.54940480623398
+  speed: 14.51183232363778
+  desired_speed: 16.12425813737531
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 1
+  route: null
+  s: 183.2007823985765
+  speed: 14.260393604984397
+  desired_speed: 15.844881783315996
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
+  lane: 1
+  route: null
+  s: 270.5196519138769
+  speed: 15.065474994731188
+  desired_speed: 16.73941666081243
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 6
+  lane: 1
+  route: null
+  s: 312.82341900366424
+  speed: 16.328258243582308
+  desired_speed: 18.142509159535898
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
