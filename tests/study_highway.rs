@@ -54,6 +54,11 @@ fn a_tiny_study_writes_exactly_the_table_keys_and_loadable_replays() {
         "hard_brakes",
         "hard_brakes_minimal_risk",
         "hard_brake_causes",
+        "collision_rate_ci95_low",
+        "collision_rate_ci95_high",
+        "ego_at_fault_rate_ci95_low",
+        "ego_at_fault_rate_ci95_high",
+        "avg_ego_speed_std_error",
     ];
     keys.sort_unstable();
     for (c, m) in cols.iter().zip(["pfo", "pfo_paper", "idm_mobil"]) {

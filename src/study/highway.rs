@@ -64,7 +64,9 @@
 //! Every other ego collision is `o`'s: an unsafe cut-in by `o` ([`Blame::CutInByOther`]) or
 //! `o` the rear vehicle ([`Blame::HitFromBehind`]).
 
+use super::confidence::{clopper_pearson, std_error_of_mean, LEVEL};
 use super::runner::behaviour_seed;
+use super::tables::interval_percent;
 use super::StudyError;
 use crate::game::{AgentId, Environment, Weights};
 use crate::planner::envelope::EnvelopeParams;
@@ -292,6 +294,13 @@ pub struct HighwayColumn {
     pub hard_brakes: usize,
     pub hard_brakes_minimal_risk: usize,
     pub hard_brake_causes: std::collections::BTreeMap<String, usize>,
+    /// 95 % Clopper-Pearson intervals of the collision and at-fault rates (out of
+    /// `episodes`) and the standard error of `avg_ego_speed` ([`super::confidence`]).
+    pub collision_rate_ci95_low: Option<f64>,
+    pub collision_rate_ci95_high: Option<f64>,
+    pub ego_at_fault_rate_ci95_low: Option<f64>,
+    pub ego_at_fault_rate_ci95_high: Option<f64>,
+    pub avg_ego_speed_std_error: Option<f64>,
 }
 
 /// A method's outcomes and their summary.
@@ -658,17 +667,21 @@ fn summarise(
     let decisions: usize = outcomes.iter().map(|o| o.decisions).sum();
     let bound: usize = outcomes.iter().map(|o| o.envelope_bound).sum();
     let ms: f64 = outcomes.iter().map(|o| o.decision_ms_sum).sum();
+    let collisions = outcomes.iter().filter(|o| o.collision.is_some()).count();
+    let at_fault = outcomes
+        .iter()
+        .filter(|o| o.collision.is_some_and(|c| c.blame.ego_at_fault()))
+        .count();
+    let collision_ci = clopper_pearson(collisions, outcomes.len(), LEVEL);
+    let at_fault_ci = clopper_pearson(at_fault, outcomes.len(), LEVEL);
     HighwayColumn {
         method: method.name(),
         density: cfg.density,
         lane_width: cfg.lane_width,
         inattentive_share: cfg.mix.inattentive_share,
         episodes: outcomes.len(),
-        collisions: outcomes.iter().filter(|o| o.collision.is_some()).count(),
-        ego_at_fault_collisions: outcomes
-            .iter()
-            .filter(|o| o.collision.is_some_and(|c| c.blame.ego_at_fault()))
-            .count(),
+        collisions,
+        ego_at_fault_collisions: at_fault,
         off_road: outcomes.iter().filter(|o| o.off_road).count(),
         avg_ego_speed: outcomes.iter().map(|o| o.ego_mean_speed).sum::<f64>() / n,
         avg_decision_ms: if decisions == 0 {
@@ -688,6 +701,16 @@ fn summarise(
         hard_brakes: hard.len(),
         hard_brakes_minimal_risk: hard.iter().filter(|h| h.minimal_risk).count(),
         hard_brake_causes: causes,
+        collision_rate_ci95_low: collision_ci.map(|i| i.low),
+        collision_rate_ci95_high: collision_ci.map(|i| i.high),
+        ego_at_fault_rate_ci95_low: at_fault_ci.map(|i| i.low),
+        ego_at_fault_rate_ci95_high: at_fault_ci.map(|i| i.high),
+        avg_ego_speed_std_error: std_error_of_mean(
+            &outcomes
+                .iter()
+                .map(|o| o.ego_mean_speed)
+                .collect::<Vec<_>>(),
+        ),
     }
 }
 
@@ -1001,7 +1024,8 @@ pub fn json(r: &HighwayResult) -> Result<String, serde_json::Error> {
 /// `table.md`.
 pub fn markdown(r: &HighwayResult) -> String {
     let mut s = format!(
-        "Highway study: {} veh/h (3 lanes of {} m, {} % inattentive), {} episodes of {} s (situations {}..{}, seed {})\n\n\
+        "Highway study: {} veh/h (3 lanes of {} m, {} % inattentive), {} episodes of {} s (situations {}..{}, seed {}). \
+         Rates: the 95 % Clopper-Pearson interval in brackets, in %; mean speed ± its standard error.\n\n\
          | method | collisions | ego at fault | off road | mean ego speed m/s | decision ms avg / max | envelope bound | hard brakes (minimal risk) | traffic-traffic collisions (both attentive) |\n\
          |---|---|---|---|---|---|---|---|---|\n",
         r.density,
@@ -1023,13 +1047,17 @@ pub fn markdown(r: &HighwayResult) -> String {
             .sum();
         let _ = writeln!(
             s,
-            "| {} | {}/{} | {} | {} | {:.2} | {:.2} / {:.2} | {:.1} % | {} ({}) | {} ({}) |",
+            "| {} | {}/{} {} | {} {} | {} | {:.2}{} | {:.2} / {:.2} | {:.1} % | {} ({}) | {} ({}) |",
             m.method,
             m.collisions,
             m.episodes,
+            interval_percent(clopper_pearson(m.collisions, m.episodes, LEVEL)),
             m.ego_at_fault_collisions,
+            interval_percent(clopper_pearson(m.ego_at_fault_collisions, m.episodes, LEVEL)),
             m.off_road,
             m.avg_ego_speed,
+            m.avg_ego_speed_std_error
+                .map_or(String::new(), |e| format!(" ± {e:.3}")),
             m.avg_decision_ms,
             m.max_decision_ms,
             100.0 * m.envelope_bound_fraction,

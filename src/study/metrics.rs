@@ -77,6 +77,10 @@ pub struct ColumnMetrics {
     /// Collisions the ego is to blame for (RSS blame, [`super::blame`]).
     pub ego_at_fault_collisions: usize,
     pub avg_ego_speed: f64,
+    /// Standard error of [`ColumnMetrics::avg_ego_speed`] (the situations' time-averaged
+    /// speeds as the sample; `None` below two situations).
+    #[serde(default)]
+    pub avg_ego_speed_std_error: Option<f64>,
     pub rel_collision_speed: Option<AvgMax>,
     pub ego_collision_speed: Option<AvgMax>,
     /// Over all decisions, ms (None when no decision was made).
@@ -110,6 +114,12 @@ impl ColumnMetrics {
             collisions: cols.len(),
             ego_at_fault_collisions: cols.iter().filter(|c| c.ego_at_fault).count(),
             avg_ego_speed,
+            avg_ego_speed_std_error: super::confidence::std_error_of_mean(
+                &outcomes
+                    .iter()
+                    .map(|o| o.ego_mean_speed)
+                    .collect::<Vec<_>>(),
+            ),
             rel_collision_speed: AvgMax::of(cols.iter().map(|c| c.relative_speed)),
             ego_collision_speed: AvgMax::of(cols.iter().map(|c| c.ego_speed)),
             decision_ms,

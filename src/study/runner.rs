@@ -574,6 +574,36 @@ impl Study {
         self.run_columns(table, &table.columns(), 0, episodes, seed, progress)
     }
 
+    /// Runs the episodes `pending` (column index into `columns`, situation) in parallel (on
+    /// the current rayon pool), handing each outcome to `done` as it finishes (in completion
+    /// order, from worker threads); the first error of an episode or of `done` stops the run.
+    /// A situation's outcome does not depend on which others run beside it, so a run split
+    /// into parts gives the outcomes of one run of the whole.
+    pub fn run_episodes(
+        &self,
+        columns: &[Column],
+        pending: &[(usize, u64)],
+        seed: u64,
+        done: &(dyn Fn(Column, &EpisodeOutcome) -> Result<(), String> + Sync),
+    ) -> Result<(), StudyError> {
+        if let Some((c, _)) = pending.iter().find(|(c, _)| *c >= columns.len()) {
+            return Err(StudyError::BadConfig {
+                field: "columns",
+                reason: format!("column {c} of {}", columns.len()),
+            });
+        }
+        if columns.iter().any(|c| c.method == Method::Dqn) && self.cfg.dqn.is_none() {
+            return Err(StudyError::BadConfig {
+                field: "dqn",
+                reason: "a DQN column needs trained weights".into(),
+            });
+        }
+        pending.par_iter().try_for_each(|&(c, k)| {
+            let o = self.episode(columns[c], seed, k)?;
+            done(columns[c], &o).map_err(StudyError::Record)
+        })
+    }
+
     /// Like [`Study::run_table`] for a subset of the table's columns, on situations
     /// `first..first + episodes` (situation k is the same whatever else runs, so a later range
     /// is a held-out set for anything tuned on an earlier one).

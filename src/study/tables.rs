@@ -2,8 +2,11 @@
 //!
 //! `table.md` has the paper's layout with pgame's value (bold) beside the paper's (in
 //! parentheses) in every cell, `table.csv` and `table.json` one record per column,
-//! `collisions.csv` one row per ego collision, `episodes.csv` one row per situation and column.
+//! `collisions.csv` one row per ego collision, `episodes.csv` one row per situation and column
+//! ([`super::episodes`]). Rates carry their 95 % Clopper-Pearson interval and the average
+//! speed its standard error ([`super::confidence`]).
 
+use super::confidence::{clopper_pearson, Interval, LEVEL};
 use super::metrics::AvgMax;
 use super::runner::{Column, Method, Surrounding, TableId, TableResult};
 use serde::Serialize;
@@ -127,8 +130,10 @@ pub fn markdown(r: &TableResult) -> String {
     };
     let _ = writeln!(
         s,
-        "{} situations per column{range}, seed {}. Every cell: **ours** (paper). Decision \
-         times: ours in ms on this machine (Rust), the paper's in s (MATLAB, i7-10750H).\n",
+        "{} situations per column{range}, seed {}. Every cell: **ours** (paper). Rates: the \
+         95 % Clopper-Pearson interval of ours in brackets, in %; average speed: ours ± its \
+         standard error. Decision times: ours in ms on this machine (Rust), the paper's in s \
+         (MATLAB, i7-10750H).\n",
         r.episodes, r.seed
     );
     // Header: one group per method.
@@ -147,22 +152,36 @@ pub fn markdown(r: &TableResult) -> String {
     let rows: [(&str, &CellFn); 6] = [
         ("Collision rate", &|c, p| {
             format!(
-                "**{}/{}** ({})",
+                "**{}/{}** {} ({})",
                 c.metrics.collisions,
                 c.metrics.episodes,
+                interval_percent(clopper_pearson(
+                    c.metrics.collisions,
+                    c.metrics.episodes,
+                    LEVEL
+                )),
                 p.map_or("—".into(), |p| format!("{}/{}", p.collisions, p.episodes))
             )
         }),
         ("Ego-at-fault collisions (RSS blame)", &|c, _| {
             format!(
-                "**{}/{}** (—)",
-                c.metrics.ego_at_fault_collisions, c.metrics.episodes
+                "**{}/{}** {} (—)",
+                c.metrics.ego_at_fault_collisions,
+                c.metrics.episodes,
+                interval_percent(clopper_pearson(
+                    c.metrics.ego_at_fault_collisions,
+                    c.metrics.episodes,
+                    LEVEL
+                )),
             )
         }),
         ("Average ego speed (m/s)", &|c, p| {
             format!(
-                "**{:.2}** ({})",
+                "**{:.2}{}** ({})",
                 c.metrics.avg_ego_speed,
+                c.metrics
+                    .avg_ego_speed_std_error
+                    .map_or(String::new(), |e| format!(" ± {e:.3}")),
                 p.map_or("—".into(), |p| format!("{:.2}", p.avg_ego_speed))
             )
         }),
@@ -202,6 +221,23 @@ pub fn markdown(r: &TableResult) -> String {
     s
 }
 
+/// A rate as a percentage with three significant digits (`0` for none).
+pub fn percent(rate: f64) -> String {
+    let p = 100.0 * rate;
+    if p == 0.0 {
+        return "0".into();
+    }
+    let digits = (2 - p.abs().log10().floor() as i32).clamp(0, 9) as usize;
+    format!("{p:.digits$}")
+}
+
+/// `[low, high] %` of an interval (`[N/A]` without one).
+pub fn interval_percent(i: Option<Interval>) -> String {
+    i.map_or("[N/A]".into(), |i| {
+        format!("[{}, {}] %", percent(i.low), percent(i.high))
+    })
+}
+
 /// One record of `table.json` / `table.csv`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ColumnRecord {
@@ -219,6 +255,15 @@ pub struct ColumnRecord {
     pub max_decision_ms: Option<f64>,
     pub paper_collisions: Option<u32>,
     pub paper_avg_ego_speed: Option<f64>,
+    /// 95 % Clopper-Pearson interval of the collision rate (`collisions / episodes`).
+    pub collision_rate_ci95_low: Option<f64>,
+    pub collision_rate_ci95_high: Option<f64>,
+    /// 95 % Clopper-Pearson interval of the at-fault rate (`ego_at_fault_collisions /
+    /// episodes`).
+    pub ego_at_fault_rate_ci95_low: Option<f64>,
+    pub ego_at_fault_rate_ci95_high: Option<f64>,
+    /// Standard error of `avg_ego_speed`, m/s.
+    pub avg_ego_speed_std_error: Option<f64>,
 }
 
 /// One record per column.
@@ -228,6 +273,8 @@ pub fn records(r: &TableResult) -> Vec<ColumnRecord> {
         .map(|c| {
             let m = &c.metrics;
             let p = paper(r.table, c.column);
+            let collisions = clopper_pearson(m.collisions, m.episodes, LEVEL);
+            let at_fault = clopper_pearson(m.ego_at_fault_collisions, m.episodes, LEVEL);
             ColumnRecord {
                 method: c.column.method.name().into(),
                 surrounding: c.column.surrounding.name().into(),
@@ -243,6 +290,11 @@ pub fn records(r: &TableResult) -> Vec<ColumnRecord> {
                 max_decision_ms: m.decision_ms.map(|a| a.max),
                 paper_collisions: p.map(|p| p.collisions),
                 paper_avg_ego_speed: p.map(|p| p.avg_ego_speed),
+                collision_rate_ci95_low: collisions.map(|i| i.low),
+                collision_rate_ci95_high: collisions.map(|i| i.high),
+                ego_at_fault_rate_ci95_low: at_fault.map(|i| i.low),
+                ego_at_fault_rate_ci95_high: at_fault.map(|i| i.high),
+                avg_ego_speed_std_error: m.avg_ego_speed_std_error,
             }
         })
         .collect()
@@ -257,17 +309,24 @@ fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| format!("{x:.6}"))
 }
 
+/// A rate in scientific notation (bounds of small rates would round to 0 at 6 decimals).
+fn exp(v: Option<f64>) -> String {
+    v.map_or(String::new(), |x| format!("{x:.6e}"))
+}
+
 /// `table.csv`.
 pub fn csv(r: &TableResult) -> String {
     let mut s = String::from(
         "method,surrounding,episodes,collisions,ego_at_fault_collisions,avg_ego_speed,avg_rel_collision_speed,\
          max_rel_collision_speed,avg_ego_collision_speed,max_ego_collision_speed,\
-         avg_decision_ms,max_decision_ms,paper_collisions,paper_avg_ego_speed\n",
+         avg_decision_ms,max_decision_ms,paper_collisions,paper_avg_ego_speed,\
+         collision_rate_ci95_low,collision_rate_ci95_high,ego_at_fault_rate_ci95_low,\
+         ego_at_fault_rate_ci95_high,avg_ego_speed_std_error\n",
     );
     for c in records(r) {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{:.6},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{:.6},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             c.method,
             c.surrounding,
             c.episodes,
@@ -282,6 +341,11 @@ pub fn csv(r: &TableResult) -> String {
             opt(c.max_decision_ms),
             c.paper_collisions.map_or(String::new(), |x| x.to_string()),
             opt(c.paper_avg_ego_speed),
+            exp(c.collision_rate_ci95_low),
+            exp(c.collision_rate_ci95_high),
+            exp(c.ego_at_fault_rate_ci95_low),
+            exp(c.ego_at_fault_rate_ci95_high),
+            opt(c.avg_ego_speed_std_error),
         );
     }
     s
@@ -315,26 +379,10 @@ pub fn collisions_csv(r: &TableResult) -> String {
     s
 }
 
-/// `episodes.csv`: one row per situation and column (the ego's time-averaged speed, its
-/// collision if any), so two columns can be compared situation by situation.
+/// `episodes.csv`: one row per situation and column ([`super::episodes`]), so two columns
+/// can be compared situation by situation and the table rebuilt from its rows.
 pub fn episodes_csv(r: &TableResult) -> String {
-    let mut s =
-        String::from("method,surrounding,situation,ego_mean_speed,collision,ego_at_fault\n");
-    for c in &r.columns {
-        for o in &c.outcomes {
-            let _ = writeln!(
-                s,
-                "{},{},{},{:.6},{},{}",
-                c.column.method.name(),
-                c.column.surrounding.name(),
-                o.situation,
-                o.ego_mean_speed,
-                o.collision.is_some(),
-                o.collision.as_ref().is_some_and(|k| k.ego_at_fault),
-            );
-        }
-    }
-    s
+    super::episodes::csv(r)
 }
 
 /// File name (under `DIR/replay/`) of the scenario that replays a situation of a column.

@@ -1,10 +1,39 @@
 //! The arguments of `pgame study`, shared by the tables and the highway study.
 
 use anyhow::{Context, Result};
+use pgame::study::shard::Shard;
 use std::path::{Path, PathBuf};
 
+/// `pgame study`'s subcommands.
+#[derive(clap::Subcommand)]
+pub enum StudyCommand {
+    /// Merge the outputs of shards of one table study (`--shard I/N` runs, or any runs of
+    /// adjacent ranges) into the outputs of the whole range, as if it had run at once:
+    /// table.md/csv/json, collisions.csv, episodes.csv, the replays and manifest.json.
+    /// Refuses outputs of different commits, seeds, methods or settings, unfinished ones,
+    /// and overlapping or missing ranges, naming them. Merging again gives the same files.
+    Merge(MergeArgs),
+}
+
 #[derive(clap::Args)]
+pub struct MergeArgs {
+    /// Output directories of the shards (in any order).
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// Directory of the merged outputs (created if missing; not one of the inputs).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+fn parse_shard(text: &str) -> Result<Shard, String> {
+    Shard::parse(text).map_err(|e| e.to_string())
+}
+
+#[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct StudyArgs {
+    #[command(subcommand)]
+    pub command: Option<StudyCommand>,
     /// Which table of the paper: 1, 2 or 3 (required unless --check-avoidable or --highway).
     #[arg(long)]
     pub table: Option<u32>,
@@ -27,6 +56,12 @@ pub struct StudyArgs {
     /// Output directory (created if missing; required unless --check-avoidable).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Run only shard I of N (I from 0, as Kubernetes' JOB_COMPLETION_INDEX and Slurm's
+    /// SLURM_ARRAY_TASK_ID count) of the situations FIRST..FIRST+EPISODES: a contiguous block
+    /// (the first EPISODES % N shards one situation longer). Each shard writes its own --out;
+    /// `pgame study merge` joins them into the table of the whole range (tables only).
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    pub shard: Option<Shard>,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub jobs: Option<usize>,

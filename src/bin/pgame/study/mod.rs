@@ -1,9 +1,13 @@
-//! `pgame study`: the paper's Tables I–III (`tables.rs`), the highway study (`highway.rs`)
-//! and the avoidability check of a table's collisions. Both studies take the same
-//! arguments (`args.rs`) and import nothing of each other.
+//! `pgame study`: the paper's Tables I–III (`tables.rs`), the highway study (`highway.rs`),
+//! the avoidability check of a table's collisions, and `pgame study merge` (`merge.rs`) of a
+//! table's shards. Both studies take the same arguments (`args.rs`) and import nothing of
+//! each other; a table's output directory (manifest, resumable `episodes.csv`, table files)
+//! is `outputs.rs`.
 
 mod args;
 mod highway;
+mod merge;
+mod outputs;
 mod tables;
 
 use anyhow::{bail, Result};
@@ -11,6 +15,9 @@ use anyhow::{bail, Result};
 pub use args::StudyArgs;
 
 pub fn run(args: StudyArgs) -> Result<()> {
+    if let Some(args::StudyCommand::Merge(m)) = &args.command {
+        return merge::run(m);
+    }
     if let Some(dir) = args.check_avoidable.clone() {
         return tables::check_avoidable(&args, &dir);
     }
@@ -18,6 +25,9 @@ pub fn run(args: StudyArgs) -> Result<()> {
         bail!("--episodes must be at least 1 (got 0)");
     }
     if args.highway {
+        if args.shard.is_some() {
+            bail!("--shard is for the tables (--table N); run the highway study's ranges with --first and --episodes");
+        }
         return highway::run(&args);
     }
     tables::run(args)

@@ -3,6 +3,7 @@
 //! table's collisions.
 
 use super::args::{prepare_out_dir, StudyArgs};
+use super::outputs::{self, Progress};
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use pgame::baselines::dqn::DqnPolicy;
@@ -11,9 +12,12 @@ use pgame::game::PAPER_ACCELERATIONS;
 use pgame::planner::envelope::EnvelopeParams;
 use pgame::sim::Scenario;
 use pgame::study::avoidable::{self, Verdict};
+use pgame::study::episodes;
+use pgame::study::manifest::{Manifest, ShardOf, FORMAT};
 use pgame::study::runner::{Column, Method, Study, StudyConfig, Surrounding, TableId};
 use pgame::study::situations::SituationConfig;
 use pgame::study::tables;
+use std::collections::{BTreeMap, HashSet};
 use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
@@ -49,6 +53,36 @@ fn build_study(args: &StudyArgs, dqn: Option<Arc<DqnPolicy>>) -> Result<Study> {
     })?;
     study.set_envelope(load_envelope(args.envelope.as_deref())?)?;
     Ok(study)
+}
+
+/// The arguments besides the range, seed and methods that shape a table's results, as the
+/// manifest records them (a resumed run and the shards of a merge must agree on them).
+fn settings(args: &StudyArgs, dqn: bool) -> BTreeMap<String, String> {
+    let mut s = BTreeMap::new();
+    let mut put = |k: &str, v: String| {
+        s.insert(k.to_string(), v);
+    };
+    put("scenario", args.scenario.display().to_string());
+    put(
+        "envelope",
+        args.envelope
+            .as_ref()
+            .map_or("default".into(), |p| p.display().to_string()),
+    );
+    put(
+        "duration",
+        args.duration.map_or("default".into(), |d| d.to_string()),
+    );
+    let opt = |v: Option<f64>| v.map_or("default".into(), |x| x.to_string());
+    put("pcca_safe_distance", opt(args.pcca_safe_distance));
+    put("pcca_lambda", opt(args.pcca_lambda));
+    put("pcca_speed_gain", opt(args.pcca_speed_gain));
+    put("pcca_centres", args.pcca_centres.to_string());
+    if dqn {
+        put("weights", args.weights.display().to_string());
+        put("hidden", args.hidden.to_string());
+    }
+    s
 }
 
 /// `--check-avoidable DIR`: a verdict for every collision of DIR/collisions.csv.
@@ -144,6 +178,22 @@ pub fn run(args: StudyArgs) -> Result<()> {
         }
         columns.retain(|c| args.methods.iter().any(|m| m == c.method.name()));
     }
+    let (first, episodes, shard) = match args.shard {
+        Some(s) => {
+            let (first, episodes) = s.range(args.first, args.episodes)?;
+            let of = ShardOf {
+                index: s.index,
+                count: s.count,
+                range_first: args.first,
+                range_episodes: args.episodes,
+            };
+            (first, episodes, Some(of))
+        }
+        None => (args.first, args.episodes, None),
+    };
+    if first.checked_add(episodes as u64).is_none() {
+        bail!("--first {first} --episodes {episodes} runs past the last situation id");
+    }
     prepare_out_dir(&out_dir)?;
     let needs_dqn = columns.iter().any(|c| c.method == Method::Dqn);
     let dqn = if needs_dqn {
@@ -159,8 +209,45 @@ pub fn run(args: StudyArgs) -> Result<()> {
         .num_threads(args.jobs.unwrap_or(0))
         .build()
         .context("starting the worker threads")?;
-    let total = (columns.len() * args.episodes) as u64;
-    let bar = ProgressBar::new(total);
+    let mut manifest = Manifest {
+        format: FORMAT,
+        table: table.number(),
+        columns: columns.clone(),
+        seed: args.seed,
+        first,
+        episodes,
+        shard,
+        settings: settings(&args, needs_dqn),
+        commit: env!("PGAME_COMMIT").into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        command: std::env::args().collect(),
+        started: outputs::now(),
+        finished: None,
+        wall_time_s: None,
+        resumed_rows: 0,
+        counts: Vec::new(),
+        merged_from: Vec::new(),
+    };
+    let progress = Progress::open(&out_dir, &mut manifest)?;
+    let done: HashSet<(Column, u64)> = progress
+        .done()
+        .iter()
+        .map(|(c, o)| (*c, o.situation))
+        .collect();
+    let pending: Vec<(usize, u64)> = (0..columns.len())
+        .flat_map(|c| (first..first + episodes as u64).map(move |k| (c, k)))
+        .filter(|(c, k)| !done.contains(&(columns[*c], *k)))
+        .collect();
+    if !done.is_empty() {
+        println!(
+            "resuming {}: {} of {} episodes already done, {} to run",
+            out_dir.display(),
+            done.len(),
+            columns.len() * episodes,
+            pending.len()
+        );
+    }
+    let bar = ProgressBar::new(pending.len() as u64);
     bar.set_style(
         ProgressStyle::with_template(
             "table {msg} [{elapsed_precise}] {wide_bar} {pos}/{len} episodes (eta {eta})",
@@ -169,28 +256,21 @@ pub fn run(args: StudyArgs) -> Result<()> {
     );
     bar.set_message(format!("{}", table.number()));
     let start = Instant::now();
-    let result = pool.install(|| {
-        study.run_columns(
-            table,
-            &columns,
-            args.first,
-            args.episodes,
-            args.seed,
-            &|| bar.inc(1),
-        )
+    pool.install(|| {
+        study.run_episodes(&columns, &pending, args.seed, &|c, o| {
+            progress.append(c, o)?;
+            bar.inc(1);
+            Ok(())
+        })
     })?;
     bar.finish();
     let elapsed = start.elapsed().as_secs_f64();
+    let rows = progress.into_rows();
+    manifest.counts = Manifest::count(&columns, &rows);
+    let result = episodes::table(table, args.seed, &columns, first, episodes, rows)
+        .context("assembling the table from episodes.csv")?;
     let out = &out_dir;
-    let write = |name: &str, text: &str| -> Result<()> {
-        std::fs::write(out.join(name), text)
-            .with_context(|| format!("writing {}", out.join(name).display()))
-    };
-    write("table.md", &tables::markdown(&result))?;
-    write("table.csv", &tables::csv(&result))?;
-    write("table.json", &tables::json(&result)?)?;
-    write("collisions.csv", &tables::collisions_csv(&result))?;
-    write("episodes.csv", &tables::episodes_csv(&result))?;
+    outputs::write_table(out, &result)?;
     // A scenario file per collision (per situation with --replay-all), for `pgame simulate
     // --scenario`.
     let mut replays = 0;
@@ -224,11 +304,15 @@ pub fn run(args: StudyArgs) -> Result<()> {
             }
         }
     }
+    manifest.finished = Some(outputs::now());
+    manifest.wall_time_s = Some(elapsed);
+    outputs::write_manifest(out, &manifest)?;
     print!("{}", tables::markdown(&result));
     println!(
-        "\n{} columns x {} situations in {:.1} s ({} threads); {} replays; outputs in {}",
+        "\n{} columns x {} situations ({} run now) in {:.1} s ({} threads); {} replays; outputs in {}",
         columns.len(),
-        args.episodes,
+        episodes,
+        pending.len(),
         elapsed,
         pool.current_num_threads(),
         replays,
