@@ -1,6 +1,6 @@
 //! `episodes.csv`: one row per situation and column, everything a table is computed from, so
 //! that a table can be rebuilt from its rows alone: after a resumed run ([`parse`] reads what
-//! an interrupted run appended) and when shards merge ([`super::manifest::merge`]).
+//! an interrupted run appended) and when shards merge (`pgame study merge`).
 //!
 //! Floats are written in Rust's shortest round-trip form, so a parsed row equals the outcome
 //! it was written from bit for bit and a rebuilt table equals the one computed in memory. The
