@@ -37,7 +37,7 @@ enum Command {
     /// result.json, log.csv, the CommonRoad solution file and figures.
     Replay(replay::ReplayArgs),
     /// Reproduce one of the paper's Tables I-III (Monte Carlo over random situations).
-    Study(study::StudyArgs),
+    Study(Box<study::StudyArgs>),
     /// Train the double-DQN baseline against IDM traffic; write its weights and learning curve.
     TrainRl(train_rl::TrainRlArgs),
     /// List, echo or relay the ROS 2 topics on ROS_DOMAIN_ID (no ROS installation needed).
@@ -63,7 +63,7 @@ fn main() -> anyhow::Result<()> {
         Command::Bench(args) => bench::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Replay(args) => replay::run(args),
-        Command::Study(args) => study::run(args),
+        Command::Study(args) => study::run(*args),
         Command::TrainRl(args) => train_rl::run(args),
         #[cfg(feature = "ros")]
         Command::Topic(args) => topic::run(args),
