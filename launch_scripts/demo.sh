@@ -10,7 +10,10 @@ SCENARIO="${1:-params/scenarios/lane_change_1.yaml}"
 SPEEDUP="${2:-2}"
 BIN="${PGAME_BIN_DIR:-}"
 if [ -z "$BIN" ]; then
-  cargo build --release --locked --bins >&2
+  # Only what the demo runs: the two nodes and a lean `pgame` (with `topic`), without the
+  # studies' and figures' dependencies (candle, clarabel, plotters, rayon). The full CLI:
+  # cargo build --release --locked --bins.
+  cargo build --release --locked --no-default-features --features ros --bins >&2
   BIN="${CARGO_TARGET_DIR:-target}/release"
 fi
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-42}"
