@@ -7,6 +7,16 @@ cd "$(dirname "$0")/.."
 # own network namespace (unshare/nsenter from util-linux, ip from iproute2); the two-host
 # test (test_network.py) drops packets on its veth link with nftables (the kernel has no netem).
 python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1 pytest mcap==1.6.0
+# The ament package (ament/, tests/python/test_colcon.py): colcon from PyPI (the extensions
+# `colcon build` and `colcon list` need: CMake and ROS package types, package selection,
+# bash setup files, package information)
+# and CMake.
+python3 -m pip install --quiet --disable-pip-version-check colcon-core==0.21.3 colcon-cmake==0.2.30 \
+  colcon-ros==0.5.0 colcon-package-selection==0.2.10 colcon-parallel-executor==0.4.0 \
+  colcon-recursive-crawl==0.2.3 colcon-bash==0.5.0 colcon-package-information==0.4.1
+if ! command -v cmake >/dev/null; then
+  apt-get update -qq && apt-get install -y -qq cmake
+fi
 if ! command -v ip >/dev/null || ! command -v unshare >/dev/null || ! command -v nsenter >/dev/null \
   || ! command -v nft >/dev/null; then
   apt-get update -qq && apt-get install -y -qq iproute2 util-linux nftables
