@@ -311,6 +311,37 @@ impl RosArgs {
     }
 }
 
+/// Resolves a topic name as rcl does, then applies the remaps (the last matching one wins):
+/// `/clock` stays absolute, `ego/state` is relative to the namespace (`/car1/ego/state` in
+/// `/car1`), `~/x` is private to the node (`/car1/pgame_planner/x`). A remap's two sides are
+/// resolved the same way, so `ego/command:=cmd` and `/car1/ego/command:=cmd` both move the
+/// node's `ego/command` in `/car1` to `/car1/cmd`. `namespace` is absolute (`/` for the root).
+pub fn resolve_topic_name(
+    topic: &str,
+    namespace: &str,
+    node: &str,
+    remaps: &[(String, String)],
+) -> String {
+    let ns = namespace.trim_end_matches('/');
+    let absolute = |t: &str| {
+        if let Some(private) = t.strip_prefix('~') {
+            format!("{ns}/{node}{private}")
+        } else if t.starts_with('/') {
+            t.to_string()
+        } else {
+            format!("{ns}/{t}")
+        }
+    };
+    let resolved = absolute(topic);
+    let mut out = resolved.clone();
+    for (from, to) in remaps {
+        if absolute(from) == resolved {
+            out = absolute(to);
+        }
+    }
+    out
+}
+
 fn split_assignment(a: &str) -> Result<(&str, &str), ArgsError> {
     match a.split_once(":=") {
         Some((n, v)) if !n.is_empty() => Ok((n, v)),
@@ -843,6 +874,46 @@ mod tests {
                 read_only: false,
             },
         ]
+    }
+
+    #[test]
+    fn topic_names_resolve_against_the_namespace_and_remaps_win() {
+        let none: Vec<(String, String)> = Vec::new();
+        let r = |t: &str, ns: &str, remaps: &[(String, String)]| {
+            resolve_topic_name(t, ns, "pgame_planner", remaps)
+        };
+        assert_eq!(r("ego/state", "/", &none), "/ego/state");
+        assert_eq!(r("ego/state", "/car1", &none), "/car1/ego/state");
+        assert_eq!(
+            r("ego/state", "/fleet/car1", &none),
+            "/fleet/car1/ego/state"
+        );
+        assert_eq!(r("/clock", "/car1", &none), "/clock");
+        assert_eq!(r("~/debug", "/", &none), "/pgame_planner/debug");
+        assert_eq!(r("~/debug", "/car1", &none), "/car1/pgame_planner/debug");
+        let pair = |a: &str, b: &str| (a.to_string(), b.to_string());
+        // A remap written relative, absolute or private matches the name it resolves to.
+        for from in ["ego/command", "/car1/ego/command"] {
+            let remaps = [pair(from, "cmd")];
+            assert_eq!(r("ego/command", "/car1", &remaps), "/car1/cmd", "{from}");
+            assert_eq!(
+                r("ego/state", "/car1", &remaps),
+                "/car1/ego/state",
+                "{from}"
+            );
+        }
+        assert_eq!(
+            r("ego/command", "/car1", &[pair("/ego/command", "/x")]),
+            "/car1/ego/command"
+        );
+        assert_eq!(
+            r("ego/command", "/", &[pair("/ego/command", "/car1/cmd")]),
+            "/car1/cmd"
+        );
+        assert_eq!(r("~/debug", "/car1", &[pair("~/debug", "/dbg")]), "/dbg");
+        // The last matching remap wins.
+        let two = [pair("ego/command", "/a"), pair("ego/command", "/b")];
+        assert_eq!(r("ego/command", "/car1", &two), "/b");
     }
 
     #[test]

@@ -94,19 +94,30 @@ pub const KNOWN_TYPES: &[&str] = &[
     "visualization_msgs/msg/Marker",
 ];
 
-/// The type of pgame's well-known topics.
+/// pgame's topics as the nodes name them (relative to their namespace; `diagnostics` and
+/// `clock` are absolute by ROS convention) and their types.
+const WELL_KNOWN_TOPICS: &[(&str, &str)] = &[
+    ("ego/state", "pgame_msgs/msg/VehicleState"),
+    ("traffic/vehicles", "pgame_msgs/msg/VehicleStateArray"),
+    ("ego/command", "ackermann_msgs/msg/AckermannDriveStamped"),
+    ("planner/status", "pgame_msgs/msg/PlannerStatus"),
+    ("planner/path", "nav_msgs/msg/Path"),
+    ("planner/markers", "visualization_msgs/msg/MarkerArray"),
+    ("diagnostics", "diagnostic_msgs/msg/DiagnosticArray"),
+    ("clock", "rosgraph_msgs/msg/Clock"),
+];
+
+/// The type of pgame's well-known topics, in any namespace (`/planner/status` and
+/// `/car1/planner/status` are both `pgame_msgs/msg/PlannerStatus`).
 pub fn default_type_of(topic: &str) -> Option<&'static str> {
-    Some(match topic {
-        "/ego/state" => "pgame_msgs/msg/VehicleState",
-        "/traffic/vehicles" => "pgame_msgs/msg/VehicleStateArray",
-        "/ego/command" => "ackermann_msgs/msg/AckermannDriveStamped",
-        "/planner/status" => "pgame_msgs/msg/PlannerStatus",
-        "/planner/path" => "nav_msgs/msg/Path",
-        "/planner/markers" => "visualization_msgs/msg/MarkerArray",
-        "/diagnostics" => "diagnostic_msgs/msg/DiagnosticArray",
-        "/clock" => "rosgraph_msgs/msg/Clock",
-        _ => return None,
-    })
+    WELL_KNOWN_TOPICS
+        .iter()
+        .find(|(name, _)| {
+            topic
+                .strip_suffix(name)
+                .is_some_and(|namespace| namespace.ends_with('/'))
+        })
+        .map(|(_, ty)| *ty)
 }
 
 /// `pkg::msg::dds_::Type_` → `pkg/msg/Type` (other names unchanged).
@@ -405,6 +416,23 @@ mod tests {
             let ty = default_type_of(t).expect("known topic");
             assert!(KNOWN_TYPES.contains(&ty), "{ty}");
         }
+        for (name, ty) in WELL_KNOWN_TOPICS {
+            assert!(KNOWN_TYPES.contains(ty), "{name}: {ty}");
+        }
+    }
+
+    #[test]
+    fn default_types_hold_in_any_namespace() {
+        assert_eq!(
+            default_type_of("/car1/planner/status"),
+            Some("pgame_msgs/msg/PlannerStatus")
+        );
+        assert_eq!(
+            default_type_of("/fleet/car2/ego/command"),
+            Some("ackermann_msgs/msg/AckermannDriveStamped")
+        );
+        assert_eq!(default_type_of("/car1/xego/state"), None);
+        assert_eq!(default_type_of("/ego/states"), None);
     }
 
     #[test]

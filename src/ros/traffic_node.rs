@@ -434,14 +434,14 @@ async fn run(ros: &mut RosNode, cfg: TrafficConfig) -> anyhow::Result<()> {
         scenario.duration
     };
     let pubs = Arc::new(Pubs {
-        ego: ros.publisher("/ego/state")?,
-        traffic: ros.publisher("/traffic/vehicles")?,
+        ego: ros.publisher("ego/state")?,
+        traffic: ros.publisher("traffic/vehicles")?,
         clock: ros.publisher("/clock")?,
         diag: ros.publisher("/diagnostics")?,
         publish_clock: cfg.publish_clock,
     });
-    let cmd_sub = ros.subscription::<AckermannDriveStamped>("/ego/command")?;
-    let status_sub = ros.subscription::<PlannerStatus>("/planner/status")?;
+    let cmd_sub = ros.subscription::<AckermannDriveStamped>("ego/command")?;
+    let status_sub = ros.subscription::<PlannerStatus>("planner/status")?;
     ros.start()?;
 
     // Commands and the same decisions' lane choices, joined by stamp.

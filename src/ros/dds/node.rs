@@ -178,26 +178,10 @@ impl RosNode {
         out
     }
 
-    /// Resolves a topic name as written in the code (`/ego/state`, or relative to the
-    /// namespace) through the remaps to an absolute ROS name.
+    /// Resolves a topic name as written in the code through the remaps to an absolute ROS
+    /// name ([`args::resolve_topic_name`]: relative to the namespace, `~/` private).
     pub fn resolve_topic(&self, topic: &str) -> String {
-        let absolute = |t: &str| {
-            if t.starts_with('/') {
-                t.to_string()
-            } else if self.namespace == "/" {
-                format!("/{t}")
-            } else {
-                format!("{}/{t}", self.namespace)
-            }
-        };
-        let resolved = absolute(topic);
-        let mut out = resolved.clone();
-        for (from, to) in &self.remaps {
-            if from == topic || absolute(from) == resolved {
-                out = absolute(to);
-            }
-        }
-        out
+        args::resolve_topic_name(topic, &self.namespace, &self.name, &self.remaps)
     }
 
     fn topic<M: RosMessage>(

@@ -116,14 +116,14 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             base.reconfigure(c).map(|_| ())
         }));
     }
-    let ego_sub = ros.subscription::<VehicleState>("/ego/state")?;
-    let traffic_sub = ros.subscription::<VehicleStateArray>("/traffic/vehicles")?;
+    let ego_sub = ros.subscription::<VehicleState>("ego/state")?;
+    let traffic_sub = ros.subscription::<VehicleStateArray>("traffic/vehicles")?;
     let pubs = Pubs {
-        cmd: ros.publisher::<AckermannDriveStamped>("/ego/command")?,
-        status: ros.publisher::<PlannerStatus>("/planner/status")?,
+        cmd: ros.publisher::<AckermannDriveStamped>("ego/command")?,
+        status: ros.publisher::<PlannerStatus>("planner/status")?,
         diag: ros.publisher::<DiagnosticArray>("/diagnostics")?,
-        path: ros.publisher::<Path>("/planner/path")?,
-        markers: ros.publisher::<MarkerArray>("/planner/markers")?,
+        path: ros.publisher::<Path>("planner/path")?,
+        markers: ros.publisher::<MarkerArray>("planner/markers")?,
         names: super::dds::discovery::watch(
             &ros.domain_participant(),
             &ros.fully_qualified_name(),
