@@ -30,7 +30,7 @@ impl MapTopic {
         // the node before this), so an error here is the file changing underneath.
         let (graph, route) = map_route(&cfg.map, cfg.map_start, cfg.map_goal)
             .map_err(|e| anyhow::anyhow!("/planner/map: {e}"))?;
-        let publisher = ros.publisher_with_qos::<MarkerArray>("/planner/map", latched_qos())?;
+        let publisher = ros.publisher_with_qos::<MarkerArray>("planner/map", latched_qos())?;
         let header = Header {
             stamp: Time::default(),
             frame_id: if cfg.frame_id.is_empty() {
