@@ -264,6 +264,87 @@ pub fn marker_array(header: &Header, scene: &Scene, status: &PlannerStatus) -> M
     MarkerArray { markers }
 }
 
+/// `/planner/map`: the lane graph as RViz and Foxglove draw it, published once (transient
+/// local) when the planner plans on a map.
+///
+/// | namespace | type | what |
+/// |---|---|---|
+/// | `lanelet_bounds` | `LINE_LIST` | every lanelet's left and right bound, segment by segment (id 0) |
+/// | `route` | `LINE_STRIP` | the centreline of each lanelet of the planner's route, in driving order (id: its index in the route) |
+/// | `stop_lines` | `LINE_LIST` | every stop or give-way line (id 0; absent when the map has none) |
+pub const NS_MAP_BOUNDS: &str = "lanelet_bounds";
+pub const NS_MAP_ROUTE: &str = "route";
+pub const NS_MAP_STOP_LINES: &str = "stop_lines";
+/// Colour of the lanelet bounds (light grey), the route (green, translucent) and stop lines.
+pub const MAP_BOUND_COLOR: ColorRGBA = rgba(0.8, 0.8, 0.8, 1.0);
+pub const MAP_ROUTE_COLOR: ColorRGBA = rgba(0.1, 0.8, 0.2, 0.5);
+pub const MAP_STOP_COLOR: ColorRGBA = rgba(1.0, 1.0, 1.0, 1.0);
+/// \[m\] width of the bound lines and of the route's band.
+const BOUND_WIDTH: f64 = 0.1;
+const ROUTE_WIDTH: f64 = 1.0;
+
+fn point(p: &crate::road::geometry::Point2<f64>) -> Point {
+    Point {
+        x: p.x,
+        y: p.y,
+        z: 0.0,
+    }
+}
+
+/// The map's markers in `header`'s frame: its bounds, `route`'s centrelines and stop lines.
+pub fn map_markers(header: &Header, graph: &LaneGraph, route: &[LaneletId]) -> MarkerArray {
+    let line = |ns, id, kind, width, color| Marker {
+        scale: Vector3 {
+            x: width,
+            ..Default::default()
+        },
+        color,
+        ..marker(header, ns, id, kind)
+    };
+    let mut bounds = line(
+        NS_MAP_BOUNDS,
+        0,
+        Marker::LINE_LIST,
+        BOUND_WIDTH,
+        MAP_BOUND_COLOR,
+    );
+    let mut stops = line(
+        NS_MAP_STOP_LINES,
+        0,
+        Marker::LINE_LIST,
+        2.0 * BOUND_WIDTH,
+        MAP_STOP_COLOR,
+    );
+    for l in graph.lanelets() {
+        for bound in [&l.left, &l.right] {
+            for w in bound.points().windows(2) {
+                bounds.points.extend([point(&w[0]), point(&w[1])]);
+            }
+        }
+        if let Some([a, b]) = &l.stop_line {
+            stops.points.extend([point(a), point(b)]);
+        }
+    }
+    let mut markers = vec![bounds];
+    markers.extend(route.iter().enumerate().filter_map(|(i, id)| {
+        let l = graph.get(*id)?;
+        Some(Marker {
+            points: l.centre.points().iter().map(point).collect(),
+            ..line(
+                NS_MAP_ROUTE,
+                i32::try_from(i).unwrap_or(i32::MAX),
+                Marker::LINE_STRIP,
+                ROUTE_WIDTH,
+                MAP_ROUTE_COLOR,
+            )
+        })
+    }));
+    if !stops.points.is_empty() {
+        markers.push(stops);
+    }
+    MarkerArray { markers }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -472,85 +553,4 @@ mod tests {
         check!(Vector3, "geometry_msgs/Vector3.msg");
         check!(Duration, "builtin_interfaces/Duration.msg");
     }
-}
-
-/// `/planner/map`: the lane graph as RViz and Foxglove draw it, published once (transient
-/// local) when the planner plans on a map.
-///
-/// | namespace | type | what |
-/// |---|---|---|
-/// | `lanelet_bounds` | `LINE_LIST` | every lanelet's left and right bound, segment by segment (id 0) |
-/// | `route` | `LINE_STRIP` | the centreline of each lanelet of the planner's route, in driving order (id: its index in the route) |
-/// | `stop_lines` | `LINE_LIST` | every stop or give-way line (id 0; absent when the map has none) |
-pub const NS_MAP_BOUNDS: &str = "lanelet_bounds";
-pub const NS_MAP_ROUTE: &str = "route";
-pub const NS_MAP_STOP_LINES: &str = "stop_lines";
-/// Colour of the lanelet bounds (light grey), the route (green, translucent) and stop lines.
-pub const MAP_BOUND_COLOR: ColorRGBA = rgba(0.8, 0.8, 0.8, 1.0);
-pub const MAP_ROUTE_COLOR: ColorRGBA = rgba(0.1, 0.8, 0.2, 0.5);
-pub const MAP_STOP_COLOR: ColorRGBA = rgba(1.0, 1.0, 1.0, 1.0);
-/// \[m\] width of the bound lines and of the route's band.
-const BOUND_WIDTH: f64 = 0.1;
-const ROUTE_WIDTH: f64 = 1.0;
-
-fn point(p: &crate::road::geometry::Point2<f64>) -> Point {
-    Point {
-        x: p.x,
-        y: p.y,
-        z: 0.0,
-    }
-}
-
-/// The map's markers in `header`'s frame: its bounds, `route`'s centrelines and stop lines.
-pub fn map_markers(header: &Header, graph: &LaneGraph, route: &[LaneletId]) -> MarkerArray {
-    let line = |ns, id, kind, width, color| Marker {
-        scale: Vector3 {
-            x: width,
-            ..Default::default()
-        },
-        color,
-        ..marker(header, ns, id, kind)
-    };
-    let mut bounds = line(
-        NS_MAP_BOUNDS,
-        0,
-        Marker::LINE_LIST,
-        BOUND_WIDTH,
-        MAP_BOUND_COLOR,
-    );
-    let mut stops = line(
-        NS_MAP_STOP_LINES,
-        0,
-        Marker::LINE_LIST,
-        2.0 * BOUND_WIDTH,
-        MAP_STOP_COLOR,
-    );
-    for l in graph.lanelets() {
-        for bound in [&l.left, &l.right] {
-            for w in bound.points().windows(2) {
-                bounds.points.extend([point(&w[0]), point(&w[1])]);
-            }
-        }
-        if let Some([a, b]) = &l.stop_line {
-            stops.points.extend([point(a), point(b)]);
-        }
-    }
-    let mut markers = vec![bounds];
-    markers.extend(route.iter().enumerate().filter_map(|(i, id)| {
-        let l = graph.get(*id)?;
-        Some(Marker {
-            points: l.centre.points().iter().map(point).collect(),
-            ..line(
-                NS_MAP_ROUTE,
-                i32::try_from(i).unwrap_or(i32::MAX),
-                Marker::LINE_STRIP,
-                ROUTE_WIDTH,
-                MAP_ROUTE_COLOR,
-            )
-        })
-    }));
-    if !stops.points.is_empty() {
-        markers.push(stops);
-    }
-    MarkerArray { markers }
 }
