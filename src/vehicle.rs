@@ -10,7 +10,7 @@
 /// Angles are wrapped by the road geometry's rule, re-exported where vehicle code has used it.
 pub use crate::road::geometry::wrap_angle;
 use crate::road::geometry::{heading_vector, Isometry2, Point2, UnitComplex, Vector2};
-use crate::road::Highway;
+use crate::road::{Highway, ProjectionHint};
 use serde::{Deserialize, Serialize};
 
 /// State of one vehicle: centre-of-mass position (m), speed (m/s), inertial heading (rad)
@@ -164,12 +164,21 @@ impl Default for SteeringParams {
 
 /// The steering state machine of one vehicle on a highway: changing towards a target lane
 /// with the constant extra steering, then centring on it.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub struct LaneDriver {
     /// Target lane index (may lie off the road; the off-road cost then punishes it).
     pub target_lane: i64,
     /// +1 / -1 while a lane change is under way, 0 once centring.
     pub changing: i8,
+    /// Where the vehicle's last projection onto the road landed: saves work on a map's
+    /// corridor, never changes a result (so drivers compare by their mode alone).
+    pub hint: ProjectionHint,
+}
+
+impl PartialEq for LaneDriver {
+    fn eq(&self, other: &Self) -> bool {
+        self.target_lane == other.target_lane && self.changing == other.changing
+    }
 }
 
 impl LaneDriver {
@@ -188,6 +197,7 @@ impl LaneDriver {
         Self {
             target_lane: target,
             changing,
+            hint: ProjectionHint::default(),
         }
     }
 
@@ -205,7 +215,20 @@ impl LaneDriver {
         sp: &SteeringParams,
         state: &VehicleState,
     ) -> f64 {
-        let f = road.to_frenet(state.x, state.y);
+        let f = road.to_frenet_hinted(state.x, state.y, &mut self.hint);
+        self.steer_at(road, bike, sp, state, &f)
+    }
+
+    /// [`LaneDriver::steer`] where the caller has `state`'s road frame `f` already
+    /// (`road.to_frenet` of its position), which spares the projection.
+    pub fn steer_at(
+        &mut self,
+        road: &Highway,
+        bike: &BicycleParams,
+        sp: &SteeringParams,
+        state: &VehicleState,
+        f: &crate::road::FrenetPose,
+    ) -> f64 {
         let center = road.lane_center(self.target_lane);
         let kappa = Highway::curvature_at_offset(f.curvature, center);
         // Straight road: asin(0) and the slip-to-steer map of 0 are exactly 0; skipping the

@@ -391,21 +391,24 @@ impl Game {
         let mut out = Vec::with_capacity(h.steps);
         match (&agent.kinematics, &self.env) {
             (Kinematics::Highway(state), Environment::Highway(road)) => {
-                let mut driver =
-                    LaneDriver::start(road, road.to_frenet(state.x, state.y).d, action.lane);
+                let mut f = road.to_frenet(state.x, state.y);
+                let mut driver = LaneDriver::start(road, f.d, action.lane);
                 let mut s = *state;
                 for _ in 0..h.steps {
-                    s = highway_step(
+                    s = highway_step_from(
                         road,
                         &self.config,
                         &mut driver,
                         s,
+                        &f,
                         action.accel,
                         cap,
                         h.dt,
                         h.substeps,
                     );
-                    out.push(highway_point(road, &s, agent.dims));
+                    // The point's road frame is the next step's first steering input too.
+                    f = road.to_frenet_hinted(s.x, s.y, &mut driver.hint);
+                    out.push(highway_point_at(&s, &f, agent.dims));
                 }
             }
             (Kinematics::Route { route, s, v }, _) => {
@@ -633,15 +636,38 @@ pub fn highway_step(
     road: &Highway,
     cfg: &GameConfig,
     driver: &mut LaneDriver,
+    s: VehicleState,
+    accel: f64,
+    cap: Option<f64>,
+    dt: f64,
+    substeps: usize,
+) -> VehicleState {
+    let f = road.to_frenet_hinted(s.x, s.y, &mut driver.hint);
+    highway_step_from(road, cfg, driver, s, &f, accel, cap, dt, substeps)
+}
+
+/// [`highway_step`] from a state whose road frame `f` the caller has already (the previous
+/// step's trajectory point projected it): the first sub-step steers on it instead of
+/// projecting the same position again.
+#[allow(clippy::too_many_arguments)]
+pub fn highway_step_from(
+    road: &Highway,
+    cfg: &GameConfig,
+    driver: &mut LaneDriver,
     mut s: VehicleState,
+    f: &crate::road::FrenetPose,
     accel: f64,
     cap: Option<f64>,
     dt: f64,
     substeps: usize,
 ) -> VehicleState {
     let sub = dt / substeps as f64;
-    for _ in 0..substeps {
-        let steer = driver.steer(road, &cfg.bicycle, &cfg.steering, &s);
+    for k in 0..substeps {
+        let steer = if k == 0 {
+            driver.steer_at(road, &cfg.bicycle, &cfg.steering, &s, f)
+        } else {
+            driver.steer(road, &cfg.bicycle, &cfg.steering, &s)
+        };
         s = cfg
             .bicycle
             .step(&s, capped_accel(s.v, accel, cap, sub), steer, sub);
@@ -651,7 +677,11 @@ pub fn highway_step(
 
 /// A highway state as a trajectory point (road frame added).
 pub fn highway_point(road: &Highway, s: &VehicleState, dims: BoxDims) -> TrajPoint {
-    let f = road.to_frenet(s.x, s.y);
+    highway_point_at(s, &road.to_frenet(s.x, s.y), dims)
+}
+
+/// [`highway_point`] of a state whose road frame `f` is known.
+pub fn highway_point_at(s: &VehicleState, f: &crate::road::FrenetPose, dims: BoxDims) -> TrajPoint {
     TrajPoint {
         x: s.x,
         y: s.y,

@@ -78,6 +78,7 @@ pub fn lane_driver_from(road: &Highway, origin: i64, d: f64, action: &Action) ->
     LaneDriver {
         target_lane: target,
         changing,
+        hint: Default::default(),
     }
 }
 

@@ -7,7 +7,7 @@
 //! station/offset differences.
 
 use super::geometry::{left_normal, Point2};
-use super::path::{Path, Piece};
+use super::path::{Path, Piece, ProjectionHint};
 use crate::error::GeometryError;
 use serde::{Deserialize, Serialize};
 
@@ -178,6 +178,21 @@ impl Highway {
             };
         }
         let p = self.edge.project(x, y);
+        FrenetPose {
+            s: p.s,
+            d: p.offset,
+            road_heading: p.heading,
+            curvature: p.curvature,
+        }
+    }
+
+    /// [`Highway::to_frenet`] of a vehicle whose previous projection left `hint` (see
+    /// [`Path::project_point_hinted`]): the same pose, found faster on a map's corridor.
+    pub fn to_frenet_hinted(&self, x: f64, y: f64, hint: &mut ProjectionHint) -> FrenetPose {
+        if self.straight.is_some() {
+            return self.to_frenet(x, y);
+        }
+        let p = self.edge.project_point_hinted(&Point2::new(x, y), hint);
         FrenetPose {
             s: p.s,
             d: p.offset,

@@ -10,4 +10,4 @@ mod path;
 pub use footprint::{BoxDims, OrientedBox};
 pub use highway::{FrenetPose, Highway, Segment};
 pub use intersection::{Approach, ConflictZone, Intersection, Route, Turn};
-pub use path::{Path, PathPose, Piece};
+pub use path::{Path, PathPose, Piece, ProjectionHint};

@@ -365,10 +365,12 @@ impl Trajectory {
             Some((target_lane, changing)) => LaneDriver {
                 target_lane,
                 changing,
+                hint: Default::default(),
             },
             None => LaneDriver {
                 target_lane: road.lane_of(q.d),
                 changing: 0,
+                hint: Default::default(),
             },
         };
         (state, driver)

@@ -694,6 +694,7 @@ impl Scenario {
                             driver: LaneDriver {
                                 target_lane: lane,
                                 changing: 0,
+                                hint: Default::default(),
                             },
                         }
                     }

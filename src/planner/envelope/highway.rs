@@ -69,8 +69,8 @@
 
 use super::{Binding, EnvelopeParams, Restriction, Rule};
 use crate::game::{
-    advance_1d_capped, highway_point, highway_step, Action, ActionSpace, AgentId, BoxDims,
-    GameConfig, Kinematics,
+    advance_1d_capped, highway_step_from, Action, ActionSpace, AgentId, BoxDims, GameConfig,
+    Kinematics,
 };
 use crate::planner::scene::Observed;
 use crate::road::geometry::heading_vector;
@@ -462,6 +462,7 @@ fn fallback(
     let steps = (ego_stop.min(60.0) / dt).ceil() as usize + 1;
     let mut driver = LaneDriver::start(ego.road, ego.d0, action.lane);
     let mut state = ego.state;
+    let mut f = ego.road.to_frenet(state.x, state.y);
     let half_w = 0.5 * ego.dims.width;
     let mut station = ego.s0;
     let mut out = Vec::with_capacity(steps + 1);
@@ -477,15 +478,29 @@ fn fallback(
         // Station: exact constant-acceleration travel over the step along the current course
         // (forward Euler would overstate the travel while braking by up to v dt / 2, which
         // is not conservative towards a follower); offset: the game's bicycle and lane driver.
-        let course = state.phi + state.beta - ego.road.to_frenet(state.x, state.y).road_heading;
+        // `f` is the state's road frame: the course, the steering and (after the step) the
+        // sample's offset each use the one projection of each state.
+        let course = state.phi + state.beta - f.road_heading;
         let (ds, _) = advance_1d_capped(0.0, state.v, accel, cap, dt);
         station += ds * course.cos();
-        state = highway_step(ego.road, ego.game, &mut driver, state, accel, cap, dt, 1);
-        let pt = highway_point(ego.road, &state, ego.dims);
+        state = highway_step_from(
+            ego.road,
+            ego.game,
+            &mut driver,
+            state,
+            &f,
+            accel,
+            cap,
+            dt,
+            1,
+        );
+        f = ego
+            .road
+            .to_frenet_hinted(state.x, state.y, &mut driver.hint);
         out.push(EgoSample {
             station,
             v: state.v,
-            lat: (pt.d - half_w, pt.d + half_w),
+            lat: (f.d - half_w, f.d + half_w),
         });
     }
     out
