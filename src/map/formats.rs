@@ -1,6 +1,7 @@
 //! A map file's format from its name: `.xml` CommonRoad, `.osm` Lanelet2, `.xodr` OpenDRIVE,
 //! for the edges (CLI, nodes) that read a file a user names and want its lane graph.
 
+use super::conflict::Controls;
 use super::{commonroad, lanelet2, opendrive, LaneGraph, ReadError};
 use thiserror::Error;
 
@@ -23,6 +24,32 @@ pub fn parse_by_extension(extension: &str, text: &str) -> Result<LaneGraph, MapF
         "xml" => commonroad::parse(text)?.graph,
         "osm" => lanelet2::parse(text, &lanelet2::Lanelet2Options::default())?.graph,
         "xodr" => opendrive::parse(text, &opendrive::OpenDriveOptions::default())?.graph,
+        other => return Err(MapFileError::UnknownFormat(other.to_string())),
+    })
+}
+
+/// [`parse_by_extension`] with the map's traffic rules for its conflict areas
+/// ([`Controls::from_commonroad`], [`Controls::from_lanelet2`]). OpenDRIVE's signals and
+/// junction priorities are not read into rules: its junctions follow the rules of the road.
+pub fn parse_with_controls(
+    extension: &str,
+    text: &str,
+) -> Result<(LaneGraph, Controls), MapFileError> {
+    Ok(match extension.to_ascii_lowercase().as_str() {
+        "xml" => {
+            let sc = commonroad::parse(text)?;
+            let controls = Controls::from_commonroad(&sc);
+            (sc.graph, controls)
+        }
+        "osm" => {
+            let map = lanelet2::parse(text, &lanelet2::Lanelet2Options::default())?;
+            let controls = Controls::from_lanelet2(&map);
+            (map.graph, controls)
+        }
+        "xodr" => (
+            opendrive::parse(text, &opendrive::OpenDriveOptions::default())?.graph,
+            Controls::default(),
+        ),
         other => return Err(MapFileError::UnknownFormat(other.to_string())),
     })
 }

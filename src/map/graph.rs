@@ -278,6 +278,17 @@ impl LaneGraph {
         self.by_id.get(&id).map(|&k| &self.lanelets[k])
     }
 
+    /// The lanelets whose bounding boxes meet the box from `lo` to `hi`, in no set order.
+    pub fn lanelets_in_box(
+        &self,
+        lo: [f64; 2],
+        hi: [f64; 2],
+    ) -> impl Iterator<Item = &Lanelet> + '_ {
+        self.index
+            .locate_in_envelope_intersecting(AABB::from_corners(lo, hi))
+            .map(|e| &self.lanelets[e.data])
+    }
+
     /// The lanelet a point lies on: among the lanelets whose bounds pass within `tolerance`
     /// (m) of it, the one it is most inside (smallest offset relative to the half width),
     /// heading within a quarter turn of the lanelet's when a `heading` is given (a vehicle on

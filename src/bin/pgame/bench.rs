@@ -434,8 +434,12 @@ fn map_matching(path: &std::path::Path, args: &BenchArgs) -> Result<()> {
     use pgame::road::geometry::Point2;
     use rand::{Rng, SeedableRng};
     let t0 = Instant::now();
-    let graph = crate::maps::load(path)?;
+    let (graph, controls) = crate::maps::load_with_controls(path)?;
     let load_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let t1 = Instant::now();
+    let conflicts = pgame::map::conflict::conflict_areas(&graph, &controls)
+        .with_context(|| format!("{}", path.display()))?;
+    let conflicts_ms = t1.elapsed().as_secs_f64() * 1e3;
     let lanelets = graph.lanelets();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(args.seed);
     let poses: Vec<(Point2<f64>, f64)> = (0..args.samples)
@@ -464,6 +468,8 @@ fn map_matching(path: &std::path::Path, args: &BenchArgs) -> Result<()> {
         "map": path.display().to_string(),
         "lanelets": lanelets.len(),
         "load_ms": load_ms,
+        "conflict_areas": conflicts.len(),
+        "conflict_areas_ms": conflicts_ms,
         "samples": poses.len(),
         "matched": matched,
         "locate_us_median": q(0.5),
@@ -474,8 +480,8 @@ fn map_matching(path: &std::path::Path, args: &BenchArgs) -> Result<()> {
         println!("{row}");
     } else {
         println!(
-            "{}: {} lanelets, loaded in {load_ms:.1} ms; {} poses, {matched} matched, locate median {:.2} us, p99 {:.2} us, max {:.2} us",
-            path.display(), lanelets.len(), poses.len(), q(0.5), q(0.99), q(1.0)
+            "{}: {} lanelets, loaded in {load_ms:.1} ms; {} conflict areas in {conflicts_ms:.1} ms; {} poses, {matched} matched, locate median {:.2} us, p99 {:.2} us, max {:.2} us",
+            path.display(), lanelets.len(), conflicts.len(), poses.len(), q(0.5), q(0.99), q(1.0)
         );
     }
     Ok(())

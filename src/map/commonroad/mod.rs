@@ -28,6 +28,7 @@ mod values;
 use super::read::{element_error, number, parse_xml, required_attr};
 use super::{LaneGraph, LaneletId, ReadError};
 use crate::road::geometry::Point2;
+use std::collections::HashMap;
 use values::Lines;
 
 const FORMAT: &str = "CommonRoad";
@@ -53,6 +54,10 @@ pub struct Scenario {
     pub intersections: Vec<Intersection>,
     pub traffic_signs: Vec<TrafficSign>,
     pub traffic_lights: Vec<TrafficLight>,
+    /// The traffic signs each lanelet references (`trafficSignRef`), by sign id.
+    pub lanelet_signs: HashMap<LaneletId, Vec<i64>>,
+    /// The traffic lights each lanelet references (`trafficLightRef`), by light id.
+    pub lanelet_lights: HashMap<LaneletId, Vec<i64>>,
     /// The elements the file holds that were not read, each with its reason, so that a user
     /// sees what a scenario lost.
     pub dropped: Vec<Dropped>,
@@ -328,6 +333,8 @@ pub fn parse(text: &str) -> Result<Scenario, ReadError> {
         intersections: net.intersections,
         traffic_signs: net.signs,
         traffic_lights: net.lights,
+        lanelet_signs: net.sign_refs,
+        lanelet_lights: net.light_refs,
         dropped,
     })
 }

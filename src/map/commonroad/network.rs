@@ -30,6 +30,10 @@ pub(super) struct Network {
     pub signs: Vec<TrafficSign>,
     pub lights: Vec<TrafficLight>,
     pub intersections: Vec<Intersection>,
+    /// The traffic signs and lights each lanelet references (known ids only), for the rules
+    /// of its junctions.
+    pub sign_refs: HashMap<LaneletId, Vec<i64>>,
+    pub light_refs: HashMap<LaneletId, Vec<i64>>,
 }
 
 pub(super) fn read(
@@ -61,6 +65,7 @@ pub(super) fn read(
 
     let mut total_points = 0usize;
     let mut specs = Vec::new();
+    let (mut lanelet_signs, mut lanelet_lights) = (HashMap::new(), HashMap::new());
     for node in children(root, "lanelet") {
         let refs = |name: &str, known: &HashSet<i64>, dropped: &mut Vec<Dropped>| {
             let mut out = Vec::new();
@@ -79,8 +84,14 @@ pub(super) fn read(
             Ok::<_, ReadError>(out)
         };
         let sign_refs = refs("trafficSignRef", &sign_ids, dropped)?;
-        refs("trafficLightRef", &light_ids, dropped)?;
+        let lights_here = refs("trafficLightRef", &light_ids, dropped)?;
         let mut spec = lanelet(node, &mut total_points)?;
+        if !sign_refs.is_empty() {
+            lanelet_signs.insert(spec.id, sign_refs.clone());
+        }
+        if !lights_here.is_empty() {
+            lanelet_lights.insert(spec.id, lights_here);
+        }
         // A 2018b lanelet carries its limit; a 2020a one takes the lowest of the maximum
         // speed signs it references.
         let from_signs = sign_refs
@@ -101,6 +112,8 @@ pub(super) fn read(
         signs,
         lights,
         intersections,
+        sign_refs: lanelet_signs,
+        light_refs: lanelet_lights,
     })
 }
 

@@ -1,0 +1,311 @@
+//! Conflict areas and right of way on maps: the T-junction written here (CommonRoad, a
+//! priority road with a stop sign on the side road), Autoware's signalled intersection
+//! (Lanelet2, right-of-way elements), and an uncontrolled junction built lanelet by lanelet.
+
+use pgame::map::conflict::{
+    conflict_areas, Basis, ConflictArea, ConflictKind, Control, Controls, Precedence,
+};
+use pgame::map::lanelet2::RegulatoryElement;
+use pgame::map::{commonroad, lanelet2, LaneGraph, LaneletId, LaneletSpec};
+use pgame::road::geometry::Point2;
+
+fn read(path: &str) -> String {
+    std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))).expect("map file")
+}
+
+fn find(areas: &[ConflictArea], a: i64, b: i64) -> &ConflictArea {
+    let key = [LaneletId(a.min(b)), LaneletId(a.max(b))];
+    areas
+        .iter()
+        .find(|c| c.lanelets == key)
+        .unwrap_or_else(|| panic!("no conflict between {a} and {b}: {areas:#?}"))
+}
+
+/// Who gives way between `a` and `b`, as the lanelet that yields.
+fn yielder(areas: &[ConflictArea], a: i64, b: i64) -> Option<i64> {
+    let c = find(areas, a, b);
+    [a, b]
+        .into_iter()
+        .find(|&l| c.gives_way(LaneletId(l)) == Some(true))
+}
+
+/// Every span lies on its lanelet, and the two spans of an area lie at the same place: their
+/// middles are within a lane width or two of each other.
+fn check_geometry(graph: &LaneGraph, areas: &[ConflictArea]) {
+    for c in areas {
+        let mut mids = Vec::new();
+        for (id, (from, to)) in c.lanelets.iter().zip(c.spans) {
+            let l = graph.get(*id).expect("lanelet of the graph");
+            assert!(
+                0.0 <= from && from <= to && to <= l.length() + 1e-9,
+                "{c:?}"
+            );
+            mids.push(l.centre.at(0.5 * (from + to)).0);
+        }
+        let gap = (mids[0] - mids[1]).norm();
+        assert!(gap < 12.0, "the spans of {c:?} are {gap} m apart");
+    }
+}
+
+#[test]
+fn the_t_junction_gives_way_as_its_signs_say() {
+    let sc = commonroad::parse(&read("params/maps/t_junction.xml")).expect("map");
+    let controls = Controls::from_commonroad(&sc);
+    // The main road's approaches carry the priority road sign (306), the side road a stop
+    // sign (206); the speed limit signs (274) post nothing.
+    assert_eq!(
+        controls.posted.get(&LaneletId(11)),
+        Some(&Control::Priority)
+    );
+    assert_eq!(
+        controls.posted.get(&LaneletId(21)),
+        Some(&Control::Priority)
+    );
+    assert_eq!(controls.posted.get(&LaneletId(31)), Some(&Control::Stop));
+    assert_eq!(controls.posted.len(), 3, "{:?}", controls.posted);
+    let areas = conflict_areas(&sc.graph, &controls).expect("areas");
+    check_geometry(&sc.graph, &areas);
+    // 11 -> 12 -> 13 eastbound, 21 -> 22 -> 23 westbound, 31 the side road from the south
+    // (41 turns right into 13, 42 left into 23), 44 and 43 turn into it from 11 and 21.
+    let pairs: Vec<[i64; 2]> = areas.iter().map(|c| c.lanelets.map(|l| l.0)).collect();
+    assert_eq!(
+        pairs,
+        vec![[12, 41], [12, 42], [12, 43], [22, 42], [42, 43], [43, 44]]
+    );
+    assert_eq!(find(&areas, 12, 41).kind, ConflictKind::Merge);
+    assert_eq!(find(&areas, 12, 42).kind, ConflictKind::Crossing);
+    // The side road gives way to everything on the main road.
+    for (main, side) in [(12, 41), (12, 42), (22, 42), (43, 42)] {
+        assert_eq!(yielder(&areas, main, side), Some(side), "{main} / {side}");
+        assert_eq!(find(&areas, main, side).basis, Basis::Posted);
+    }
+    // On the main road, the left turn into the side road gives way to oncoming traffic:
+    // straight on (12) and turning right (44).
+    for oncoming in [12, 44] {
+        assert_eq!(yielder(&areas, 43, oncoming), Some(43));
+        assert_eq!(find(&areas, 43, oncoming).basis, Basis::LeftTurnYields);
+    }
+}
+
+#[test]
+fn autoware_right_of_way_elements_decide_their_conflicts() {
+    let map = lanelet2::parse(
+        &read("tests/data/lanelet2/autoware_intersection.osm"),
+        &Default::default(),
+    )
+    .expect("map");
+    let controls = Controls::from_lanelet2(&map);
+    let areas = conflict_areas(&map.graph, &controls).expect("areas");
+    assert!(areas.len() > 50, "{} areas", areas.len());
+    check_geometry(&map.graph, &areas);
+    let mut checked = 0;
+    for element in &map.regulatory {
+        let RegulatoryElement::RightOfWay {
+            right_of_way,
+            yield_to_others,
+            ..
+        } = element
+        else {
+            continue;
+        };
+        for &y in yield_to_others {
+            for &r in right_of_way {
+                // Pairs some other element states the other way round are left to the lights.
+                let reversed = map.regulatory.iter().any(|e| {
+                    matches!(e, RegulatoryElement::RightOfWay { right_of_way, yield_to_others, .. }
+                        if right_of_way.contains(&y) && yield_to_others.contains(&r))
+                });
+                let key = [y.min(r), y.max(r)];
+                if reversed {
+                    if let Some(c) = areas.iter().find(|c| c.lanelets == key) {
+                        assert_ne!(c.basis, Basis::MapRelation, "{c:?}");
+                    }
+                    continue;
+                }
+                if let Some(c) = areas.iter().find(|c| c.lanelets == key) {
+                    assert_eq!(c.gives_way(y), Some(true), "{c:?}");
+                    assert_eq!(c.gives_way(r), Some(false), "{c:?}");
+                    assert_eq!(c.basis, Basis::MapRelation);
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked >= 10, "only {checked} right-of-way pairs meet");
+}
+
+fn line(a: (f64, f64), b: (f64, f64)) -> Vec<Point2<f64>> {
+    (0..=20)
+        .map(|k| {
+            let t = k as f64 / 20.0;
+            Point2::new(a.0 + (b.0 - a.0) * t, a.1 + (b.1 - a.1) * t)
+        })
+        .collect()
+}
+
+fn arc(centre: (f64, f64), r: f64, from: f64, to: f64) -> Vec<Point2<f64>> {
+    (0..=30)
+        .map(|k| {
+            let a = from + (to - from) * k as f64 / 30.0;
+            Point2::new(centre.0 + r * a.cos(), centre.1 + r * a.sin())
+        })
+        .collect()
+}
+
+fn spec(
+    id: i64,
+    left: Vec<Point2<f64>>,
+    right: Vec<Point2<f64>>,
+    pre: &[i64],
+    suc: &[i64],
+) -> LaneletSpec {
+    let mut s = LaneletSpec::new(id, left, right);
+    s.predecessors = pre.iter().map(|&i| LaneletId(i)).collect();
+    s.successors = suc.iter().map(|&i| LaneletId(i)).collect();
+    s
+}
+
+/// A junction without signs: 5 the southern approach (northbound, x in [0, 3.5]), forking
+/// into 1 (straight on) and 3 (left, into the westbound exit 6); 2 westbound straight on
+/// (y in [0, 3.5]) into 6; 4 southbound straight on (x in [-3.5, 0]). Far from it, 7 and 8
+/// merge at 8.5 degrees into 9.
+fn uncontrolled() -> LaneGraph {
+    use std::f64::consts::FRAC_PI_2;
+    LaneGraph::new(vec![
+        spec(
+            5,
+            line((0.0, -30.0), (0.0, -10.0)),
+            line((3.5, -30.0), (3.5, -10.0)),
+            &[],
+            &[1, 3],
+        ),
+        spec(
+            1,
+            line((0.0, -10.0), (0.0, 10.0)),
+            line((3.5, -10.0), (3.5, 10.0)),
+            &[5],
+            &[],
+        ),
+        spec(
+            2,
+            line((10.0, 0.0), (-10.0, 0.0)),
+            line((10.0, 3.5), (-10.0, 3.5)),
+            &[],
+            &[6],
+        ),
+        spec(
+            3,
+            arc((-10.0, -10.0), 10.0, 0.0, FRAC_PI_2),
+            arc((-10.0, -10.0), 13.5, 0.0, FRAC_PI_2),
+            &[5],
+            &[6],
+        ),
+        spec(
+            4,
+            line((0.0, 10.0), (0.0, -10.0)),
+            line((-3.5, 10.0), (-3.5, -10.0)),
+            &[],
+            &[],
+        ),
+        spec(
+            6,
+            line((-10.0, 0.0), (-30.0, 0.0)),
+            line((-10.0, 3.5), (-30.0, 3.5)),
+            &[2, 3],
+            &[],
+        ),
+        spec(
+            7,
+            line((-30.0, 103.5), (0.0, 103.5)),
+            line((-30.0, 100.0), (0.0, 100.0)),
+            &[],
+            &[9],
+        ),
+        spec(
+            8,
+            line((-30.0, 99.0), (0.0, 103.5)),
+            line((-30.0, 95.5), (0.0, 100.0)),
+            &[],
+            &[9],
+        ),
+        spec(
+            9,
+            line((0.0, 103.5), (30.0, 103.5)),
+            line((0.0, 100.0), (30.0, 100.0)),
+            &[7, 8],
+            &[],
+        ),
+    ])
+    .expect("graph")
+}
+
+#[test]
+fn without_signs_the_rules_of_the_road_decide() {
+    let graph = uncontrolled();
+    let areas = conflict_areas(&graph, &Controls::default()).expect("areas");
+    check_geometry(&graph, &areas);
+    // 2 comes from 1's right: 1 gives way.
+    assert_eq!(yielder(&areas, 1, 2), Some(1));
+    assert_eq!(find(&areas, 1, 2).basis, Basis::RightHandRule);
+    assert_eq!(find(&areas, 1, 2).kind, ConflictKind::Crossing);
+    // 4 comes from 2's right.
+    assert_eq!(yielder(&areas, 2, 4), Some(2));
+    // The left turn gives way to oncoming traffic, and to 2 (from its right) where they merge.
+    assert_eq!(yielder(&areas, 3, 4), Some(3));
+    assert_eq!(find(&areas, 3, 4).basis, Basis::LeftTurnYields);
+    assert_eq!(find(&areas, 2, 3).kind, ConflictKind::Merge);
+    assert_eq!(yielder(&areas, 2, 3), Some(3));
+    // The fork 1 / 3 and the lanes that follow each other are no conflict.
+    assert!(!areas
+        .iter()
+        .any(|c| c.lanelets == [LaneletId(1), LaneletId(3)]));
+    assert!(!areas.iter().any(|c| c.lanelets.contains(&LaneletId(5))));
+    // The shallow merge: they take turns.
+    let zip = find(&areas, 7, 8);
+    assert_eq!(
+        (zip.kind, zip.precedence, zip.basis),
+        (ConflictKind::Merge, Precedence::Alternate, Basis::Zipper)
+    );
+    assert_eq!(zip.gives_way(LaneletId(7)), Some(false));
+}
+
+#[test]
+fn posted_signs_override_the_rules_of_the_road() {
+    let graph = uncontrolled();
+    let mut controls = Controls::default();
+    controls.posted.insert(LaneletId(2), Control::Stop);
+    controls.posted.insert(LaneletId(1), Control::Priority);
+    let areas = conflict_areas(&graph, &controls).expect("areas");
+    assert_eq!(yielder(&areas, 1, 2), Some(2));
+    assert_eq!(find(&areas, 1, 2).basis, Basis::Posted);
+    // The left turn takes its rules from the approach it forks from.
+    controls.posted.insert(LaneletId(5), Control::Signal);
+    let areas = conflict_areas(&graph, &controls).expect("areas");
+    let c = find(&areas, 3, 4);
+    assert_eq!(
+        c.approaches,
+        [LaneletId(3), LaneletId(4)].map(|l| if l == LaneletId(3) { LaneletId(5) } else { l })
+    );
+    assert_eq!((c.precedence, c.basis), (Precedence::Signal, Basis::Signal));
+    assert_eq!(c.gives_way(LaneletId(3)), None);
+}
+
+#[test]
+fn a_map_too_dense_to_compare_is_refused() {
+    // 600 lanelets on top of each other: every box meets every other.
+    let specs = (0..600)
+        .map(|k| {
+            let y = k as f64 * 0.001;
+            spec(
+                k + 1,
+                line((0.0, y + 3.5), (30.0, y + 3.5)),
+                line((0.0, y), (30.0, y)),
+                &[],
+                &[],
+            )
+        })
+        .collect();
+    let graph = LaneGraph::new(specs).expect("graph");
+    let err = conflict_areas(&graph, &Controls::default()).unwrap_err();
+    assert!(err.to_string().contains("more than 512"), "{err}");
+}
