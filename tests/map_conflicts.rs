@@ -309,3 +309,45 @@ fn a_map_too_dense_to_compare_is_refused() {
     let err = conflict_areas(&graph, &Controls::default()).unwrap_err();
     assert!(err.to_string().contains("more than 512"), "{err}");
 }
+
+mod arbitrary_graphs {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn points() -> impl Strategy<Value = Vec<Point2<f64>>> {
+        prop::collection::vec((-40.0..40.0f64, -40.0..40.0f64), 2..8)
+            .prop_map(|v| v.into_iter().map(|(x, y)| Point2::new(x, y)).collect())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        /// Any lane graph the checks let through (crossing, folded, zero-width lanelets with
+        /// random references) gives conflict areas or a typed error, never a panic, and every
+        /// span lies on its lanelet.
+        #[test]
+        fn any_graph_gives_areas_without_panic(
+            lanelets in prop::collection::vec((points(), points(), 0..6i64, 0..6i64), 1..6)
+        ) {
+            let n = lanelets.len() as i64;
+            let specs = lanelets
+                .into_iter()
+                .enumerate()
+                .map(|(k, (l, r, p, s))| {
+                    let id = k as i64 + 1;
+                    let refs = |x: i64| if x >= 1 && x <= n && x != id { vec![x] } else { vec![] };
+                    spec(id, l, r, &refs(p), &refs(s))
+                })
+                .collect();
+            if let Ok(graph) = LaneGraph::new(specs) {
+                if let Ok(areas) = conflict_areas(&graph, &Controls::default()) {
+                    for c in &areas {
+                        for (id, (from, to)) in c.lanelets.iter().zip(c.spans) {
+                            let len = graph.get(*id).expect("lanelet").length();
+                            prop_assert!(0.0 <= from && from <= to && to <= len + 1e-9);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
