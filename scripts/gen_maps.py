@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the road maps in params/maps/ in two formats, Lanelet2 OSM (local_x/local_y) and
 CommonRoad 2020a XML, from one description of each map, so that both formats hold the same
-lanelets with the same ids.
+lanelets with the same ids; and the paper's highway and the T-junction in OpenDRIVE 1.6 too,
+from the same parameters (OpenDRIVE's ids are its roads' and lanes').
 
 Deterministic: the same run writes the same bytes. Standard library only.
 
@@ -237,6 +238,167 @@ def t_junction():
     return m
 
 
+# --- OpenDRIVE ---------------------------------------------------------------------------
+# The same roads as OpenDRIVE 1.6 (reference lines, lane sections, junctions), written from
+# the same parameters as the lanelets above rather than from the lanelets: OpenDRIVE
+# describes a road by its reference line and lane widths. Right-hand traffic: lanes with
+# negative ids drive along the reference line.
+
+
+class XRoad:
+    """One OpenDRIVE road: a list of planView geometries (x, y, hdg, length, curvature) and
+    lane sections (s, left lanes, right lanes), each lane (id, width, speed km/h, links)."""
+
+    def __init__(self, rid, geometry, sections, junction="-1", pred=None, succ=None,
+                 signals=()):
+        self.id = rid
+        self.geometry = geometry
+        self.sections = sections
+        self.junction = junction
+        self.pred = pred  # (elementType, id, contactPoint or None)
+        self.succ = succ
+        self.signals = signals  # (id, s, t, type, orientation, lane)
+
+    def length(self):
+        return sum(g[3] for g in self.geometry)
+
+
+def xfmt(v):
+    """OpenDRIVE numbers: headings and lengths to 1e-9 (an angle of 4 decimals would move a
+    road's far end by a millimetre)."""
+    s = "%.9f" % v
+    return "0" if float(s) == 0 else s.rstrip("0").rstrip(".")
+
+
+def xodr_text(name, roads, junctions):
+    out = ['<?xml version="1.0" encoding="UTF-8"?>', "<OpenDRIVE>",
+           '  <header revMajor="1" revMinor="6" name="%s" version="1"/>' % name]
+
+    def link(tag, target):
+        if target is None:
+            return ""
+        kind, eid, contact = target
+        cp = ' contactPoint="%s"' % contact if contact else ""
+        return '      <%s elementType="%s" elementId="%s"%s/>' % (tag, kind, eid, cp)
+
+    for r in roads:
+        out.append('  <road name="%s" length="%s" id="%s" junction="%s">'
+                   % (r.id, xfmt(r.length()), r.id, r.junction))
+        links = [x for x in (link("predecessor", r.pred), link("successor", r.succ)) if x]
+        if links:
+            out.append("    <link>")
+            out.extend(links)
+            out.append("    </link>")
+        out.append("    <planView>")
+        s = 0.0
+        for (x, y, hdg, length, k) in r.geometry:
+            shape = "<line/>" if k == 0 else '<arc curvature="%s"/>' % xfmt(k)
+            out.append('      <geometry s="%s" x="%s" y="%s" hdg="%s" length="%s">%s</geometry>'
+                       % (xfmt(s), xfmt(x), xfmt(y), xfmt(hdg), xfmt(length), shape))
+            s += length
+        out.append("    </planView>")
+        out.append("    <lanes>")
+        for (s0, left, right) in r.sections:
+            out.append('      <laneSection s="%s">' % xfmt(s0))
+            for side, lanes in (("left", left), ("right", right)):
+                if not lanes:
+                    continue
+                out.append("        <%s>" % side)
+                for (lid, width, speed, pred, succ) in lanes:
+                    out.append('          <lane id="%d" type="driving" level="false">' % lid)
+                    ends = [('<predecessor id="%d"/>' % pred) if pred is not None else "",
+                            ('<successor id="%d"/>' % succ) if succ is not None else ""]
+                    if any(ends):
+                        out.append("            <link>%s</link>" % "".join(ends))
+                    out.append('            <width sOffset="0" a="%s" b="0" c="0" d="0"/>'
+                               % xfmt(width))
+                    out.append('            <speed sOffset="0" max="%d" unit="km/h"/>' % speed)
+                    out.append("          </lane>")
+                out.append("        </%s>" % side)
+            out.append('        <center><lane id="0" type="none" level="false"/></center>')
+            out.append("      </laneSection>")
+        out.append("    </lanes>")
+        if r.signals:
+            out.append("    <signals>")
+            for (sid, s_at, t, kind, orientation, lane) in r.signals:
+                out.append('      <signal id="%s" s="%s" t="%s" dynamic="no" orientation="%s" '
+                           'country="DE" type="%s" subtype="-1">'
+                           % (sid, xfmt(s_at), xfmt(t), orientation, kind))
+                out.append('        <validity fromLane="%d" toLane="%d"/>' % (lane, lane))
+                out.append("      </signal>")
+            out.append("    </signals>")
+        out.append("  </road>")
+    for (jid, connections) in junctions:
+        out.append('  <junction id="%s" name="%s">' % (jid, jid))
+        for k, (incoming, connecting, contact, lane_links) in enumerate(connections):
+            out.append('    <connection id="%d" incomingRoad="%s" connectingRoad="%s" '
+                       'contactPoint="%s">' % (k, incoming, connecting, contact))
+            for (a, b) in lane_links:
+                out.append('      <laneLink from="%d" to="%d"/>' % (a, b))
+            out.append("    </connection>")
+        out.append("  </junction>")
+    out.append("</OpenDRIVE>")
+    return "\n".join(out) + "\n"
+
+
+def paper_highway_xodr():
+    """One road along +x with its reference line on the left edge (y = 15): lanes -1 (the
+    leftmost, lanelets 3xx) to -3 (the rightmost, 1xx), 5 m, in ten 100 m lane sections."""
+    w, seg, n_seg = 5.0, 100.0, 10
+    sections = []
+    for j in range(n_seg):
+        right = [(-k, w, 130, -k if j > 0 else None, -k if j < n_seg - 1 else None)
+                 for k in (1, 2, 3)]
+        sections.append((j * seg, [], right))
+    road = XRoad(1, [(0.0, 3 * w, 0.0, n_seg * seg, 0.0)], sections)
+    return xodr_text("paper_highway", [road], [])
+
+
+def t_junction_xodr():
+    """The T-junction: arms 1 (west), 2 (east) and 3 (south, the side road, with a stop sign
+    at its end), each one lane each way about its reference line; junction 100 of connecting
+    roads 10 (straight on, both ways), 11 (31 right into 13 and 21 left into 32) and 12 (31
+    left into 23 and 11 right into 32), whose reference lines are the bounds the two turns
+    share."""
+    w, far, j = 3.5, 60.0, 10.0
+    h = math.pi / 2
+    both = lambda speed, pred_l, succ_l, pred_r, succ_r: (
+        [(1, w, speed, pred_l, succ_l)], [(-1, w, speed, pred_r, succ_r)])
+    arm_w = XRoad(1, [(-far, 0.0, 0.0, far - j, 0.0)],
+                  [(0.0,) + both(50, None, None, None, None)],
+                  succ=("junction", 100, None))
+    arm_e = XRoad(2, [(j, 0.0, 0.0, far - j, 0.0)],
+                  [(0.0,) + both(50, None, None, None, None)],
+                  pred=("junction", 100, None))
+    arm_s = XRoad(3, [(0.0, -far, h, far - j, 0.0)],
+                  [(0.0,) + both(30, None, None, None, None)],
+                  succ=("junction", 100, None),
+                  signals=[(901, far - j, -(w + 1.0), "206", "+", -1)])
+    straight_on = XRoad(10, [(-j, 0.0, 0.0, 2 * j, 0.0)],
+                        [(0.0,) + both(50, 1, 1, -1, -1)], junction="100",
+                        pred=("road", 1, "end"), succ=("road", 2, "start"))
+    quarter = j * h
+    # Two-way connecting roads along the turns' shared bounds: 11 carries 41 (lane -1) and
+    # 43 (lane 1, against its reference line), 12 carries 42 (lane -1) and 44 (lane 1).
+    turn = lambda rid, hdg_k, succ, succ_r, succ_l: XRoad(
+        rid, [(0.0, -j, h, quarter, hdg_k)], [(0.0,) + both(30, 1, succ_l, -1, succ_r)],
+        junction="100", pred=("road", 3, "end"), succ=succ)
+    roads = [
+        arm_w, arm_e, arm_s, straight_on,
+        turn(11, -1 / j, ("road", 2, "start"), -1, 1),
+        turn(12, 1 / j, ("road", 1, "end"), 1, -1),
+    ]
+    junction = (100, [
+        (1, 10, "start", [(-1, -1)]),
+        (2, 10, "end", [(1, 1)]),
+        (3, 11, "start", [(-1, -1)]),
+        (2, 11, "end", [(1, 1)]),
+        (3, 12, "start", [(-1, -1)]),
+        (1, 12, "end", [(-1, 1)]),
+    ])
+    return xodr_text("t_junction", roads, [junction])
+
+
 # --- writers -----------------------------------------------------------------------------
 
 def fmt(v):
@@ -427,6 +589,10 @@ def main():
         write_lanelet2(m, os.path.join(out_dir, m.name + ".osm"))
         write_commonroad(m, os.path.join(out_dir, m.name + ".xml"))
         print("%s: %d lanelets" % (m.name, len(m.lanelets)))
+    for name, make in (("paper_highway", paper_highway_xodr), ("t_junction", t_junction_xodr)):
+        with open(os.path.join(out_dir, name + ".xodr"), "w") as f:
+            f.write(make())
+        print("%s.xodr" % name)
 
 
 if __name__ == "__main__":

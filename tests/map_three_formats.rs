@@ -1,0 +1,116 @@
+//! One road, three formats: the paper's highway and the T-junction written in OpenDRIVE
+//! (`params/maps/*.xodr`, by `scripts/gen_maps.py` from the same parameters as the lanelets,
+//! not from them) read by the OpenDRIVE reader give the lane graph the CommonRoad and Lanelet2
+//! files give: OpenDRIVE's lanelets carry the reader's own ids (road, section, lane), so each is
+//! matched to the CommonRoad lanelet whose centreline starts and ends where its does, and then
+//! centrelines, widths, lengths, speed limits, stop lines, successors, predecessors and
+//! neighbours must agree.
+
+use pgame::map::opendrive::{self, OpenDriveOptions};
+use pgame::map::{commonroad, LaneGraph, LaneletId};
+use std::collections::HashMap;
+
+fn read(name: &str) -> String {
+    let p = format!("{}/params/maps/{name}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}"))
+}
+
+/// CommonRoad id of each OpenDRIVE lanelet, by the ends of their centrelines (within 2 cm).
+fn match_ids(cr: &LaneGraph, od: &LaneGraph, name: &str) -> HashMap<LaneletId, LaneletId> {
+    let mut map = HashMap::new();
+    for o in od.lanelets() {
+        let found: Vec<_> = cr
+            .lanelets()
+            .iter()
+            .filter(|c| {
+                (c.centre.first() - o.centre.first()).norm() < 0.02
+                    && (c.centre.last() - o.centre.last()).norm() < 0.02
+            })
+            .collect();
+        assert_eq!(
+            found.len(),
+            1,
+            "{name}: OpenDRIVE lanelet {} matches {found:?}",
+            o.id
+        );
+        map.insert(o.id, found[0].id);
+    }
+    assert_eq!(map.len(), cr.lanelets().len(), "{name}: every lanelet once");
+    map
+}
+
+fn same_graph(name: &str) {
+    let cr = commonroad::parse(&read(&format!("{name}.xml")))
+        .expect("CommonRoad")
+        .graph;
+    let od = opendrive::parse(
+        &read(&format!("{name}.xodr")),
+        &OpenDriveOptions {
+            step: 0.5,
+            ..OpenDriveOptions::default()
+        },
+    )
+    .expect("OpenDRIVE")
+    .graph;
+    let ids = match_ids(&cr, &od, name);
+    let mapped = |v: &[LaneletId]| {
+        let mut v: Vec<_> = v.iter().map(|i| ids[i]).collect();
+        v.sort();
+        v
+    };
+    for o in od.lanelets() {
+        let c = cr.get(ids[&o.id]).expect("matched");
+        let what = format!("{name}: {} (CommonRoad {})", o.id, c.id);
+        assert!((o.length() - c.length()).abs() < 0.05, "{what}: length");
+        for f in [0.1, 0.5, 0.9] {
+            let (po, _) = o.centre.at(f * o.length());
+            let (pc, _) = c.centre.at(f * c.length());
+            assert!(
+                (po - pc).norm() < 0.05,
+                "{what}: centre at {f}: {po} vs {pc}"
+            );
+            let (wo, wc) = (o.width_at(f * o.length()), c.width_at(f * c.length()));
+            assert!((wo - wc).abs() < 0.02, "{what}: width {wo} vs {wc}");
+        }
+        let mut succ = c.successors.clone();
+        succ.sort();
+        assert_eq!(mapped(&o.successors), succ, "{what}: successors");
+        let mut pred = c.predecessors.clone();
+        pred.sort();
+        assert_eq!(mapped(&o.predecessors), pred, "{what}: predecessors");
+        for (side, a, b) in [
+            ("left", o.left_neighbour, c.left_neighbour),
+            ("right", o.right_neighbour, c.right_neighbour),
+        ] {
+            let a = a.map(|n| (ids[&n.id], n.same_direction));
+            let b = b.map(|n| (n.id, n.same_direction));
+            assert_eq!(a, b, "{what}: {side} neighbour");
+        }
+        // The stop sign at the side road's end gives its stop line.
+        match (o.stop_line, c.stop_line) {
+            (Some(a), Some(b)) => {
+                let mid =
+                    |l: [pgame::road::geometry::Point2<f64>; 2]| (l[0].coords + l[1].coords) / 2.0;
+                assert!(
+                    (mid(a) - mid(b)).norm() < 0.5,
+                    "{what}: stop line {a:?} vs {b:?}"
+                );
+            }
+            (a, b) => assert_eq!(a.is_some(), b.is_some(), "{what}: stop line {a:?} vs {b:?}"),
+        }
+        match (o.speed_limit, c.speed_limit) {
+            (Some(a), Some(b)) => assert!((a - b).abs() < 0.01, "{what}: limit {a} vs {b}"),
+            (a, b) => assert_eq!(a.is_some(), b.is_some(), "{what}: limit {a:?} vs {b:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_paper_highway_reads_the_same_in_opendrive() {
+    same_graph("paper_highway");
+}
+
+#[test]
+fn the_t_junction_reads_the_same_in_opendrive() {
+    same_graph("t_junction");
+}
