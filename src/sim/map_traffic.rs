@@ -500,6 +500,7 @@ pub fn on_map(
                 y: corridor.origin.1,
                 heading: corridor.origin.2,
             },
+            map: None,
         }),
         vehicles,
     };

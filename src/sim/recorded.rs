@@ -383,6 +383,7 @@ pub fn from_commonroad(
                 y: corridor.origin.1,
                 heading: corridor.origin.2,
             },
+            map: None,
         }),
         vehicles,
     };

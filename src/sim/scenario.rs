@@ -115,6 +115,23 @@ pub struct HighwaySpec {
     /// map's route ([`crate::map::Corridor`]) starts wherever the map puts it.
     #[serde(skip_serializing_if = "RoadOrigin::is_zero")]
     pub origin: RoadOrigin,
+    /// The road as the carriageway of a map's route instead: [`Scenario::parse_in`] reads
+    /// the map and sets `lanes`, `lane_width`, `segments` and `origin` from the route's
+    /// corridor (which the file must then leave out).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub map: Option<MapRoadSpec>,
+}
+
+/// A highway taken from a map: the carriageway of the shortest route between two points.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapRoadSpec {
+    /// The map file (`.xml` CommonRoad, `.osm` Lanelet2, `.xodr` OpenDRIVE), relative to the
+    /// scenario file.
+    pub file: String,
+    /// Points (x, y) in map coordinates on the route's first and last lanelets.
+    pub start: [f64; 2],
+    pub goal: [f64; 2],
 }
 
 /// Start of a highway's right edge: position, m, and heading, rad (counter-clockwise from +x).
@@ -142,6 +159,7 @@ impl Default for HighwaySpec {
                 curvature: 0.0,
             }],
             origin: RoadOrigin::default(),
+            map: None,
         }
     }
 }
@@ -370,6 +388,7 @@ impl Scenario {
         let mut sc: Scenario =
             serde_saphyr::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
         sc.read_replay_files(base)?;
+        sc.read_map_file(base)?;
         sc.validate()?;
         Ok(sc)
     }
@@ -391,6 +410,82 @@ impl Scenario {
                     })?;
             }
         }
+        Ok(())
+    }
+
+    /// With `road: highway: map:`, reads the map (relative to `base`, else to the working
+    /// directory) and sets the highway from its route's corridor. The map's road must follow
+    /// the route to its goal: a route the corridor cuts short is refused.
+    pub fn read_map_file(&mut self, base: Option<&std::path::Path>) -> Result<(), ScenarioError> {
+        let RoadSpec::Highway(h) = &mut self.road else {
+            return Ok(());
+        };
+        let Some(spec) = h.map.clone() else {
+            return Ok(());
+        };
+        let invalid = |reason: String| ScenarioError::Invalid {
+            field: "road.highway.map".into(),
+            reason,
+        };
+        let drawn = HighwaySpec {
+            map: None,
+            ..h.clone()
+        };
+        let path = match base {
+            Some(b) => b.join(&spec.file),
+            None => std::path::PathBuf::from(&spec.file),
+        };
+        let text = std::fs::read_to_string(&path).map_err(|e| ScenarioError::Io {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        let graph = crate::map::parse_by_extension(ext, &text)
+            .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
+        let at = |p: [f64; 2], what: &str| {
+            graph
+                .locate(crate::road::geometry::Point2::new(p[0], p[1]), None, 1.0)
+                .map(|m| m.lanelet)
+                .ok_or_else(|| invalid(format!("the {what} {p:?} lies on no lanelet of the map")))
+        };
+        let (from, to) = (at(spec.start, "start")?, at(spec.goal, "goal")?);
+        let route = graph
+            .shortest_route(from, to, 50.0)
+            .ok_or_else(|| invalid(format!("lanelet {to} cannot be reached from {from}")))?;
+        let corridor = crate::map::Corridor::along(&graph, &route)
+            .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
+        if let Some(cut) = corridor.truncated_at {
+            return Err(invalid(format!(
+                "the map's carriageway does not follow the route past lanelet {cut}"
+            )));
+        }
+        let resolved = HighwaySpec {
+            lanes: corridor.lanes,
+            lane_width: corridor.lane_width,
+            segments: corridor.segments.clone(),
+            origin: RoadOrigin {
+                x: corridor.origin.0,
+                y: corridor.origin.1,
+                heading: corridor.origin.2,
+            },
+            map: None,
+        };
+        // The scenario a run writes (`scenario.yaml`) holds both the map and what it gave.
+        if drawn != HighwaySpec::default() && drawn != resolved {
+            return Err(invalid(
+                "a highway from a map takes its lanes, lane width, segments and origin from the map: leave them out"
+                    .into(),
+            ));
+        }
+        // The scenario keeps the map's full path: the `scenario.yaml` a run writes elsewhere
+        // still names it.
+        let file = std::fs::canonicalize(&path)
+            .map(|p| p.display().to_string())
+            .unwrap_or(spec.file);
+        *h = HighwaySpec {
+            map: Some(MapRoadSpec { file, ..spec }),
+            ..resolved
+        };
         Ok(())
     }
 
