@@ -125,6 +125,39 @@ def paper_highway():
     return m
 
 
+# --- paper_curved ------------------------------------------------------------------------
+
+def paper_curved():
+    """Scenario 4's road: 3 lanes of 5 m whose right edge runs 60 m along +x from the origin,
+    then curves left on a radius of 500 m for 1500 m."""
+    m = Map("paper_curved", ["highway", "multi_lane", "curved"],
+            "The paper's scenario 4 road: 3 lanes of 5 m; the right edge runs 60 m straight "
+            "along +x from the origin, then curves left with radius 500 m for 1500 m. "
+            "Lanelets break at 0, 60, 160, ..., 1560 m of the right edge; lane 1 (ids "
+            "101-116) is the rightmost, lane 3 (301-316) the leftmost; 130 km/h.")
+    w, straight_len, r, arc_len = 5.0, 60.0, 500.0, 1500.0
+    breaks = [0.0, straight_len] + [straight_len + 100.0 * k for k in range(1, 16)]
+
+    def at(s, d):
+        if s <= straight_len:
+            return (s, d)
+        h = (s - straight_len) / r
+        ex, ey = straight_len + r * math.sin(h), r - r * math.cos(h)
+        return (ex - d * math.sin(h), ey + d * math.cos(h))
+
+    for lane in range(3):
+        for j in range(len(breaks) - 1):
+            s0, s1 = breaks[j], breaks[j + 1]
+            n = max(1, int(round((s1 - s0) / 5.0)))
+            st = [s0 + (s1 - s0) * k / n for k in range(n + 1)]
+            right = [at(x, lane * w) for x in st]
+            left = [at(x, (lane + 1) * w) for x in st]
+            m.add(Lanelet(100 * (lane + 1) + j + 1, left, right, "highway", 130,
+                          left_marking="solid" if lane == 2 else "dashed",
+                          right_marking="solid" if lane == 0 else "dashed"))
+    return m
+
+
 # --- motorway_ramps ----------------------------------------------------------------------
 
 R_MOTORWAY = 1500.0
@@ -583,7 +616,7 @@ def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "params", "maps")
     os.makedirs(out_dir, exist_ok=True)
-    for make in (paper_highway, motorway_ramps, t_junction):
+    for make in (paper_highway, paper_curved, motorway_ramps, t_junction):
         m = make()
         m.derive_topology()
         write_lanelet2(m, os.path.join(out_dir, m.name + ".osm"))

@@ -7,7 +7,12 @@
 use pgame::map::lanelet2::{self, Lanelet2Options};
 use pgame::map::{commonroad, LaneGraph, Lanelet};
 
-const MAPS: [&str; 3] = ["paper_highway", "motorway_ramps", "t_junction"];
+const MAPS: [&str; 4] = [
+    "paper_highway",
+    "paper_curved",
+    "motorway_ramps",
+    "t_junction",
+];
 
 fn read(name: &str, ext: &str) -> String {
     let p = format!("{}/params/maps/{name}.{ext}", env!("CARGO_MANIFEST_DIR"));

@@ -308,7 +308,12 @@ fn the_t_junction_gives_way_on_the_side_road() {
 /// and neighbours as the Lanelet2 files read here.
 #[test]
 fn the_written_maps_agree_in_both_formats() {
-    for name in ["paper_highway", "motorway_ramps", "t_junction"] {
+    for name in [
+        "paper_highway",
+        "paper_curved",
+        "motorway_ramps",
+        "t_junction",
+    ] {
         let map = read(&format!("params/maps/{name}.osm"));
         let path = format!("{}/params/maps/{name}.xml", env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(&path).unwrap();

@@ -103,7 +103,19 @@ fn scenario_3_follows_vehicle_3_overtakes_vehicle_2_and_returns_to_lane_1() {
 
 #[test]
 fn scenario_4_is_scenario_1_on_a_curved_road() {
-    let (sc, ep) = run("lane_change_4");
+    scenario_4_checks("lane_change_4");
+}
+
+/// Scenario 4 on the lane-graph version of its road (`params/maps/paper_curved.osm`, fitted as
+/// a corridor of lines and arcs within 1 cm): the same behaviour (docs/maps.md says by how much
+/// the run differs from the drawn road's).
+#[test]
+fn scenario_4_on_its_map_behaves_as_on_the_drawn_road() {
+    scenario_4_checks("lane_change_4_map");
+}
+
+fn scenario_4_checks(name: &str) {
+    let (sc, ep) = run(name);
     check_common(&sc, &ep);
     let s = ep.summary();
     assert_eq!(lanes(&s.ego_lane_changes), vec![(1, 2)]);
