@@ -5,7 +5,8 @@
 # params/scenarios/ with three ego plants (the lane driver; the command plant; the command
 # plant with 0.1 s latency and another wheelbase), and small runs of Tables I-III and the
 # highway study; then compares every output file. Wall-clock fields (decision and solve
-# times, timing.json) are left out of the comparison; everything else must be equal.
+# times, timing.json) and the binaries' names in a study's manifest.json (commit, command)
+# are left out of the comparison; everything else must be equal.
 # Prints one line per differing file and exits 1 if there is any.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -63,7 +64,12 @@ def load(path):
     if path.endswith("timing.json"):
         return None
     if path.endswith(".json"):
-        return strip_json(json.load(open(path)))
+        data = strip_json(json.load(open(path)))
+        if path.endswith("manifest.json"):
+            # A study's manifest names the binary (its path, its commit): they differ by design.
+            for key in ("commit", "command"):
+                data.pop(key, None)
+        return data
     if path.endswith(".csv"):
         rows = list(csv.reader(open(path)))
         if not rows:
