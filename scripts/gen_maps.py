@@ -432,6 +432,63 @@ def t_junction_xodr():
     return xodr_text("t_junction", roads, [junction])
 
 
+# --- four_arm --------------------------------------------------------------------------
+
+def four_arm():
+    """A 4-arm junction without signs, two 3.5 m lanes each way on every arm."""
+    m = Map("four_arm", ["urban", "intersection", "turn_left", "turn_right"],
+            "A 4-arm junction without signs or lights (right before left), centred at the "
+            "origin; every arm has two 3.5 m lanes each way and runs from 14.25 m to 60 m from "
+            "the centre. Arms k = 1 (south), 2 (east), 3 (north), 4 (west), each the south arm "
+            "turned by (k - 1) quarter turns: 100 k + 1 / + 2 the outer / inner incoming "
+            "lane, + 3 / + 4 the outer / inner outgoing lane; in the junction 100 k + 11 / + 12 "
+            "straight on from the outer / inner lane, + 21 the left turn (inner lane to "
+            "inner lane, radius 13 m with 3 m straight at either end), + 22 the right turn "
+            "(outer to outer, radius 9 m). 50 km/h on the arms, 30 km/h in the junction.")
+    w, far, jb = 3.5, 60.0, 14.25
+    h = math.pi / 2
+
+    def turned(points, k):
+        c, s_ = [(1, 0), (0, 1), (-1, 0), (0, -1)][k]
+        return [(c * x - s_ * y, s_ * x + c * y) for x, y in points]
+
+    def chain(*parts):
+        out = []
+        for p in parts:
+            out.extend(p if not out else p[1:])
+        return out
+
+    for k in range(4):
+        base = 100 * (k + 1)
+        arm = lambda lid, left, right, speed, kind="road", cr="urban": m.add(
+            Lanelet(lid, turned(left, k), turned(right, k), kind, speed,
+                    left_marking="dashed", right_marking="solid", cr_type=cr))
+        # Incoming (northbound on the south arm), outer then inner.
+        arm(base + 1, straight((w, -far), (w, -jb), 5), straight((2 * w, -far), (2 * w, -jb), 5), 50)
+        arm(base + 2, straight((0, -far), (0, -jb), 5), straight((w, -far), (w, -jb), 5), 50)
+        # Outgoing (southbound), outer then inner.
+        arm(base + 3, straight((-w, -jb), (-w, -far), 5), straight((-2 * w, -jb), (-2 * w, -far), 5), 50)
+        arm(base + 4, straight((0, -jb), (0, -far), 5), straight((-w, -jb), (-w, -far), 5), 50)
+        cr = "intersection"
+        arm(base + 11, straight((w, -jb), (w, jb), 10), straight((2 * w, -jb), (2 * w, jb), 10), 30, cr=cr)
+        arm(base + 12, straight((0, -jb), (0, jb), 10), straight((w, -jb), (w, jb), 10), 30, cr=cr)
+        # Left turn: 3 m straight, a quarter circle of radius 13 m about (-11.25, -11.25), 3 m.
+        c = -jb + 3.0
+        arm(base + 21,
+            chain(straight((0, -jb), (0, c)), arc(c, c, -c, 0, h), straight((c, 0), (-jb, 0))),
+            chain(straight((w, -jb), (w, c)), arc(c, c, w - c, 0, h), straight((c, w), (-jb, w))),
+            30, cr=cr)
+        # Right turn: a quarter circle of radius 9 m about (14.25, -14.25).
+        arm(base + 22, arc(jb, -jb, jb - w, math.pi, h), arc(jb, -jb, jb - 2 * w, math.pi, h),
+            30, cr=cr)
+    m.intersections.append([
+        ([100 * (k + 1) + 1, 100 * (k + 1) + 2], [100 * (k + 1) + 22],
+         [100 * (k + 1) + 11, 100 * (k + 1) + 12], [100 * (k + 1) + 21])
+        for k in range(4)
+    ])
+    return m
+
+
 # --- writers -----------------------------------------------------------------------------
 
 def fmt(v):
@@ -616,7 +673,7 @@ def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "params", "maps")
     os.makedirs(out_dir, exist_ok=True)
-    for make in (paper_highway, paper_curved, motorway_ramps, t_junction):
+    for make in (paper_highway, paper_curved, motorway_ramps, t_junction, four_arm):
         m = make()
         m.derive_topology()
         write_lanelet2(m, os.path.join(out_dir, m.name + ".osm"))

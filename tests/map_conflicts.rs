@@ -1,6 +1,7 @@
 //! Conflict areas and right of way on maps: the T-junction written here (CommonRoad, a
 //! priority road with a stop sign on the side road), Autoware's signalled intersection
-//! (Lanelet2, right-of-way elements), and an uncontrolled junction built lanelet by lanelet.
+//! (Lanelet2, right-of-way elements), the unsigned 4-arm junction written here (both formats),
+//! and an uncontrolled junction built lanelet by lanelet.
 
 use pgame::map::conflict::{
     conflict_areas, Basis, ConflictArea, ConflictKind, Control, Controls, Precedence,
@@ -132,6 +133,56 @@ fn autoware_right_of_way_elements_decide_their_conflicts() {
         }
     }
     assert!(checked >= 10, "only {checked} right-of-way pairs meet");
+}
+
+#[test]
+fn the_unsigned_four_arm_junction_is_right_before_left_in_both_formats() {
+    let read_map = |ext: &str| {
+        let (graph, controls) =
+            pgame::map::parse_with_controls(ext, &read(&format!("params/maps/four_arm.{ext}")))
+                .expect("map");
+        let areas = conflict_areas(&graph, &controls).expect("areas");
+        check_geometry(&graph, &areas);
+        areas
+    };
+    let (l2, cr) = (read_map("osm"), read_map("xml"));
+    assert_eq!(
+        l2.iter()
+            .map(|c| (c.lanelets, c.kind, c.precedence, c.basis))
+            .collect::<Vec<_>>(),
+        cr.iter()
+            .map(|c| (c.lanelets, c.kind, c.precedence, c.basis))
+            .collect::<Vec<_>>(),
+        "the Lanelet2 and CommonRoad files give the same areas and rules"
+    );
+    let areas = cr;
+    // 44 areas, 11 per arm by symmetry; no sign anywhere.
+    assert_eq!(areas.len(), 44);
+    assert!(areas
+        .iter()
+        .all(|c| matches!(c.basis, Basis::RightHandRule | Basis::LeftTurnYields)));
+    // Arm k's lanelets are 100 k + ...: 11 / 12 straight on, 21 left, 22 right; 1 south,
+    // 2 east, 3 north, 4 west. From the south, the east is on the right.
+    assert_eq!(yielder(&areas, 111, 211), Some(111));
+    assert_eq!(yielder(&areas, 112, 411), Some(411));
+    // Left turns give way to oncoming traffic; the right turn from the east into the north
+    // arm goes before the straight on from the south that merges with it.
+    assert_eq!(yielder(&areas, 121, 311), Some(121));
+    assert_eq!(yielder(&areas, 111, 321), Some(321));
+    assert_eq!(find(&areas, 111, 222).kind, ConflictKind::Merge);
+    assert_eq!(yielder(&areas, 111, 222), Some(111));
+    // The same rules at every arm: the areas of arm 2 are arm 1's turned a quarter.
+    let turned = |id: i64| {
+        let (arm, lane) = (id / 100, id % 100);
+        (arm % 4 + 1) * 100 + lane
+    };
+    for c in areas.iter().filter(|c| c.lanelets[0].0 / 100 == 1) {
+        let [a, b] = c.lanelets.map(|l| turned(l.0));
+        let t = find(&areas, a, b);
+        let yields = |area: &ConflictArea, id: i64| area.gives_way(LaneletId(id));
+        assert_eq!(yields(c, c.lanelets[0].0), yields(t, a), "{c:?} / {t:?}");
+        assert_eq!(c.kind, t.kind);
+    }
 }
 
 fn line(a: (f64, f64), b: (f64, f64)) -> Vec<Point2<f64>> {

@@ -7,11 +7,12 @@
 use pgame::map::lanelet2::{self, Lanelet2Options};
 use pgame::map::{commonroad, LaneGraph, Lanelet};
 
-const MAPS: [&str; 4] = [
+const MAPS: [&str; 5] = [
     "paper_highway",
     "paper_curved",
     "motorway_ramps",
     "t_junction",
+    "four_arm",
 ];
 
 fn read(name: &str, ext: &str) -> String {

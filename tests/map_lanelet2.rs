@@ -313,6 +313,7 @@ fn the_written_maps_agree_in_both_formats() {
         "paper_curved",
         "motorway_ramps",
         "t_junction",
+        "four_arm",
     ] {
         let map = read(&format!("params/maps/{name}.osm"));
         let path = format!("{}/params/maps/{name}.xml", env!("CARGO_MANIFEST_DIR"));
