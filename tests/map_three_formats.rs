@@ -114,3 +114,45 @@ fn the_paper_highway_reads_the_same_in_opendrive() {
 fn the_t_junction_reads_the_same_in_opendrive() {
     same_graph("t_junction");
 }
+
+/// The T-junction's conflict areas and who gives way in each are the same from its OpenDRIVE
+/// file (the stop sign a `206` signal on the side road) as from its CommonRoad file (a stop
+/// sign and priority-road signs).
+#[test]
+fn the_t_junction_gives_way_alike_in_opendrive() {
+    use pgame::map::conflict::{conflict_areas, Controls};
+    let cr = commonroad::parse(&read("t_junction.xml")).expect("CommonRoad");
+    let od = opendrive::parse(&read("t_junction.xodr"), &OpenDriveOptions::default())
+        .expect("OpenDRIVE");
+    let ids = match_ids(&cr.graph, &od.graph, "t_junction");
+    let summary = |areas: Vec<pgame::map::conflict::ConflictArea>,
+                   rename: &dyn Fn(LaneletId) -> LaneletId| {
+        let mut v: Vec<_> = areas
+            .iter()
+            .map(|c| {
+                let [a, b] = c.lanelets.map(rename);
+                let yields: Vec<_> = c
+                    .lanelets
+                    .iter()
+                    .filter(|&&l| c.gives_way(l) == Some(true))
+                    .map(|&l| rename(l))
+                    .collect();
+                ([a.min(b), a.max(b)], c.kind, yields, c.basis)
+            })
+            .collect();
+        v.sort_by_key(|x| x.0);
+        v
+    };
+    let from_cr = summary(
+        conflict_areas(&cr.graph, &Controls::from_commonroad(&cr)).expect("areas"),
+        &|l| l,
+    );
+    let od_controls = Controls::from_opendrive(&od);
+    assert_eq!(od_controls.posted.len(), 1, "{:?}", od_controls.posted);
+    let from_od = summary(
+        conflict_areas(&od.graph, &od_controls).expect("areas"),
+        &|l| ids[&l],
+    );
+    assert_eq!(from_cr.len(), 6);
+    assert_eq!(from_od, from_cr);
+}

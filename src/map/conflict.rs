@@ -11,13 +11,14 @@
 //!
 //! Who gives way is taken from the map's rules where it has them ([`Controls`]: posted signs,
 //! Lanelet2 `right_of_way` elements, CommonRoad intersections' `isLeftOf`, traffic lights,
-//! all-way stops), looked up on each lanelet or the approach it comes from; else from the
+//! all-way stops, OpenDRIVE signals), looked up on each lanelet or the approach it comes from; else from the
 //! rules of the road for uncontrolled junctions: a left turn gives way to oncoming traffic,
 //! otherwise traffic from the right goes first, and lanes that merge at a shallow angle take
 //! turns. [`Basis`] says which rule decided, so that a decision can be explained.
 
 use super::commonroad::Scenario as CommonRoadScenario;
 use super::lanelet2::{Lanelet2Map, RegulatoryElement};
+use super::opendrive::{OpenDriveMap, SignalRole};
 use super::{LaneGraph, Lanelet, LaneletId};
 use crate::road::geometry::{heading_vector, wrap_angle, Point2, Vector2};
 use std::collections::{HashMap, HashSet};
@@ -165,6 +166,27 @@ impl Controls {
                     for &b in &right.lanelets {
                         c.gives_way.insert((a, b));
                     }
+                }
+            }
+        }
+        c
+    }
+
+    /// The rules an OpenDRIVE map's signals state on the lanelets they apply to: traffic
+    /// lights, stop signs (206, R1-1), give-way signs (205, R1-2) and priority-road signs
+    /// (306). Junction priorities (`<priority>`) are not read.
+    pub fn from_opendrive(map: &OpenDriveMap) -> Self {
+        let mut c = Self::default();
+        for signal in &map.signals {
+            let control = match signal.role {
+                SignalRole::TrafficLight => Some(Control::Signal),
+                SignalRole::Stop => Some(Control::Stop),
+                SignalRole::GiveWay => Some(Control::Yield),
+                _ => sign_control(&signal.kind).filter(|c| *c == Control::Priority),
+            };
+            if let Some(control) = control {
+                for &l in &signal.lanelets {
+                    c.post(l, control);
                 }
             }
         }

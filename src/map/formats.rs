@@ -29,8 +29,7 @@ pub fn parse_by_extension(extension: &str, text: &str) -> Result<LaneGraph, MapF
 }
 
 /// [`parse_by_extension`] with the map's traffic rules for its conflict areas
-/// ([`Controls::from_commonroad`], [`Controls::from_lanelet2`]). OpenDRIVE's signals and
-/// junction priorities are not read into rules: its junctions follow the rules of the road.
+/// ([`Controls::from_commonroad`], [`Controls::from_lanelet2`], [`Controls::from_opendrive`]).
 pub fn parse_with_controls(
     extension: &str,
     text: &str,
@@ -46,10 +45,11 @@ pub fn parse_with_controls(
             let controls = Controls::from_lanelet2(&map);
             (map.graph, controls)
         }
-        "xodr" => (
-            opendrive::parse(text, &opendrive::OpenDriveOptions::default())?.graph,
-            Controls::default(),
-        ),
+        "xodr" => {
+            let map = opendrive::parse(text, &opendrive::OpenDriveOptions::default())?;
+            let controls = Controls::from_opendrive(&map);
+            (map.graph, controls)
+        }
         other => return Err(MapFileError::UnknownFormat(other.to_string())),
     })
 }

@@ -177,6 +177,9 @@ pub struct Signal {
     pub role: SignalRole,
     /// Where it stands in the map's plane.
     pub position: Point2<f64>,
+    /// The lanelets it applies to: the kept lanes of its road's section at `s` that its
+    /// orientation (and its `validity` lanes, if any) name.
+    pub lanelets: Vec<LaneletId>,
 }
 
 /// Where a lanelet came from.
@@ -1135,10 +1138,9 @@ pub fn parse(text: &str, options: &OpenDriveOptions) -> Result<OpenDriveMap, Rea
             continue;
         };
         for n in children(group, "signal") {
-            let sig = read_signal(r, n)?;
-            if options.stop_lines && sig.role != SignalRole::Other {
-                place_stop_line(r, ri, &sig, n, &index, &mut specs)?;
-            }
+            let mut sig = read_signal(r, n)?;
+            let line = options.stop_lines && sig.role != SignalRole::Other;
+            sig.lanelets = apply_signal(r, ri, &sig, n, &index, &mut specs, line)?;
             signals.push(sig);
         }
     }
@@ -1245,26 +1247,29 @@ fn read_signal(r: &RoadData, n: Node) -> Result<Signal, ReadError> {
         dynamic,
         orientation: n.attribute("orientation").unwrap_or("none").to_string(),
         position: place(&pose, t),
+        lanelets: Vec::new(),
     })
 }
 
-/// A stop line across every kept lane the signal applies to (its orientation, and its
-/// `validity` lanes if it has any), at the signal's station.
-fn place_stop_line(
+/// The kept lanes the signal applies to (its orientation, and its `validity` lanes if it has
+/// any) at its station; with `place_line`, a stop line across each of them there.
+fn apply_signal(
     r: &RoadData,
     ri: usize,
     sig: &Signal,
     n: Node,
     index: &HashMap<Key, usize>,
     specs: &mut [LaneletSpec],
-) -> Result<(), ReadError> {
+    place_line: bool,
+) -> Result<Vec<LaneletId>, ReadError> {
+    let mut applied = Vec::new();
     let s = sig.s.clamp(0.0, r.road.length);
     let si = r
         .sections
         .partition_point(|sec| sec.s <= s + 1e-9)
         .saturating_sub(1);
     let Some(sec) = r.sections.get(si) else {
-        return Ok(());
+        return Ok(applied);
     };
     let mut valid = Vec::new();
     for v in children(n, "validity") {
@@ -1288,7 +1293,11 @@ fn place_stop_line(
             let Some(spec) = index.get(&(ri, si, l.id)).and_then(|&j| specs.get_mut(j)) else {
                 continue;
             };
-            if !applies || spec.stop_line.is_some() {
+            if !applies {
+                continue;
+            }
+            applied.push(spec.id);
+            if !place_line || spec.stop_line.is_some() {
                 continue;
             }
             let inner = place(&pose, ts.get(k).copied().unwrap_or(0.0));
@@ -1301,5 +1310,5 @@ fn place_stop_line(
             spec.stop_line = Some(if fwd { [hi, lo] } else { [lo, hi] });
         }
     }
-    Ok(())
+    Ok(applied)
 }
