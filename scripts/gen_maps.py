@@ -489,6 +489,77 @@ def four_arm():
     return m
 
 
+# --- roundabout --------------------------------------------------------------------------
+
+def bezier(p0, d0, p1, d1, n=16):
+    """A cubic from p0 leaving along unit d0 to p1 arriving along unit d1, n pieces; the
+    control points 0.45 and 0.2 of the chord along the tangents keep the turn near p1."""
+    dist = math.hypot(p1[0] - p0[0], p1[1] - p0[1])
+    k0, k1 = 0.45 * dist, 0.2 * dist
+    c0 = (p0[0] + k0 * d0[0], p0[1] + k0 * d0[1])
+    c1 = (p1[0] - k1 * d1[0], p1[1] - k1 * d1[1])
+    out = []
+    for i in range(n + 1):
+        t = i / n
+        a, b, c, d = (1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3
+        out.append((a * p0[0] + b * c0[0] + c * c1[0] + d * p1[0],
+                    a * p0[1] + b * c0[1] + c * c1[1] + d * p1[1]))
+    return out
+
+
+def roundabout():
+    """A single-lane roundabout: the ring (inner radius 12 m, outer 16 m) runs
+    counter-clockwise; four arms, one 3.5 m lane each way, give way to it."""
+    m = Map("roundabout", ["urban", "roundabout"],
+            "A single-lane roundabout centred at the origin: the ring between radii 12 and 16 m "
+            "runs counter-clockwise; arms k = 1 (south), 2 (east), 3 (north), 4 (west), one "
+            "3.5 m lane each way from 30 m to 70 m from the centre. On arm k: 100 k + 1 "
+            "incoming, + 2 outgoing, + 3 the entry onto the ring (30 degrees past the arm), "
+            "+ 4 the exit off it (30 degrees before the arm); the ring lanelet + 5 runs past "
+            "the arm (from its exit to its entry), + 6 on to the next arm's exit. Entries give "
+            "way to the ring (a give-way sign and line at the entry). 30 km/h.")
+    w, r_in, r_out, r0, far = 3.5, 12.0, 16.0, 30.0, 70.0
+    off = math.radians(30.0)
+
+    def turned(points, k):
+        c, s_ = [(1, 0), (0, 1), (-1, 0), (0, -1)][k]
+        return [(c * x - s_ * y, s_ * x + c * y) for x, y in points]
+
+    def ring(r, a0, a1):
+        return arc(0.0, 0.0, r, a0, a1, 12)
+
+    def on(r, a):
+        return (r * math.cos(a), r * math.sin(a))
+
+    def tangent(a):
+        return (-math.sin(a), math.cos(a))
+
+    south = -math.pi / 2
+    entry, exit_ = south + off, south - off
+    for k in range(4):
+        base = 100 * (k + 1)
+        add = lambda lid, left, right, kind="road": m.add(Lanelet(
+            lid, turned(left, k), turned(right, k), kind, 30, left_marking="dashed",
+            right_marking="solid", cr_type="urban"))
+        add(base + 1, straight((0, -far), (0, -r0), 4), straight((w, -far), (w, -r0), 4))
+        add(base + 2, straight((0, -r0), (0, -far), 4), straight((-w, -r0), (-w, -far), 4))
+        north = (0.0, 1.0)
+        entering = add(base + 3, bezier((0, -r0), north, on(r_in, entry), tangent(entry)),
+                       bezier((w, -r0), north, on(r_out, entry), tangent(entry)))
+        south_dir = (0.0, -1.0)
+        add(base + 4, bezier(on(r_in, exit_), tangent(exit_), (0, -r0), south_dir),
+            bezier(on(r_out, exit_), tangent(exit_), (-w, -r0), south_dir))
+        add(base + 5, ring(r_in, exit_, entry), ring(r_out, exit_, entry))
+        add(base + 6, ring(r_in, entry, exit_ + math.pi / 2), ring(r_out, entry, exit_ + math.pi / 2))
+        line = turned([(0.0, -r0), (w, -r0)], k)
+        entering.stop_line = (line[0], line[1])
+        m.right_of_way.append({"id": 9001 + k, "right_of_way": [base + 5], "yield": [base + 3],
+                               "stop_line": (line[0], line[1]),
+                               "sign_pos": turned([(w + 1.0, -r0 - 1.0)], k)[0],
+                               "sign": "de205"})
+    return m
+
+
 # --- writers -----------------------------------------------------------------------------
 
 def fmt(v):
@@ -597,7 +668,8 @@ def write_commonroad(m, path):
             stop_sign[lid] = sid
         for lid in r["right_of_way"]:
             priority_sign[lid] = sid + 1
-        signs.append((sid, "206", None, r["sign_pos"]))
+        signs.append((sid, r["sign"][2:] if r["sign"].startswith("de") else r["sign"], None,
+                      r["sign_pos"]))
         signs.append((sid + 1, "306", None, None))
     first_of_speed = {}
     for ll in m.lanelets:
@@ -673,7 +745,7 @@ def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "params", "maps")
     os.makedirs(out_dir, exist_ok=True)
-    for make in (paper_highway, paper_curved, motorway_ramps, t_junction, four_arm):
+    for make in (paper_highway, paper_curved, motorway_ramps, t_junction, four_arm, roundabout):
         m = make()
         m.derive_topology()
         write_lanelet2(m, os.path.join(out_dir, m.name + ".osm"))

@@ -1,7 +1,7 @@
 //! Conflict areas and right of way on maps: the T-junction written here (CommonRoad, a
 //! priority road with a stop sign on the side road), Autoware's signalled intersection
-//! (Lanelet2, right-of-way elements), the unsigned 4-arm junction written here (both formats),
-//! and an uncontrolled junction built lanelet by lanelet.
+//! (Lanelet2, right-of-way elements), the unsigned 4-arm junction and the roundabout written
+//! here (both formats), and an uncontrolled junction built lanelet by lanelet.
 
 use pgame::map::conflict::{
     conflict_areas, Basis, ConflictArea, ConflictKind, Control, Controls, Precedence,
@@ -182,6 +182,43 @@ fn the_unsigned_four_arm_junction_is_right_before_left_in_both_formats() {
         let yields = |area: &ConflictArea, id: i64| area.gives_way(LaneletId(id));
         assert_eq!(yields(c, c.lanelets[0].0), yields(t, a), "{c:?} / {t:?}");
         assert_eq!(c.kind, t.kind);
+    }
+}
+
+#[test]
+fn roundabout_entries_give_way_to_the_ring_in_both_formats() {
+    for ext in ["osm", "xml"] {
+        let (graph, controls) =
+            pgame::map::parse_with_controls(ext, &read(&format!("params/maps/roundabout.{ext}")))
+                .expect("map");
+        let areas = conflict_areas(&graph, &controls).expect("areas");
+        check_geometry(&graph, &areas);
+        // Arm k's entry 100 k + 3 merges with the ring lanelet 100 k + 5 that passes the arm,
+        // and gives way to it; the arms' own lanes and the exits meet nothing.
+        let pairs: Vec<[i64; 2]> = areas.iter().map(|c| c.lanelets.map(|l| l.0)).collect();
+        assert_eq!(
+            pairs,
+            vec![[103, 105], [203, 205], [303, 305], [403, 405]],
+            "{ext}"
+        );
+        for k in 1..=4 {
+            let c = find(&areas, 100 * k + 3, 100 * k + 5);
+            assert_eq!(c.kind, ConflictKind::Merge, "{ext}");
+            assert_eq!(
+                yielder(&areas, 100 * k + 3, 100 * k + 5),
+                Some(100 * k + 3),
+                "{ext}"
+            );
+        }
+        // Round from the south arm to the north arm's outgoing lane.
+        let route = graph
+            .shortest_route(LaneletId(101), LaneletId(302), 50.0)
+            .expect("a route round the ring");
+        assert_eq!(
+            route.iter().map(|l| l.0).collect::<Vec<_>>(),
+            vec![101, 103, 106, 205, 206, 304, 302],
+            "{ext}"
+        );
     }
 }
 

@@ -7,12 +7,13 @@
 use pgame::map::lanelet2::{self, Lanelet2Options};
 use pgame::map::{commonroad, LaneGraph, Lanelet};
 
-const MAPS: [&str; 5] = [
+const MAPS: [&str; 6] = [
     "paper_highway",
     "paper_curved",
     "motorway_ramps",
     "t_junction",
     "four_arm",
+    "roundabout",
 ];
 
 fn read(name: &str, ext: &str) -> String {

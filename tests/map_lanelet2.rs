@@ -314,6 +314,7 @@ fn the_written_maps_agree_in_both_formats() {
         "motorway_ramps",
         "t_junction",
         "four_arm",
+        "roundabout",
     ] {
         let map = read(&format!("params/maps/{name}.osm"));
         let path = format!("{}/params/maps/{name}.xml", env!("CARGO_MANIFEST_DIR"));
