@@ -19,9 +19,7 @@
 //! lanelets.
 
 use super::recorded::EgoDriver;
-use super::scenario::{
-    BehaviourSpec, HighwaySpec, RoadOrigin, RoadSpec, Scenario, SolverKind, VehicleSpec,
-};
+use super::scenario::{BehaviourSpec, HighwaySpec, RoadSpec, Scenario, SolverKind, VehicleSpec};
 use super::traffic::IdmMobilParams;
 use crate::game::{BoxDims, Weights};
 use crate::map::{Corridor, CorridorError, LaneGraph, LaneletId};
@@ -491,17 +489,7 @@ pub fn on_map(
         planning_range: planner.range,
         max_players: planner.max_players,
         non_strategic,
-        road: RoadSpec::Highway(HighwaySpec {
-            lanes: corridor.lanes,
-            lane_width: corridor.lane_width,
-            segments: corridor.segments.clone(),
-            origin: RoadOrigin {
-                x: corridor.origin.0,
-                y: corridor.origin.1,
-                heading: corridor.origin.2,
-            },
-            map: None,
-        }),
+        road: RoadSpec::Highway(HighwaySpec::from_corridor(&corridor)),
         vehicles,
     };
     Ok(MapRun {

@@ -14,9 +14,7 @@
 //! After its last recorded state a replayed vehicle keeps its lateral offset and speed.
 
 use super::replay::{ReplaySample, ReplaySpec};
-use super::scenario::{
-    BehaviourSpec, HighwaySpec, RoadOrigin, RoadSpec, Scenario, SolverKind, VehicleSpec,
-};
+use super::scenario::{BehaviourSpec, HighwaySpec, RoadSpec, Scenario, SolverKind, VehicleSpec};
 use super::traffic::IdmMobilParams;
 use crate::game::{BoxDims, Weights};
 use crate::map::commonroad::{Goal, GoalArea, Obstacle, PlanningProblem, Shape};
@@ -374,17 +372,7 @@ pub fn from_commonroad(
             EgoDriver::Planner => replayed.clone(),
             EgoDriver::IdmMobil => Vec::new(),
         },
-        road: RoadSpec::Highway(HighwaySpec {
-            lanes: corridor.lanes,
-            lane_width: corridor.lane_width,
-            segments: corridor.segments.clone(),
-            origin: RoadOrigin {
-                x: corridor.origin.0,
-                y: corridor.origin.1,
-                heading: corridor.origin.2,
-            },
-            map: None,
-        }),
+        road: RoadSpec::Highway(HighwaySpec::from_corridor(&corridor)),
         vehicles,
     };
     Ok(Recorded {

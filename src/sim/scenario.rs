@@ -149,6 +149,23 @@ impl RoadOrigin {
     }
 }
 
+impl HighwaySpec {
+    /// The highway a map's corridor gives (its lanes, lane width, reference line and origin).
+    pub fn from_corridor(corridor: &crate::map::Corridor) -> Self {
+        Self {
+            lanes: corridor.lanes,
+            lane_width: corridor.lane_width,
+            segments: corridor.segments.clone(),
+            origin: RoadOrigin {
+                x: corridor.origin.0,
+                y: corridor.origin.1,
+                heading: corridor.origin.2,
+            },
+            map: None,
+        }
+    }
+}
+
 impl Default for HighwaySpec {
     fn default() -> Self {
         Self {
@@ -459,17 +476,7 @@ impl Scenario {
                 "the map's carriageway does not follow the route past lanelet {cut}"
             )));
         }
-        let resolved = HighwaySpec {
-            lanes: corridor.lanes,
-            lane_width: corridor.lane_width,
-            segments: corridor.segments.clone(),
-            origin: RoadOrigin {
-                x: corridor.origin.0,
-                y: corridor.origin.1,
-                heading: corridor.origin.2,
-            },
-            map: None,
-        };
+        let resolved = HighwaySpec::from_corridor(&corridor);
         // The scenario a run writes (`scenario.yaml`) holds both the map and what it gave.
         if drawn != HighwaySpec::default() && drawn != resolved {
             return Err(invalid(
