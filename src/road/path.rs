@@ -112,6 +112,11 @@ const NEAR: f64 = 8.0;
 /// Pieces a hinted projection walks along the path from its hint before it searches the
 /// index instead (a sub-step moves a vehicle across a few pieces at most).
 const HINT_WALK: usize = 8;
+/// Pieces either side of a hinted projection's best piece that it always evaluates, so that
+/// [`PieceIndex::clearance`] can stand for the box search.
+const CLEAR_SPAN: usize = 2;
+/// Largest clearance computed, m (beyond it the box search is as cheap as the proof).
+const CLEAR_CAP: f64 = 64.0;
 
 type PieceBox = GeomWithData<Rectangle<[f64; 2]>, usize>;
 
@@ -123,6 +128,10 @@ struct PieceIndex {
     /// The first and the last piece: they extend straight beyond the path's ends, outside
     /// their boxes (see [`EndReach`]).
     ends: [EndReach; 2],
+    /// Per piece, the distance from its box to the nearest box of a piece more than
+    /// [`CLEAR_SPAN`] pieces away along the path (at most [`CLEAR_CAP`]): a point whose best
+    /// candidate on that piece is nearer than half of it has no nearer piece further away.
+    clearance: Vec<f64>,
 }
 
 /// Where an end piece reaches: its box and the straight ray that extends the path beyond
@@ -169,12 +178,30 @@ impl PieceIndex {
             let m = pl.pose_at(half).position();
             ([m.x - half, m.y - half], [m.x + half, m.y + half])
         };
-        let boxes = placed
+        let squares: Vec<_> = placed.iter().map(square).collect();
+        let boxes = squares
             .iter()
             .enumerate()
-            .map(|(i, pl)| {
-                let (lo, hi) = square(pl);
-                PieceBox::new(Rectangle::from_corners(lo, hi), i)
+            .map(|(i, &(lo, hi))| PieceBox::new(Rectangle::from_corners(lo, hi), i))
+            .collect();
+        let tree = RTree::bulk_load(boxes);
+        let clearance = squares
+            .iter()
+            .enumerate()
+            .map(|(i, &(lo, hi))| {
+                let around = AABB::from_corners(
+                    [lo[0] - CLEAR_CAP, lo[1] - CLEAR_CAP],
+                    [hi[0] + CLEAR_CAP, hi[1] + CLEAR_CAP],
+                );
+                tree.locate_in_envelope_intersecting(around)
+                    .filter(|e| e.data.abs_diff(i) > CLEAR_SPAN)
+                    .map(|e| {
+                        let (l, h) = (e.geom().lower(), e.geom().upper());
+                        let dx = (l[0] - hi[0]).max(lo[0] - h[0]).max(0.0);
+                        let dy = (l[1] - hi[1]).max(lo[1] - h[1]).max(0.0);
+                        dx.hypot(dy)
+                    })
+                    .fold(CLEAR_CAP, f64::min)
             })
             .collect();
         let first = &placed[0];
@@ -182,7 +209,8 @@ impl PieceIndex {
         let end = last.pose_at(last.piece.length());
         let ((lo0, hi0), (lo1, hi1)) = (square(first), square(last));
         Self {
-            tree: RTree::bulk_load(boxes),
+            tree,
+            clearance,
             ends: [
                 EndReach {
                     lo: lo0,
@@ -515,6 +543,24 @@ impl Path {
         if let Some(h) = hint.filter(|&h| h < n) {
             run = self.walk_from(h, q, &mut best);
         }
+        // Whether the pieces around the best cover what the box search would find.
+        let mut cleared = false;
+        if let (Some((mut lo, mut hi)), Some(_)) = (run, &best) {
+            for _ in 0..3 {
+                let Some((b, i, _)) = &best else { break };
+                let (i, b) = (*i, *b);
+                let (from, to) = (i.saturating_sub(CLEAR_SPAN), (i + CLEAR_SPAN).min(n - 1));
+                if from >= lo && to <= hi {
+                    cleared = 2.0 * b < index.clearance[i];
+                    break;
+                }
+                for j in (from..lo).chain(hi + 1..=to) {
+                    self.probe(j, q, &mut best);
+                }
+                (lo, hi) = (lo.min(from), hi.max(to));
+            }
+            run = Some((lo, hi));
+        }
         let square = |r: f64| AABB::from_corners([q.x - r, q.y - r], [q.x + r, q.y + r]);
         let in_run = |i: usize| run.is_some_and(|(lo, hi)| lo <= i && i <= hi);
         let radius = match &best {
@@ -552,9 +598,11 @@ impl Path {
                     }
                 }
             }
-            for entry in index.tree.locate_in_envelope_intersecting(square(r)) {
-                if !in_run(entry.data) {
-                    self.consider(entry.data, q, &mut best);
+            if !cleared {
+                for entry in index.tree.locate_in_envelope_intersecting(square(r)) {
+                    if !in_run(entry.data) {
+                        self.consider(entry.data, q, &mut best);
+                    }
                 }
             }
         }
@@ -754,6 +802,63 @@ mod tests {
             assert_eq!(indexed.project_point_hinted(&q, &mut anywhere), expected);
             let mut stale = ProjectionHint(Some(n + 7));
             assert_eq!(indexed.project_point_hinted(&q, &mut stale), expected);
+        }
+    }
+
+    /// Where the path comes back beside itself (a hairpin of two legs 12 m apart, then a
+    /// loop), the piece nearest a point may lie far along the path from its hint: the
+    /// hinted projection still finds it.
+    #[test]
+    fn hinted_projection_equals_the_scan_where_the_path_comes_back() {
+        let mut pieces = Vec::new();
+        for _ in 0..20 {
+            pieces.push(Piece::Line { length: 2.5 });
+        }
+        for _ in 0..16 {
+            pieces.push(Piece::Arc {
+                length: PI * 6.0 / 16.0,
+                curvature: 1.0 / 6.0,
+            });
+        }
+        for _ in 0..20 {
+            pieces.push(Piece::Line { length: 2.5 });
+        }
+        for _ in 0..24 {
+            pieces.push(Piece::Arc {
+                length: 2.0 * PI * 9.0 / 24.0,
+                curvature: -1.0 / 9.0,
+            });
+        }
+        let indexed = Path::new(Point2::new(0.0, 0.0), 0.0, pieces);
+        assert!(indexed.index.is_some());
+        let mut scan = indexed.clone();
+        scan.index = None;
+        let n = indexed.placed.len();
+        let mut state = 42u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..20000 {
+            let q = Point2::new(next() * 80.0 - 20.0, next() * 50.0 - 25.0);
+            let expected = scan.project_point(&q);
+            for h in [
+                0,
+                n / 4,
+                n / 2,
+                3 * n / 4,
+                n - 1,
+                (next() * n as f64) as usize,
+            ] {
+                let mut hint = ProjectionHint(Some(h));
+                assert_eq!(
+                    indexed.project_point_hinted(&q, &mut hint),
+                    expected,
+                    "{q:?} from {h}"
+                );
+            }
         }
     }
 
