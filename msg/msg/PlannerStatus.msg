@@ -48,3 +48,11 @@ string[] envelope_rules      # the rule of each binding vehicle, same order: "lo
 VehicleBelief[] beliefs
 
 PredictedTrajectory[] predictions   # per agent, the ego first
+
+# The inputs this decision was taken from, as the parameters input.ego and input.objects chose
+# them: "ego: <type> on <topic>; objects: <type> on <topic>" (topics as resolved, after remaps)
+string inputs
+# With use_sim_time: the inputs ("ego", "objects") whose sample stamped at this decision's
+# instant had not arrived when the bounded wait for it ended (time_budget of wall time); the
+# decision used the newest sample it had of each. Empty: every input of the instant was there.
+string[] late_inputs

@@ -5,6 +5,7 @@
 
 pub mod args;
 pub mod dds;
+pub mod ecosystem;
 pub mod markers;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;

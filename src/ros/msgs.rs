@@ -341,6 +341,11 @@ pub struct PlannerStatus {
     /// Beliefs about the other vehicles in the scene (empty without intentions).
     pub beliefs: Vec<VehicleBelief>,
     pub predictions: Vec<PredictedTrajectory>,
+    /// The inputs the decision was taken from: "ego: <type> on <topic>; objects: ...".
+    pub inputs: String,
+    /// Sim time: the inputs whose sample of this instant had not come when the bounded wait
+    /// ended (`"ego"`, `"objects"`); empty when all came.
+    pub late_inputs: Vec<String>,
 }
 ros_message!(PlannerStatus, "pgame_msgs", "PlannerStatus");
 

@@ -10,6 +10,7 @@ use crate::vehicle::BicycleParams;
 use std::path::Path;
 
 use super::super::args::{checks, ArgsError, ParamDecl, ParamValue, Params, Range};
+use super::super::ecosystem::{EgoSource, ObjectsSource};
 
 /// Planner parameters (`params/planner.yaml`), validated.
 #[derive(Debug, Clone, PartialEq)]
@@ -76,6 +77,12 @@ pub struct PlannerConfig {
     pub envelope: Option<EnvelopeParams>,
     /// Tracks and beliefs about the other vehicles ([`crate::planner::decider`]).
     pub intentions: bool,
+    /// Where the ego state comes from (`input.ego`).
+    pub ego_source: EgoSource,
+    /// Where the other vehicles come from (`input.objects`).
+    pub objects_source: ObjectsSource,
+    /// Every command also as an `autoware_control_msgs/Control` (`output.control`).
+    pub control_output: bool,
 }
 
 fn check_range(v: &ParamValue) -> Result<(), String> {
@@ -276,6 +283,30 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
         range: Range::closed(0.0, 1.0e6),
         check: checks::non_negative,
         read_only: false,
+    },
+    ParamDecl {
+        name: "input.ego",
+        default: ParamValue::String(String::new()),
+        description: "where the ego state comes from: pgame (pgame_msgs/VehicleState on ego/state) or odometry (nav_msgs/Odometry on localization/kinematic_state, size from vehicle.length/width); empty = pgame",
+        range: Range::MaxLen(32),
+        check: check_ego_source,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "input.objects",
+        default: ParamValue::String(String::new()),
+        description: "where the other vehicles come from: pgame (pgame_msgs/VehicleStateArray on traffic/vehicles), predicted_objects (autoware_perception_msgs/PredictedObjects on perception/object_recognition/objects) or tracked_objects (TrackedObjects on perception/object_recognition/tracking/objects); empty = pgame",
+        range: Range::MaxLen(32),
+        check: check_objects_source,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "output.control",
+        default: ParamValue::Bool(false),
+        description: "also publish every command as autoware_control_msgs/Control on control/command/control_cmd",
+        range: Range::Unbounded,
+        check: checks::any,
+        read_only: true,
     },
     ParamDecl {
         name: "frame_id",
@@ -584,6 +615,28 @@ pub fn solver_names() -> &'static [&'static str] {
     &["pfo", "brd"]
 }
 
+fn check_ego_source(v: &ParamValue) -> Result<(), String> {
+    match v.as_str() {
+        Some("") => Ok(()),
+        Some(s) if EgoSource::parse(s).is_some() => Ok(()),
+        _ => Err(format!(
+            "unknown ego input {v}; available: {}",
+            EgoSource::NAMES.join(", ")
+        )),
+    }
+}
+
+fn check_objects_source(v: &ParamValue) -> Result<(), String> {
+    match v.as_str() {
+        Some("") => Ok(()),
+        Some(s) if ObjectsSource::parse(s).is_some() => Ok(()),
+        _ => Err(format!(
+            "unknown objects input {v}; available: {}",
+            ObjectsSource::NAMES.join(", ")
+        )),
+    }
+}
+
 fn check_solver(v: &ParamValue) -> Result<(), String> {
     match v.as_str() {
         Some("") => Ok(()),
@@ -666,6 +719,10 @@ impl PlannerConfig {
                 None
             },
             intentions: p.bool("intentions")?,
+            ego_source: EgoSource::parse(&p.string("input.ego")?).unwrap_or(EgoSource::Pgame),
+            objects_source: ObjectsSource::parse(&p.string("input.objects")?)
+                .unwrap_or(ObjectsSource::Pgame),
+            control_output: p.bool("output.control")?,
         };
         let bad = |name: &str, reason: String| ArgsError::BadParameter {
             name: name.into(),

@@ -7,7 +7,7 @@
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use super::inputs::Snapshot;
+use super::inputs::{late_inputs, Snapshot};
 use super::outbox::{output_frame, Meta, Outbox, Pubs};
 use super::shared::{apply_priority, lock, sleep_until_wall, RosClock, Shared};
 use super::stats::Stats;
@@ -107,13 +107,13 @@ pub(super) fn decision_loop(ctx: LoopCtx) -> (Stats, PlannerConfig) {
         silence_next: None,
     };
     while let Some(t_ns) = l.wait_for_instant() {
-        l.wait_for_inputs_of(t_ns);
+        let late = l.wait_for_inputs_of(t_ns);
         let trigger = Instant::now();
         l.take_new_parameters();
         let (inputs, unusable) = l.snapshot(t_ns);
         let frame = output_frame(&l.planner.cfg, inputs.ego.as_ref());
         let solved = l.decide(t_ns, trigger, &inputs, unusable, &frame);
-        let last_stamp = l.publish(t_ns, frame, trigger, solved, inputs);
+        let last_stamp = l.publish(t_ns, frame, trigger, solved, inputs, late);
         l.schedule_after(t_ns, last_stamp);
     }
     let (planner, wake_late) = (Arc::clone(&l.planner), std::mem::take(&mut l.wake_late));
@@ -252,23 +252,30 @@ impl DecisionLoop {
         lock(&self.outbox).publish_regardless(d, m);
     }
 
-    /// In sim time the states for instant `t_ns` may trail the clock on another topic:
-    /// gives them a moment (bounded by the budget) to arrive.
-    fn wait_for_inputs_of(&self, t_ns: i64) {
+    /// In sim time the states for instant `t_ns` may trail the clock on other topics: waits
+    /// (at most `time_budget` of wall time) until every input has its sample of the instant,
+    /// so that the decision does not depend on which topic's sample came first. Returns the
+    /// inputs whose sample had not come when the wait ended (`"ego"`, `"objects"`).
+    fn wait_for_inputs_of(&self, t_ns: i64) -> Vec<String> {
         if !self.use_sim_time {
-            return;
+            return Vec::new();
         }
         let deadline = Instant::now() + Duration::from_secs_f64(self.planner.cfg.time_budget);
         let mut g = lock(&self.shared.inputs);
         loop {
-            let fresh = g
-                .ego
-                .as_ref()
-                .is_some_and(|(e, _)| e.header.stamp.to_nanos() >= t_ns)
-                && g.traffic.as_ref().is_some_and(|(_, _, st)| *st >= t_ns);
+            let late = late_inputs(&g, t_ns);
             let left = deadline.saturating_duration_since(Instant::now());
-            if fresh || left.is_zero() || self.shared.stopped() {
-                break;
+            if late.is_empty() || left.is_zero() || self.shared.stopped() {
+                if !late.is_empty() {
+                    log::warn!(
+                        target: "pgame::planner",
+                        "decision at {:.3} s: no sample of this instant from {} after {} s; decided on the newest there was",
+                        t_ns as f64 * 1e-9,
+                        late.join(", "),
+                        self.planner.cfg.time_budget
+                    );
+                }
+                return late;
             }
             g = self.shared.wait(g, left);
         }
@@ -350,6 +357,7 @@ impl DecisionLoop {
         trigger: Instant,
         solved: Solved,
         inputs: Snapshot,
+        late_inputs: Vec<String>,
     ) -> i64 {
         let cfg = &self.planner.cfg;
         let meta = Meta {
@@ -357,6 +365,7 @@ impl DecisionLoop {
             overrun: solved.overrun,
             trigger: Some(trigger),
             clock: self.clock.counts(),
+            late_inputs,
             ..Meta::new(t_ns, frame, inputs, cfg.ego_dims, cfg.time_budget)
         };
         let mut out = lock(&self.outbox);

@@ -199,6 +199,23 @@ impl Inputs {
     }
 }
 
+/// The inputs without a sample stamped at or after `t_ns` (`"ego"`, `"objects"`): what a
+/// sim-time decision at `t_ns` still waits for.
+pub(super) fn late_inputs(inp: &Inputs, t_ns: i64) -> Vec<String> {
+    let mut late = Vec::new();
+    if inp
+        .ego
+        .as_ref()
+        .is_none_or(|(e, _)| e.header.stamp.to_nanos() < t_ns)
+    {
+        late.push("ego".to_string());
+    }
+    if inp.traffic.as_ref().is_none_or(|(_, _, st)| *st < t_ns) {
+        late.push("objects".to_string());
+    }
+    late
+}
+
 /// Whether an incoming `/traffic/vehicles` array must leave the current scene in place
 /// (`Some(why)`), given the current scene's (publisher, header stamp): a non-empty array
 /// with no acceptable vehicle (rejected whole, or every vehicle invalid) never replaces
@@ -299,6 +316,9 @@ mod tests {
         assert_eq!(s.report.rejected_total, 1);
         assert_eq!(s.report.rejected_by[0], 1);
         assert_eq!(s.report.last_rejection, "scene: old");
+        assert_eq!(late_inputs(&inp, 1_000), Vec::<String>::new());
+        assert_eq!(late_inputs(&inp, 1_001), ["ego", "objects"]);
+        assert_eq!(late_inputs(&Inputs::default(), 0), ["ego", "objects"]);
         assert_eq!((s.report.scenes_kept, s.report.undecodable), (1, 1));
     }
 }

@@ -70,6 +70,8 @@ use std::sync::atomic::Ordering;
 use std::sync::Arc;
 use std::time::Duration;
 
+use ros2_client::dds::Subscription;
+
 use decision_loop::{decision_loop, LoopCtx};
 use outbox::Pubs;
 use shared::{RosClock, Shared};
@@ -80,6 +82,7 @@ pub use shared::NODE_NAME;
 use super::args::USE_SIM_TIME;
 use super::dds::logging;
 use super::dds::node::RosNode;
+use super::ecosystem::{self, wire::*, EgoSource, ObjectsSource};
 use super::msgs::*;
 use super::planner::{apply_scenario_defaults, Planner, PlannerConfig, PLANNER_PARAMS};
 
@@ -117,14 +120,29 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             base.reconfigure(c).map(|_| ())
         }));
     }
-    let ego_sub = ros.subscription::<VehicleState>("ego/state")?;
-    let traffic_sub = ros.subscription::<VehicleStateArray>("traffic/vehicles")?;
+    let (ego_topic, objects_topic) = (
+        ros.resolve_topic(cfg.ego_source.topic()),
+        ros.resolve_topic(cfg.objects_source.topic()),
+    );
+    let inputs = format!(
+        "ego: {} on {ego_topic}; objects: {} on {objects_topic}",
+        cfg.ego_source.ros_type(),
+        cfg.objects_source.ros_type()
+    );
+    let readers = InputReaders::subscribe(ros, &cfg)?;
     let pubs = Pubs {
         cmd: ros.publisher::<AckermannDriveStamped>("ego/command")?,
         status: ros.publisher::<PlannerStatus>("planner/status")?,
         diag: ros.publisher::<DiagnosticArray>("/diagnostics")?,
         path: ros.publisher::<Path>("planner/path")?,
         markers: ros.publisher::<MarkerArray>("planner/markers")?,
+        trajectory: ros.publisher::<Trajectory>(ecosystem::TRAJECTORY_TOPIC)?,
+        control: if cfg.control_output {
+            Some(ros.publisher::<Control>(ecosystem::CONTROL_TOPIC)?)
+        } else {
+            None
+        },
+        inputs: inputs.clone(),
         names: super::dds::discovery::watch(
             &ros.domain_participant(),
             &ros.fully_qualified_name(),
@@ -142,7 +160,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
     }
     log::info!(
         target: "pgame::planner",
-        "{} ready: {} game, solver {}, decision every {} s ({} time), budget {} s, timeout {} s",
+        "{} ready: {} game, solver {}, decision every {} s ({} time), budget {} s, timeout {} s; {inputs}",
         ros.fully_qualified_name(),
         if planner.is_intersection() { "intersection" } else { "highway" },
         planner.solver_name(),
@@ -156,8 +174,7 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
     if let RosClock::Sim(c) = &clock {
         readers::hook_clock(&shared, c);
     }
-    readers::spawn_ego_reader(&shared, &clock, ego_sub);
-    readers::spawn_traffic_reader(&shared, &clock, traffic_sub);
+    readers.spawn(&shared, &clock, ego_topic, objects_topic);
 
     let ctx = LoopCtx {
         shared: Arc::clone(&shared),
@@ -191,6 +208,89 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         Err(_) => {
             log::warn!(target: "pgame::planner", "shutting down in the middle of a solve (no statistics written)");
             Ok(())
+        }
+    }
+}
+
+/// The ego subscription `input.ego` chose.
+enum EgoReader {
+    Native(Subscription<VehicleState>),
+    Odometry(Subscription<Odometry>),
+}
+
+/// The objects subscription `input.objects` chose.
+enum SceneReader {
+    Native(Subscription<VehicleStateArray>),
+    Predicted(Subscription<PredictedObjects>),
+    Tracked(Subscription<TrackedObjects>),
+}
+
+/// The input subscriptions, before their tasks start.
+struct InputReaders {
+    ego: EgoReader,
+    scene: SceneReader,
+}
+
+impl InputReaders {
+    fn subscribe(ros: &mut RosNode, cfg: &PlannerConfig) -> anyhow::Result<InputReaders> {
+        let ego = match cfg.ego_source {
+            EgoSource::Pgame => EgoReader::Native(ros.subscription(EgoSource::Pgame.topic())?),
+            EgoSource::Odometry => {
+                EgoReader::Odometry(ros.subscription(EgoSource::Odometry.topic())?)
+            }
+        };
+        let scene = match cfg.objects_source {
+            ObjectsSource::Pgame => {
+                SceneReader::Native(ros.subscription(ObjectsSource::Pgame.topic())?)
+            }
+            ObjectsSource::PredictedObjects => {
+                SceneReader::Predicted(ros.subscription(ObjectsSource::PredictedObjects.topic())?)
+            }
+            ObjectsSource::TrackedObjects => {
+                SceneReader::Tracked(ros.subscription(ObjectsSource::TrackedObjects.topic())?)
+            }
+        };
+        Ok(InputReaders { ego, scene })
+    }
+
+    /// Starts the two subscription tasks (`ego_topic`, `objects_topic`: the resolved names,
+    /// for the log).
+    fn spawn(
+        self,
+        shared: &Arc<Shared>,
+        clock: &RosClock,
+        ego_topic: String,
+        objects_topic: String,
+    ) {
+        use ecosystem::inputs::{ego_from_odometry, from_predicted_objects, from_tracked_objects};
+        match self.ego {
+            EgoReader::Native(s) => {
+                readers::spawn_ego_reader(shared, clock, s, ego_topic, readers::native_ego)
+            }
+            EgoReader::Odometry(s) => {
+                readers::spawn_ego_reader(shared, clock, s, ego_topic, |m, cfg| {
+                    ego_from_odometry(m, cfg.ego_dims)
+                })
+            }
+        }
+        match self.scene {
+            SceneReader::Native(s) => readers::spawn_traffic_reader(
+                shared,
+                clock,
+                s,
+                objects_topic,
+                readers::native_scene,
+            ),
+            SceneReader::Predicted(s) => {
+                readers::spawn_traffic_reader(shared, clock, s, objects_topic, |m, cfg| {
+                    from_predicted_objects(&m, cfg.max_vehicles)
+                })
+            }
+            SceneReader::Tracked(s) => {
+                readers::spawn_traffic_reader(shared, clock, s, objects_topic, |m, cfg| {
+                    from_tracked_objects(&m, cfg.max_vehicles)
+                })
+            }
         }
     }
 }

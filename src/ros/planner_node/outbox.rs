@@ -12,6 +12,8 @@ use super::stats::Stats;
 use crate::game::BoxDims;
 use crate::ros::dds::clock::ClockCounts;
 use crate::ros::dds::discovery::NameCheck;
+use crate::ros::ecosystem::outputs::{control_message, trajectory_message};
+use crate::ros::ecosystem::wire::{Control, Trajectory};
 use crate::ros::markers;
 use crate::ros::msgs::*;
 use crate::ros::planner::{Command, Decision, EgoPlan, PlannerConfig, Rejection};
@@ -33,6 +35,12 @@ pub(super) struct Pubs {
     pub(super) diag: Publisher<DiagnosticArray>,
     pub(super) path: Publisher<Path>,
     pub(super) markers: Publisher<MarkerArray>,
+    /// The decision's plan as an `autoware_planning_msgs/Trajectory`.
+    pub(super) trajectory: Publisher<Trajectory>,
+    /// Every command as an `autoware_control_msgs/Control` too (`output.control`).
+    pub(super) control: Option<Publisher<Control>>,
+    /// What `PlannerStatus.inputs` says: the input types and topics in use.
+    pub(super) inputs: String,
     /// One name, one node: its status goes with every `/diagnostics`.
     pub(super) names: NameCheck,
 }
@@ -51,6 +59,12 @@ pub(super) trait Sink: Send {
     fn send_command(&self, cmd: AckermannDriveStamped) -> Instant;
     /// Publishes the decision's `/planner/markers` (after the four).
     fn send_markers(&self, _markers: MarkerArray) {}
+    /// Publishes the decision's plan as a `Trajectory` (after the four).
+    fn send_trajectory(&self, _trajectory: Trajectory) {}
+    /// What the status says about the inputs in use.
+    fn inputs(&self) -> String {
+        String::new()
+    }
 }
 
 impl Sink for Pubs {
@@ -78,10 +92,27 @@ impl Sink for Pubs {
     }
 
     fn send_command(&self, cmd: AckermannDriveStamped) -> Instant {
+        let control = self.control.as_ref().map(|p| (p, control_message(&cmd)));
         if let Err(e) = self.cmd.publish(cmd) {
             log::warn!(target: "pgame::planner", "/ego/command publish failed: {e:?}");
         }
-        Instant::now()
+        let sent = Instant::now();
+        if let Some((p, c)) = control {
+            if let Err(e) = p.publish(c) {
+                log::warn!(target: "pgame::planner", "control command publish failed: {e:?}");
+            }
+        }
+        sent
+    }
+
+    fn send_trajectory(&self, trajectory: Trajectory) {
+        if let Err(e) = self.trajectory.publish(trajectory) {
+            log::warn!(target: "pgame::planner", "/planner/trajectory publish failed: {e:?}");
+        }
+    }
+
+    fn inputs(&self) -> String {
+        self.inputs.clone()
     }
 
     fn send_markers(&self, markers: MarkerArray) {
@@ -146,6 +177,8 @@ pub(super) struct Meta {
     pub(super) clock: ClockCounts,
     /// What `/planner/markers` draws besides the status.
     pub(super) scene: markers::Scene,
+    /// Sim time: the inputs whose sample of the instant had not come when the wait ended.
+    pub(super) late_inputs: Vec<String>,
 }
 
 impl Meta {
@@ -172,6 +205,7 @@ impl Meta {
                 ego_dims,
                 others: inputs.traffic,
             },
+            late_inputs: Vec::new(),
         }
     }
 }
@@ -265,8 +299,11 @@ impl Outbox {
         d.status.time_budget = m.time_budget;
         d.status.rejected_vehicles = m.inputs.rejected_total;
         d.status.deadline_overruns = self.overruns;
+        d.status.inputs = self.sink.inputs();
+        d.status.late_inputs = m.late_inputs.clone();
         let cmd = command_message(header.clone(), &d.command);
         let path = path_message(&header, &d.plan);
+        let trajectory = trajectory_message(&header, &d.plan, f64::from(cmd.drive.acceleration));
         let markers = markers::marker_array(&header, &m.scene, &d.status);
         self.active = Some(ActivePlan {
             t_ns: m.t_ns,
@@ -280,6 +317,7 @@ impl Outbox {
         let diag = diagnostics(header, &d.status, &m, self.overruns);
         let published = self.sink.send(cmd, d.status, diag, path);
         self.sink.send_markers(markers);
+        self.sink.send_trajectory(trajectory);
         self.command_sent(published);
 
         self.log_transition(fallback, budget_exceeded, reason, m.time_budget);
@@ -477,6 +515,7 @@ pub(super) mod testing {
             trigger: Some(Instant::now()),
             clock: Default::default(),
             scene: Default::default(),
+            late_inputs: Vec::new(),
         }
     }
 

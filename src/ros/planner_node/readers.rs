@@ -1,5 +1,5 @@
-//! The subscription tasks: they validate what arrives on `/ego/state` and
-//! `/traffic/vehicles`, store it in the shared inputs and wake the decision thread; and the
+//! The subscription tasks: they read what arrives on the ego and objects inputs
+//! (`input.ego`, `input.objects`: the native messages or the ecosystem's), validate it, store it in the shared inputs and wake the decision thread; and the
 //! `/clock` hook that dates the inputs which came before the first clock.
 
 use std::sync::Arc;
@@ -10,7 +10,9 @@ use ros2_client::dds::Subscription;
 use super::inputs::keep_scene;
 use super::shared::{lock, RosClock, Shared};
 use crate::ros::dds::clock::SimClock;
-use crate::ros::msgs::{Time, VehicleState, VehicleStateArray};
+use crate::ros::ecosystem::inputs::Converted;
+use crate::ros::msgs::{RosMessage, Time, VehicleState, VehicleStateArray};
+use crate::ros::planner::{PlannerConfig, Rejection};
 
 /// Wakes the decision thread on every accepted `/clock` sample; the first one also dates
 /// the inputs that arrived before it.
@@ -23,11 +25,52 @@ pub(super) fn hook_clock(shared: &Arc<Shared>, clock: &SimClock) {
     }));
 }
 
-/// Reads `/ego/state`: each sample checked by the planner, stored when acceptable.
-pub(super) fn spawn_ego_reader(
+/// When the tracks see the states of a scene stamped `stamp` that arrived at `now` (node
+/// clock; `None` before the first clock sample): with the system clock, at its arrival
+/// (none before a clock); with sim time, at its stamp, the instant it is of, so that the
+/// tracks do not depend on whether the sample came before or after `/clock` reached that
+/// instant (a bridge publishes both back to back, on different topics). A stamp farther
+/// than `timeout` from a running clock is not sim time: arrival time then.
+fn observed_at(clock: &RosClock, now: Option<i64>, stamp: i64, timeout: f64) -> Option<i64> {
+    match (clock, now) {
+        (RosClock::Sim(_), Some(n)) if ((n - stamp).abs() as f64) * 1e-9 > timeout => Some(n),
+        (RosClock::Sim(_), _) => Some(stamp),
+        (RosClock::System, now) => now,
+    }
+}
+
+/// An ego state as the planner reads it from a message of type `M`, or why it is none.
+pub(super) type ReadEgo<M> = fn(&M, &PlannerConfig) -> Result<VehicleState, (Rejection, String)>;
+
+/// The vehicles of a message of type `M` (an array), as the planner reads them.
+pub(super) type ReadScene<M> = fn(M, &PlannerConfig) -> Converted;
+
+/// The native ego state as it is.
+pub(super) fn native_ego(
+    m: &VehicleState,
+    _: &PlannerConfig,
+) -> Result<VehicleState, (Rejection, String)> {
+    Ok(m.clone())
+}
+
+/// The native array as it is (the planner screens its length and each vehicle).
+pub(super) fn native_scene(m: VehicleStateArray, _: &PlannerConfig) -> Converted {
+    Converted {
+        received: m.vehicles.len(),
+        header: m.header,
+        vehicles: m.vehicles,
+        rejected: Vec::new(),
+    }
+}
+
+/// Reads the ego input `topic`: each sample read as a vehicle state (`read`), checked by
+/// the planner, stored when acceptable.
+pub(super) fn spawn_ego_reader<M: RosMessage + Sync>(
     shared: &Arc<Shared>,
     clock: &RosClock,
-    sub: Subscription<VehicleState>,
+    sub: Subscription<M>,
+    topic: String,
+    read: ReadEgo<M>,
 ) {
     let shared = Arc::clone(shared);
     let clock = clock.clone();
@@ -36,14 +79,15 @@ pub(super) fn spawn_ego_reader(
         futures::pin_mut!(stream);
         while let Some(m) = stream.next().await {
             let Ok((msg, _)) = m else {
-                lock(&shared.inputs).undecodable("/ego/state");
+                lock(&shared.inputs).undecodable(&topic);
                 continue;
             };
             let now = clock.now_ns();
-            let checked = shared.planner().check(&msg);
+            let planner = shared.planner();
+            let checked = read(&msg, &planner.cfg).and_then(|v| planner.check(&v).map(|()| v));
             let mut inp = lock(&shared.inputs);
             match checked {
-                Ok(()) => inp.ego_accepted(msg, now),
+                Ok(v) => inp.ego_accepted(v, now),
                 Err((kind, why)) => inp.ego_rejected(kind, why),
             }
             shared.wake.notify_all();
@@ -51,12 +95,15 @@ pub(super) fn spawn_ego_reader(
     });
 }
 
-/// Reads `/traffic/vehicles`: each array screened by the planner; the accepted vehicles
-/// replace the scene unless [`keep_scene`] says the last good one stays.
-pub(super) fn spawn_traffic_reader(
+/// Reads the objects input `topic`: each array read as vehicle states (`read`, whose
+/// rejections are counted) and screened by the planner; the accepted vehicles replace the
+/// scene unless [`keep_scene`] says the last good one stays.
+pub(super) fn spawn_traffic_reader<M: RosMessage + Sync>(
     shared: &Arc<Shared>,
     clock: &RosClock,
-    sub: Subscription<VehicleStateArray>,
+    sub: Subscription<M>,
+    topic: String,
+    read: ReadScene<M>,
 ) {
     let shared = Arc::clone(shared);
     let clock = clock.clone();
@@ -65,30 +112,29 @@ pub(super) fn spawn_traffic_reader(
         futures::pin_mut!(stream);
         while let Some(m) = stream.next().await {
             let Ok((msg, info)) = m else {
-                lock(&shared.inputs).undecodable("/traffic/vehicles");
+                lock(&shared.inputs).undecodable(&topic);
                 continue;
             };
             let now = clock.now_ns();
             let planner = shared.planner();
+            let incoming = read(msg, &planner.cfg);
             let ego_id = lock(&shared.inputs).ego.as_ref().map(|(e, _)| e.id);
-            let screened = planner.screen(&msg.vehicles, ego_id);
+            let screened = planner.screen(&incoming.vehicles, ego_id);
             let publisher = format!("{:?}", info.publisher_gid());
-            let stamp = msg.header.stamp.to_nanos();
+            let stamp = incoming.header.stamp.to_nanos();
             let mut inp = lock(&shared.inputs);
-            for (r, why) in screened.rejected {
+            for (r, why) in incoming.rejected.into_iter().chain(screened.rejected) {
                 inp.count(r, why);
             }
             match keep_scene(
                 inp.current_scene(),
                 &publisher,
                 stamp,
-                msg.vehicles.len(),
+                incoming.received,
                 screened.accepted.len(),
             ) {
                 None => {
-                    // Tracks see every state of an accepted scene at its arrival time
-                    // (node clock; none before the first clock sample).
-                    if let Some(t) = now {
+                    if let Some(t) = observed_at(&clock, now, stamp, planner.cfg.state_timeout) {
                         planner.observe(&screened.accepted, t as f64 * 1e-9);
                     }
                     inp.scene_accepted(screened.accepted, now, stamp, publisher);

@@ -1,0 +1,52 @@
+"""The ecosystem's messages over DDS against an independent peer whose types are typed by
+hand from the upstream .msg files (autoware_idl.py): the ego from nav_msgs/Odometry, the
+others from autoware_perception_msgs PredictedObjects / TrackedObjects, the plan out as
+autoware_planning_msgs/Trajectory (and the commands as autoware_control_msgs/Control). A
+lane-change situation, the ego driven by the commands it receives; bad objects rejected and
+counted."""
+
+from conftest import HERE, start_planner
+
+
+def run(ns, bin_dir, kind, seconds):
+    source = {"predicted": "predicted_objects", "tracked": "tracked_objects"}[kind]
+    start_planner(ns, bin_dir, "-p", "input.ego:=odometry", "-p", f"input.objects:={source}",
+                  "-p", "output.control:=true", "-p", "ego_desired_speed:=30.0")
+    r = ns.peer(HERE / "ecosystem_peer.py", "drive", str(seconds), kind, timeout=60 + seconds)
+    print(r)
+    return r
+
+
+def check_rejections(r):
+    d = r["diag"]
+    assert int(d["rejected_non_finite"]) >= 1, d
+    assert int(d["rejected_bad_size"]) >= 1, d
+    assert int(d["rejected_unsupported"]) >= 1, d
+    assert int(d["rejected_oversized"]) >= 100, d
+    assert r["rejected_vehicles"] >= 103, r
+
+
+def test_odometry_and_predicted_objects_in_trajectory_out(ns, bin_dir):
+    r = run(ns, bin_dir, "predicted", 8)
+    assert r["matched"], r
+    assert "ego: nav_msgs/msg/Odometry on /localization/kinematic_state" in r["inputs"], r
+    assert "objects: autoware_perception_msgs/msg/PredictedObjects on " \
+           "/perception/object_recognition/objects" in r["inputs"], r
+    # one Trajectory per decision (2 Hz), each the decision's path with its acceleration
+    assert r["trajectories"] >= 10 and r["checked"] >= 10, r
+    assert r["mismatches"] == [], r
+    assert r["points"] > 1 and r["speeds_match"], r
+    # a Control per command (20 Hz)
+    assert r["controls"] > 5 * r["trajectories"], r
+    # the slow car ahead: the ego changed lanes on the planner's commands
+    assert r["lane_changes"] > 0 and abs(r["final_y"] - 7.5) > 3.0, r
+    check_rejections(r)
+
+
+def test_tracked_objects(ns, bin_dir):
+    r = run(ns, bin_dir, "tracked", 4)
+    assert r["matched"], r
+    assert "objects: autoware_perception_msgs/msg/TrackedObjects on " \
+           "/perception/object_recognition/tracking/objects" in r["inputs"], r
+    assert r["checked"] >= 4 and r["mismatches"] == [], r
+    check_rejections(r)

@@ -1,0 +1,45 @@
+"""Deterministic lockstep under sim time: a bridge (an independent peer) that publishes the
+ego state, then /clock, then the traffic (the traffic last, back to back, no pause) and
+drives the ego by the commands it receives gets the same /ego/command stream, bit for bit,
+from two runs of the same scenario with two fresh planners, and the same again when it
+publishes the traffic first: each decision waits for every input's sample of its instant,
+and the tracks take each sample at its stamp, not at its arrival."""
+
+from conftest import HERE, start_planner
+
+
+def one_run(ns, bin_dir, order, seconds=8.0):
+    planner = start_planner(ns, bin_dir, "-p", "use_sim_time:=true", "-p", "ego_desired_speed:=30.0")
+    try:
+        r = ns.peer(HERE / "lockstep_peer.py", "run", str(seconds), order, timeout=120)
+        print({k: v for k, v in r.items() if k != "commands"}, len(r["commands"]), r["commands"][::20])
+        return r
+    finally:
+        ns.stop(planner)
+
+
+def test_traffic_published_last_gives_identical_commands_run_to_run(ns, bin_dir):
+    a = one_run(ns, bin_dir, "ego,clock,traffic")
+    b = one_run(ns, bin_dir, "ego,clock,traffic")
+    c = one_run(ns, bin_dir, "traffic,ego,clock")
+    for r in (a, b, c):
+        assert r["matched"], r["matched"]
+        assert len(r["commands"]) == r["steps"], (len(r["commands"]), r["steps"])
+        # every decision had every input's sample of its instant
+        assert r["late"] == [], r["late"][:3]
+    for other, what in ((b, "a second run"), (c, "the traffic published first")):
+        diff = [(x, y) for x, y in zip(a["commands"], other["commands"]) if x != y]
+        assert not diff, f"{what}: {len(diff)} of {len(a['commands'])} commands differ, first {diff[:3]}"
+    # the scenario is not trivial: the ego's decisions follow the car ahead, which brakes
+    # and speeds up in turns
+    assert len({cmd[1] for cmd in a["commands"]}) >= 3, a["commands"][::10]
+
+
+def test_a_decision_without_its_instants_traffic_says_so(ns, bin_dir):
+    """No traffic at all: each decision waits its bounded time for the traffic of its
+    instant, then goes out (the fallback: traffic never received) and names the late input."""
+    r = one_run(ns, bin_dir, "ego,clock", seconds=1.0)
+    assert r["matched"] and len(r["commands"]) == r["steps"], r
+    decisions = [t for t, _ in r["late"]]
+    assert decisions == [0, 500_000_000, 1_000_000_000], r["late"]
+    assert all(late == ["objects"] for _, late in r["late"]), r["late"]
