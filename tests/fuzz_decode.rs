@@ -5,6 +5,9 @@
 //! - `/ego/state` (`VehicleState`): `Planner::check` and `Planner::locate`, and the
 //!   decision (`Planner::decide`, or the fallback) when it passes;
 //! - `/traffic/vehicles` (`VehicleStateArray`): `Planner::screen`;
+//! - `input.ego:=odometry` (`nav_msgs/Odometry`) and `input.objects:=predicted_objects`
+//!   (`autoware_perception_msgs/PredictedObjects`): read as vehicle states
+//!   (`ros::ecosystem::inputs`), then checked and screened as the native ones;
 //! - `/clock` (`rosgraph_msgs/Clock`): `ClockFilter::offer`;
 //! - `/ego/command` (`AckermannDriveStamped`, the traffic node): the command plant's
 //!   `Actuator::command` and `Actuator::apply`; `/planner/status` (`PlannerStatus`, the
@@ -34,6 +37,8 @@ use pgame::ros::args::{parse_ros_args, ParamValue, Params, Range};
 use pgame::ros::dds::clock::ClockFilter;
 use pgame::ros::dds::params_srv::{from_raw, list_names, ParamStore};
 use pgame::ros::dds::service::{classify, RawPayload};
+use pgame::ros::ecosystem::inputs::{ego_from_odometry, from_predicted_objects};
+use pgame::ros::ecosystem::wire::*;
 use pgame::ros::msgs::*;
 use pgame::ros::planner::{apply_scenario_defaults, Planner, PlannerConfig, PLANNER_PARAMS};
 use proptest::prelude::*;
@@ -467,6 +472,140 @@ fn traffic_array_samples() {
                 if !p.is_intersection() && !s.accepted.is_empty() {
                     p.observe(&s.accepted, 10.0);
                     decide_on(p, &ego, &s.accepted)?;
+                }
+            }
+            Ok(())
+        },
+    );
+}
+
+/// Mostly a value in `lo..hi` (so that validation is passed and the decision reached),
+/// sometimes a wild one.
+fn near(lo: f64, hi: f64) -> BoxedStrategy<f64> {
+    prop_oneof![3 => lo..hi, 1 => wild_f64()].boxed()
+}
+
+fn odometry() -> BoxedStrategy<Odometry> {
+    (
+        time(),
+        (near(0.0, 200.0), near(0.5, 14.5), near(-0.05, 0.05)),
+        (near(-1.0, 40.0), near(-1.0, 1.0)),
+    )
+        .prop_map(|(stamp, (x, y, yaw), (vx, vy))| {
+            let q = Quaternion::from_yaw(yaw);
+            let (qz, qw) = (q.z, q.w);
+            let mut o = Odometry {
+                header: Header {
+                    stamp,
+                    frame_id: "road".into(),
+                },
+                ..Default::default()
+            };
+            o.pose.pose.position = Point { x, y, z: 0.0 };
+            o.pose.pose.orientation = Quaternion {
+                x: 0.0,
+                y: 0.0,
+                z: qz,
+                w: qw,
+            };
+            o.twist.twist.linear = Vector3 {
+                x: vx,
+                y: vy,
+                z: 0.0,
+            };
+            o
+        })
+        .boxed()
+}
+
+#[test]
+fn odometry_samples() {
+    fuzz(
+        "/localization/kinematic_state Odometry",
+        payloads(odometry()),
+        |raw, tally| {
+            let Ok(o) = decode::<Odometry>(&raw) else {
+                return Ok(());
+            };
+            tally.decoded();
+            for p in planners() {
+                let Ok(v) = ego_from_odometry(&o, p.cfg.ego_dims) else {
+                    continue;
+                };
+                if p.check(&v).is_ok() {
+                    tally.accepted();
+                    assert_validated(&v)?;
+                    decide_on(p, &v, &[])?;
+                }
+            }
+            Ok(())
+        },
+    );
+}
+
+fn objects() -> BoxedStrategy<PredictedObjects> {
+    let object = (
+        any::<[u8; 16]>(),
+        (
+            near(0.0, 200.0),
+            near(0.5, 14.5),
+            near(-0.05, 0.05),
+            near(-1.0, 40.0),
+        ),
+        (any::<u8>(), near(0.0, 6.0), near(0.0, 3.0)),
+        proptest::collection::vec((any::<f32>(), any::<f32>()), 0..5),
+    )
+        .prop_map(|(uuid, (x, y, yaw, v), (shape_type, l, w), pts)| {
+            let mut o = PredictedObject {
+                object_id: Uuid { uuid },
+                shape: Shape {
+                    shape_type: shape_type % 4,
+                    footprint: Polygon {
+                        points: pts
+                            .into_iter()
+                            .map(|(x, y)| Point32 { x, y, z: 0.0 })
+                            .collect(),
+                    },
+                    dimensions: Vector3 { x: l, y: w, z: 1.5 },
+                },
+                ..Default::default()
+            };
+            let k = &mut o.kinematics;
+            k.initial_pose_with_covariance.pose.position = Point { x, y, z: 0.0 };
+            k.initial_pose_with_covariance.pose.orientation = Quaternion::from_yaw(yaw);
+            k.initial_twist_with_covariance.twist.linear.x = v;
+            o
+        });
+    (time(), proptest::collection::vec(object, 0..8))
+        .prop_map(|(stamp, objects)| PredictedObjects {
+            header: Header {
+                stamp,
+                frame_id: "road".into(),
+            },
+            objects,
+        })
+        .boxed()
+}
+
+#[test]
+fn predicted_objects_samples() {
+    fuzz(
+        "/perception/object_recognition/objects PredictedObjects",
+        payloads(objects()),
+        |raw, tally| {
+            let Ok(m) = decode::<PredictedObjects>(&raw) else {
+                return Ok(());
+            };
+            tally.decoded();
+            for p in planners() {
+                let c = from_predicted_objects(&m, p.cfg.max_vehicles);
+                prop_assert_eq!(c.vehicles.len() + c.rejected.len(), m.objects.len());
+                let s = p.screen(&c.vehicles, Some(0));
+                if !s.accepted.is_empty() {
+                    tally.accepted();
+                }
+                for v in &s.accepted {
+                    assert_validated(v)?;
                 }
             }
             Ok(())

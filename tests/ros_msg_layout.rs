@@ -81,3 +81,31 @@ fn every_wire_struct_matches_its_msg_file() {
     check::<PoseStamped>();
     check::<Path>();
 }
+
+#[test]
+fn every_ecosystem_wire_struct_matches_its_upstream_msg_file() {
+    use pgame::ros::ecosystem::wire::*;
+    check::<PoseWithCovariance>();
+    check::<Twist>();
+    check::<TwistWithCovariance>();
+    check::<Accel>();
+    check::<AccelWithCovariance>();
+    check::<Point32>();
+    check::<Polygon>();
+    check::<Odometry>();
+    check::<Uuid>();
+    check::<ObjectClassification>();
+    check::<Shape>();
+    check::<PredictedPath>();
+    check::<PredictedObjectKinematics>();
+    check::<PredictedObject>();
+    check::<PredictedObjects>();
+    check::<TrackedObjectKinematics>();
+    check::<TrackedObject>();
+    check::<TrackedObjects>();
+    check::<TrajectoryPoint>();
+    check::<Trajectory>();
+    check::<Lateral>();
+    check::<Longitudinal>();
+    check::<Control>();
+}

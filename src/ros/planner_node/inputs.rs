@@ -316,7 +316,9 @@ mod tests {
         assert_eq!(s.report.rejected_total, 1);
         assert_eq!(s.report.rejected_by[0], 1);
         assert_eq!(s.report.last_rejection, "scene: old");
-        assert_eq!(late_inputs(&inp, 1_000), Vec::<String>::new());
+        // the ego state is stamped 0, the scene 1 000
+        assert_eq!(late_inputs(&inp, 0), Vec::<String>::new());
+        assert_eq!(late_inputs(&inp, 1_000), ["ego"]);
         assert_eq!(late_inputs(&inp, 1_001), ["ego", "objects"]);
         assert_eq!(late_inputs(&Inputs::default(), 0), ["ego", "objects"]);
         assert_eq!((s.report.scenes_kept, s.report.undecodable), (1, 1));
