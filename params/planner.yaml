@@ -23,6 +23,13 @@
     max_speed: 80.0              # (live) [m/s] faster incoming vehicles are rejected as implausible, in [50, 150]
     route_tolerance: 2.0         # (live) [m] intersection: vehicles farther from their route are rejected
     frame_id: ""                 # (live) outgoing header frame ("" = copy the ego state's)
+    input:                       # where the inputs come from (docs/ros-interface.md, "The ecosystem's messages")
+      ego: ""                    # "" = pgame (VehicleState on ego/state) | odometry (nav_msgs/Odometry on
+                                 # localization/kinematic_state, size from vehicle.length/width)
+      objects: ""                # "" = pgame (VehicleStateArray on traffic/vehicles) | predicted_objects |
+                                 # tracked_objects (autoware_perception_msgs on perception/object_recognition/...)
+    output:
+      control: false             # also every command as autoware_control_msgs/Control on control/command/control_cmd
     stats_file: ""               # timing statistics (JSON) written at shutdown
     thread_priority: 0           # SCHED_FIFO priority 1..99 of the decision/watchdog threads (0 = normal)
     spin_before: 0.001           # [s] busy-wait this long before each decision instant (system clock)

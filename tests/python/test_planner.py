@@ -189,7 +189,7 @@ def test_bad_parameter_value_fails_start_up_naming_it(ns, bin_dir, tmp_path):
 
 
 def test_node_name_and_topic_remapping(ns, bin_dir):
-    start_planner(ns, bin_dir, "-r", "__node:=planner2", "-r", "__ns:=/car1", "-r", "/ego/command:=/car1/cmd",
+    start_planner(ns, bin_dir, "-r", "__node:=planner2", "-r", "__ns:=/car1", "-r", "ego/command:=cmd",
                   env={"RMW_IMPLEMENTATION": "rmw_cyclonedds_cpp"})
     echo = ns.popen([bin_dir / "pgame", "topic", "echo", "/car1/cmd", "--json", "--once", "--timeout", "20"])
     ns.popen([sys.executable, REPO / "launch_scripts" / "publish_traffic.py", "--backend", "cyclonedds"])
