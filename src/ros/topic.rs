@@ -13,6 +13,7 @@ use futures::StreamExt;
 use super::args::RosArgs;
 use super::dds::logging;
 use super::dds::node::RosNode;
+use super::ecosystem::wire as eco;
 use super::msgs::*;
 
 /// `pgame topic ...`
@@ -92,6 +93,11 @@ pub const KNOWN_TYPES: &[&str] = &[
     "nav_msgs/msg/Path",
     "visualization_msgs/msg/MarkerArray",
     "visualization_msgs/msg/Marker",
+    "nav_msgs/msg/Odometry",
+    "autoware_perception_msgs/msg/PredictedObjects",
+    "autoware_perception_msgs/msg/TrackedObjects",
+    "autoware_planning_msgs/msg/Trajectory",
+    "autoware_control_msgs/msg/Control",
 ];
 
 /// pgame's topics as the nodes name them (relative to their namespace; `diagnostics` and
@@ -103,6 +109,10 @@ const WELL_KNOWN_TOPICS: &[(&str, &str)] = &[
     ("planner/status", "pgame_msgs/msg/PlannerStatus"),
     ("planner/path", "nav_msgs/msg/Path"),
     ("planner/markers", "visualization_msgs/msg/MarkerArray"),
+    (
+        "planner/trajectory",
+        "autoware_planning_msgs/msg/Trajectory",
+    ),
     ("diagnostics", "diagnostic_msgs/msg/DiagnosticArray"),
     ("clock", "rosgraph_msgs/msg/Clock"),
 ];
@@ -280,6 +290,11 @@ macro_rules! by_type {
             "nav_msgs/msg/Path" => $f::<Path>($($arg),*).await,
             "visualization_msgs/msg/MarkerArray" => $f::<MarkerArray>($($arg),*).await,
             "visualization_msgs/msg/Marker" => $f::<Marker>($($arg),*).await,
+            "nav_msgs/msg/Odometry" => $f::<eco::Odometry>($($arg),*).await,
+            "autoware_perception_msgs/msg/PredictedObjects" => $f::<eco::PredictedObjects>($($arg),*).await,
+            "autoware_perception_msgs/msg/TrackedObjects" => $f::<eco::TrackedObjects>($($arg),*).await,
+            "autoware_planning_msgs/msg/Trajectory" => $f::<eco::Trajectory>($($arg),*).await,
+            "autoware_control_msgs/msg/Control" => $f::<eco::Control>($($arg),*).await,
             other => bail!("cannot decode type `{other}`; known types: {}", KNOWN_TYPES.join(", ")),
         }
     };
