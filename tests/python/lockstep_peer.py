@@ -4,7 +4,8 @@ the world and the clock, and drives the ego by the planner's commands, in lockst
   run SECONDS ORDER   at each control instant t (every 50 ms of sim time) publish the
                       states of t and /clock = t in ORDER (a comma list of ego, traffic,
                       clock; e.g. `ego,clock,traffic`: the traffic last), back to back
-                      without a pause; wait for the /ego/command stamped t; apply it to
+                      without a pause (`alternate`: the traffic first at even steps, last
+                      at odd ones); wait for the /ego/command stamped t; apply it to
                       the ego (kinematic bicycle) and advance the world by 50 ms. The
                       traffic: a slow car ahead in the ego's lane, one in the left lane
                       and one behind on the right; the one ahead alternately brakes and
@@ -48,7 +49,8 @@ def run(seconds, order):
     ego_w, tr_w, clk_w = peer.writer("/ego/state"), peer.writer("/traffic/vehicles"), peer.writer("/clock")
     cmd_r, st_r = peer.reader("/ego/command"), peer.reader("/planner/status")
     writers = dict(ego=ego_w, traffic=tr_w, clock=clk_w)
-    ok = all(p.wait_matched(e, 20) for e in [writers[w] for w in order] + [cmd_r, st_r])
+    used = writers.values() if order == ["alternate"] else [writers[w] for w in order]
+    ok = all(p.wait_matched(e, 20) for e in list(used) + [cmd_r, st_r])
     ego = dict(x=0.0, y=7.5, phi=0.0, v=25.0)
     others = [dict(id=1, x=35.0, y=7.5, v=18.0), dict(id=2, x=10.0, y=12.5, v=24.0),
               dict(id=3, x=-25.0, y=2.5, v=27.0)]
@@ -59,7 +61,11 @@ def run(seconds, order):
         hdr = p.new("std_msgs/msg/Header", stamp=stamp(t_ns), frame_id="road")
 
         def publish():
-            for what in order:
+            # `alternate`: the traffic before the ego and the clock at even steps, after them
+            # at odd ones
+            step_order = order if order != ["alternate"] else (
+                ["traffic", "ego", "clock"] if k % 2 == 0 else ["ego", "clock", "traffic"])
+            for what in step_order:
                 if what == "ego":
                     ego_w.write(state(0, ego["x"], ego["y"], ego["v"], ego["phi"], hdr, 30.0))
                 elif what == "traffic":

@@ -2,7 +2,7 @@
 ego state, then /clock, then the traffic (the traffic last, back to back, no pause) and
 drives the ego by the commands it receives gets the same /ego/command stream, bit for bit,
 from two runs of the same scenario with two fresh planners, and the same again when it
-publishes the traffic first: each decision waits for every input's sample of its instant,
+publishes the traffic first, or first and last in turns: each decision waits for every input's sample of its instant,
 and the tracks take each sample at its stamp, not at its arrival."""
 
 from conftest import HERE, start_planner
@@ -22,12 +22,14 @@ def test_traffic_published_last_gives_identical_commands_run_to_run(ns, bin_dir)
     a = one_run(ns, bin_dir, "ego,clock,traffic")
     b = one_run(ns, bin_dir, "ego,clock,traffic")
     c = one_run(ns, bin_dir, "traffic,ego,clock")
-    for r in (a, b, c):
+    d = one_run(ns, bin_dir, "alternate")
+    for r in (a, b, c, d):
         assert r["matched"], r["matched"]
         assert len(r["commands"]) == r["steps"], (len(r["commands"]), r["steps"])
         # every decision had every input's sample of its instant
         assert r["late"] == [], r["late"][:3]
-    for other, what in ((b, "a second run"), (c, "the traffic published first")):
+    for other, what in ((b, "a second run"), (c, "the traffic published first"),
+                        (d, "the traffic first and last in turns")):
         diff = [(x, y) for x, y in zip(a["commands"], other["commands"]) if x != y]
         assert not diff, f"{what}: {len(diff)} of {len(a['commands'])} commands differ, first {diff[:3]}"
     # the scenario is not trivial: the ego's decisions follow the car ahead, which brakes
