@@ -983,3 +983,79 @@ fn a_map_that_cannot_be_read_or_routed_stops_the_planner_with_the_reason() {
         wrong.err()
     );
 }
+
+#[test]
+fn odometry_and_objects_on_a_map_are_map_coordinates() {
+    use crate::ros::ecosystem::inputs::{ego_from_odometry, from_predicted_objects};
+    use crate::ros::ecosystem::outputs::trajectory_message;
+    use crate::ros::ecosystem::wire::{Odometry, PredictedObject, PredictedObjects, Shape, Uuid};
+    let (sx, sy, sh) = on_motorway(302, 0.5);
+    let (gx, gy, _) = on_motorway(310, 0.5);
+    let p = Planner::new(cfg_with(&[
+        "-p",
+        &format!("map:={MOTORWAY}"),
+        "-p",
+        &format!("map.start_x:={sx}"),
+        "-p",
+        &format!("map.start_y:={sy}"),
+        "-p",
+        &format!("map.goal_x:={gx}"),
+        "-p",
+        &format!("map.goal_y:={gy}"),
+    ]))
+    .expect("planner");
+    let pose = |x: f64, y: f64| msgs::Pose {
+        position: msgs::Point { x, y, z: 0.0 },
+        orientation: msgs::Quaternion::from_yaw(sh),
+    };
+    let mut odom = Odometry {
+        header: msgs::Header::new(msgs::Time::default(), "map"),
+        ..Default::default()
+    };
+    odom.pose.pose = pose(sx, sy);
+    odom.twist.twist.linear.x = 25.0;
+    let ego = ego_from_odometry(&odom, p.cfg.ego_dims).expect("ego");
+    p.check(&ego).expect("the ego is on the map's route");
+    let mut lead = PredictedObject {
+        object_id: Uuid { uuid: [3; 16] },
+        shape: Shape {
+            shape_type: Shape::BOUNDING_BOX,
+            dimensions: msgs::Vector3 {
+                x: 4.5,
+                y: 1.8,
+                z: 1.5,
+            },
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    lead.kinematics.initial_pose_with_covariance.pose =
+        pose(sx + 40.0 * sh.cos(), sy + 40.0 * sh.sin());
+    lead.kinematics.initial_twist_with_covariance.twist.linear.x = 15.0;
+    let objects = PredictedObjects {
+        header: odom.header.clone(),
+        objects: vec![lead],
+    };
+    let c = from_predicted_objects(&objects, p.cfg.max_vehicles);
+    let s = p.screen(&c.vehicles, Some(ego.id));
+    assert!(
+        c.rejected.is_empty() && s.rejected.is_empty(),
+        "{:?}",
+        s.rejected
+    );
+    let d = p.decide(&ego, &s.accepted, 0.0, None).expect("decision");
+    let tr = trajectory_message(&odom.header, &d.plan, d.command.acceleration);
+    assert_eq!(tr.points.len(), d.plan.path.len());
+    assert!(!tr.points.is_empty());
+    assert_eq!(
+        tr.points[0].acceleration_mps2,
+        d.command.acceleration as f32
+    );
+    let text = std::fs::read_to_string(MOTORWAY).expect("map");
+    let graph = crate::map::parse_by_extension("osm", &text).expect("lanelet2");
+    for q in &tr.points {
+        let (x, y) = (q.pose.position.x, q.pose.position.y);
+        let m = graph.locate(crate::road::geometry::Point2::new(x, y), None, 0.3);
+        assert!(m.is_some(), "trajectory point ({x}, {y}) is on the map");
+    }
+}
