@@ -95,10 +95,11 @@ def drive(seconds, kind):
     lead = dict(x=40.0, v=15.0)
     right = dict(x=-30.0, v=22.0)
     accel, steer = 0.0, 0.0
-    trajs, paths, statuses, cmds, controls, diag = [], {}, {}, {}, 0, None
+    trajs, paths, statuses, cmds, controls, diag = [], {}, {}, {}, {}, None
     start = time.monotonic()
     last = start
     oversized_sent = False
+    drives = {}
     while time.monotonic() - start < seconds:
         now = time.monotonic()
         dt, last = now - last, now
@@ -132,12 +133,15 @@ def drive(seconds, kind):
         for c in valid(cmd_r.take(N=100)):
             accel, steer = c.drive.acceleration, c.drive.steering_angle
             cmds[ns_of(c.header.stamp)] = c.drive.acceleration
+            drives[ns_of(c.header.stamp)] = (c.drive.acceleration, c.drive.steering_angle, c.drive.speed)
         trajs += valid(traj_r.take(N=100))
         for s in valid(path_r.take(N=100)):
             paths[ns_of(s.header.stamp)] = s
         for s in valid(st_r.take(N=100)):
             statuses[ns_of(s.header.stamp)] = s
-        controls += len(valid(ctl_r.take(N=100)))
+        for c in valid(ctl_r.take(N=100)):
+            controls[ns_of(c.stamp)] = (c.longitudinal.acceleration, c.lateral.steering_tire_angle,
+                                        c.longitudinal.velocity)
         d = valid(dg_r.take(N=100))
         if d:
             diag = d[-1]
@@ -172,7 +176,10 @@ def drive(seconds, kind):
     sts = [statuses[k] for k in sorted(statuses)]
     print(json.dumps(dict(
         matched=ok, trajectories=len(trajs), checked=checked, mismatches=mismatches[:5],
-        controls=controls, inputs=sts[-1].inputs if sts else "",
+        controls=len(controls),
+        # every Control is the /ego/command of its stamp
+        controls_differing=[k for k, v in controls.items() if k in drives and drives[k] != v][:5],
+        controls_matched=sum(1 for k in controls if k in drives), inputs=sts[-1].inputs if sts else "",
         lane_changes=sum(1 for s in sts if s.lane_change != 0),
         fallbacks=sum(1 for s in sts if s.fallback), final_y=ego["y"],
         rejected_vehicles=sts[-1].rejected_vehicles if sts else 0, diag=keys,

@@ -36,8 +36,9 @@ def test_odometry_and_predicted_objects_in_trajectory_out(ns, bin_dir):
     assert r["trajectories"] >= 10 and r["checked"] >= 10, r
     assert r["mismatches"] == [], r
     assert r["points"] > 1 and r["speeds_match"], r
-    # a Control per command (20 Hz)
+    # a Control per command (20 Hz), each with the command's steering, speed and acceleration
     assert r["controls"] > 5 * r["trajectories"], r
+    assert r["controls_matched"] > 5 * r["trajectories"] and r["controls_differing"] == [], r
     # the slow car ahead: the ego changed lanes on the planner's commands
     assert r["lane_changes"] > 0 and abs(r["final_y"] - 7.5) > 3.0, r
     check_rejections(r)
