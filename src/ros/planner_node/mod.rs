@@ -1,5 +1,7 @@
-//! The `pgame_planner` node: `/ego/state` + `/traffic/vehicles` in, `/ego/command`,
-//! `/planner/status`, `/planner/path` and `/diagnostics` out, one decision every
+//! The `pgame_planner` node: `/ego/state` + `/traffic/vehicles` in (or, by `input.ego` and
+//! `input.objects`, `nav_msgs/Odometry` and Autoware's objects: [`super::ecosystem`]),
+//! `/ego/command`, `/planner/status`, `/planner/path`, `/planner/trajectory` and
+//! `/diagnostics` out, one decision every
 //! `decision_period` of ROS time (sim time from `/clock` with `use_sim_time`), and between
 //! decisions `/ego/command` at `control_rate` (20 Hz): each the decision's acceleration and
 //! the pure-pursuit steering on its planned path from the latest `/ego/state`
