@@ -180,7 +180,7 @@ COMMON_PUB="ros_discovery_info,rt/rosout,rt/parameter_events"
 COMMON_SUB="ros_discovery_info,rt/parameter_events"
 # Each node answers its own parameter services (rq/<node>/..., rr/<node>/...).
 create_enclave /pgame_planner \
-  "rt/ego/command,rt/planner/status,rt/planner/path,rt/planner/markers,rt/planner/trajectory,rt/control/command/control_cmd,rt/diagnostics,rr/pgame_planner/*,$COMMON_PUB" \
+  "rt/ego/command,rt/planner/status,rt/planner/path,rt/planner/markers,rt/planner/map,rt/planner/trajectory,rt/control/command/control_cmd,rt/diagnostics,rr/pgame_planner/*,$COMMON_PUB" \
   "rt/ego/state,rt/traffic/vehicles,rt/localization/kinematic_state,rt/perception/object_recognition/objects,rt/perception/object_recognition/tracking/objects,rt/clock,rq/pgame_planner/*,$COMMON_SUB"
 create_enclave /pgame_traffic \
   "rt/ego/state,rt/traffic/vehicles,rt/clock,rt/diagnostics,rr/pgame_traffic/*,$COMMON_PUB" \
