@@ -53,7 +53,9 @@ if(NOT PGAME_DEFAULT_FEATURES)
 endif()
 
 # Always run: cargo itself knows whether anything changed (a no-op build takes a second).
+# First RustDDS and ros2-client with pgame's patches (scripts/patch-crates.sh, idempotent).
 add_custom_target(pgame_nodes ALL
+  COMMAND bash "${PGAME_REPO}/scripts/patch-crates.sh"
   COMMAND "${CARGO}" build --locked --profile "${PGAME_CARGO_PROFILE}"
           ${PGAME_FEATURE_ARGS} --bin pgame_planner --bin pgame_traffic
           --target-dir "${PGAME_TARGET_DIR}"

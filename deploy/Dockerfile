@@ -12,6 +12,10 @@ WORKDIR /src
 COPY . .
 ARG PGAME_COMMIT=unknown
 ENV PGAME_COMMIT=${PGAME_COMMIT}
+# RustDDS and ros2-client with pgame's patches (the lock file names the patched crates even
+# for this build without ROS), downloaded from crates.io: the image has neither patch nor curl.
+RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends patch curl \
+    && rm -rf /var/lib/apt/lists/* && bash scripts/patch-crates.sh
 RUN cargo build --release --locked --no-default-features --features studies,figures --bin pgame
 
 FROM debian:bookworm-slim

@@ -13,6 +13,8 @@ if [ -z "$BIN" ]; then
   # Only what the demo runs: the two nodes and a lean `pgame` (with `topic`), without the
   # studies' and figures' dependencies (candle, clarabel, plotters, rayon). The full CLI:
   # cargo build --release --locked --bins.
+  # RustDDS and ros2-client with pgame's patches (patches/), then the build.
+  bash scripts/patch-crates.sh
   cargo build --release --locked --no-default-features --features ros --bins >&2
   BIN="${CARGO_TARGET_DIR:-target}/release"
 fi

@@ -30,6 +30,8 @@ fi
 # reproducible gate; `cargo test` alone draws fresh cases each run, and a failing case is kept
 # in tests/<name>.proptest-regressions, which every later run replays first.
 export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261224}"
+# RustDDS and ros2-client with pgame's patches (patches/), which every build needs.
+bash scripts/patch-crates.sh
 cargo fmt --check
 cargo clippy --all-targets --locked -- -D warnings
 cargo clippy --all-targets --locked --features security -- -D warnings

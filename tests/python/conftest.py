@@ -30,7 +30,9 @@ def cargo_profile() -> str:
 
 
 def cargo_build(*args: str) -> None:
-    """`cargo build --profile $PGAME_CARGO_PROFILE --locked --bins ARGS`."""
+    """`cargo build --profile $PGAME_CARGO_PROFILE --locked --bins ARGS`, after
+    scripts/patch-crates.sh (the patched RustDDS and ros2-client the build needs)."""
+    subprocess.run(["bash", str(REPO / "scripts" / "patch-crates.sh")], check=True)
     subprocess.run(["cargo", "build", "--profile", cargo_profile(), "--locked", "--bins", *args],
                    cwd=REPO, check=True)
 

@@ -21,6 +21,9 @@ import re
 REPO = pathlib.Path(__file__).resolve().parents[2]
 OURS = {"pgame_msgs": REPO / "msg" / "msg"}
 STD = REPO / "launch_scripts" / "msg_std"
+# Types only the DDS library's own endpoints use (ros_discovery_info): rmw_dds_common 3.1.0
+# (Jazzy), msg/*.msg as published.
+RMW = pathlib.Path(__file__).resolve().parent / "msg_rmw"
 
 # .msg primitive -> the IDL name whose FieldType constant is FIELD_TYPE_<NAME>
 _IDL = {"bool": "BOOLEAN", "byte": "BYTE", "char": "UINT8", "int8": "INT8", "uint8": "UINT8",
@@ -46,6 +49,8 @@ def source_path(type_name):
     pkg, kind, name = type_name.split("/")
     if pkg in OURS:
         return OURS[pkg] / f"{name}.{kind}"
+    if (RMW / pkg).is_dir():
+        return RMW / pkg / f"{name}.{kind}"
     return STD / pkg / f"{name}.{kind}"
 
 

@@ -123,8 +123,9 @@ def test_start_up_event_reaches_an_earlier_subscriber_and_endpoints_announce_dec
     # /rosout: transient local, as rcl declares it.
     rosout = by_topic("rt/rosout", True)
     assert rosout and all(e["durability"] == "Policy.Durability.TransientLocal" for e in rosout), rosout
-    # /parameter_events: the node's writer is reliable and volatile, as rclcpp's. (ros2-client
-    # 0.12.1 adds a transient-local writer of its own that no option turns off.)
+    # /parameter_events: one writer per node, reliable, volatile, keep last 1000, as rclcpp's.
     events = by_topic("rt/parameter_events", True)
-    declared = [e for e in events if e["durability"] == volatile and e["reliability"].startswith(reliable)]
-    assert len(declared) == 1, events
+    assert len(events) == 1, events
+    e = events[0]
+    assert e["durability"] == volatile and e["reliability"].startswith(reliable), e
+    assert e["history"] == "Policy.History.KeepLast(depth=1000)", e

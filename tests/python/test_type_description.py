@@ -94,19 +94,50 @@ def test_traffic_node_answers(ns, bin_dir):
         assert rep2016.rihs01(a["type_description"]) == rep2016.type_hash(name), name
 
 
-def test_endpoints_announce_their_type_hash_in_user_data(ns, bin_dir):
-    """REP 2011: `typehash=RIHS01_<hex>;` in every endpoint's USER_DATA. rustdds 0.15.1
-    cannot send USER_DATA (docs/known-issues.md): expected to fail until it can; any
-    hash that is announced must be rosidl's."""
+def announced_type(dds_type):
+    """`pkg/msg/Name` or `pkg/srv/Name` of a DDS type name (`pkg::msg::dds_::Name_`,
+    `pkg::srv::dds_::Name_Request_`): a service's request and reply announce the service."""
+    pkg, kind, _, name = dds_type.split("::")
+    name = name[:-1]
+    if kind == "srv":
+        name = re.sub(r"_(Request|Response)$", "", name)
+    return f"{pkg}/{kind}/{name}"
+
+
+def test_endpoints_announce_their_type_hash_and_depth_in_discovery(ns, bin_dir):
+    """REP 2011: `typehash=RIHS01_<hex>;` in every endpoint's USER_DATA (topics, services,
+    ros_discovery_info), rosidl's hash of its type; and the history each endpoint keeps, as
+    rmw_cyclonedds_cpp reads them for `ros2 topic info -v` (without them it warns "Failed to
+    parse type hash" per endpoint and shows INVALID and KEEP_LAST (1)). Both nodes."""
     start_planner(ns, bin_dir)
+    ns.popen([bin_dir / "pgame_traffic", "--ros-args", "-p",
+              f"scenario:={REPO / 'params/scenarios/lane_change_1.yaml'}", "-p", "duration:=60.0"],
+             stdout=subprocess.DEVNULL)
     eps = ns.peer(HERE / "type_description_peer.py", "--user-data", "6", timeout=60)
     topics = {e["topic"] for e in eps}
-    assert {"rt/planner/status", "rt/ego/command", "rt/traffic/vehicles"} <= topics, topics
-    announced = [e for e in eps if "typehash=" in e["user_data"]]
-    for e in announced:
-        m = re.search(r"typehash=(RIHS01_[0-9a-f]{64});", e["user_data"])
-        pkg, _, _, name = e["type"].split("::")
-        assert m and m.group(1) == rep2016.type_hash(f"{pkg}/msg/{name.rstrip('_')}"), e
-    if not announced:
-        pytest.xfail("rustdds 0.15.1 sends no USER_DATA: no endpoint announces its type hash")
-    assert len(announced) == len(eps), [e for e in eps if e not in announced]
+    assert {"rt/planner/status", "rt/ego/command", "rt/traffic/vehicles", "rt/rosout",
+            "rt/parameter_events", "ros_discovery_info", "rt/clock",
+            "rq/pgame_planner/get_type_descriptionRequest",
+            "rr/pgame_planner/set_parametersReply",
+            "rq/pgame_traffic/get_parametersRequest"} <= topics, topics
+    assert len({e["participant"] for e in eps}) == 2, eps
+    for e in eps:
+        m = re.fullmatch(r"typehash=(RIHS01_[0-9a-f]{64});", e["user_data"])
+        assert m, e
+        assert m.group(1) == rep2016.type_hash(announced_type(e["type"])), e
+        assert e["history"] is not None and e["history"].startswith("Policy.History.KeepLast"), e
+
+    planner = {e["participant"] for e in eps if e["topic"].startswith("rq/pgame_planner/")}
+
+    def depth(topic, writer):
+        found = [e["history"] for e in eps if e["topic"] == topic and e["writer"] == writer
+                 and e["participant"] in planner]
+        assert len(found) == 1, (topic, writer, found)
+        return int(re.search(r"depth=(\d+)", found[0]).group(1))
+
+    # as the node declares them: topics keep 10, /parameter_events and /rosout 1000 (rclcpp's
+    # and rcl's profiles)
+    assert depth("rt/planner/status", True) == 10
+    assert depth("rt/traffic/vehicles", False) == 10
+    assert depth("rt/parameter_events", True) == 1000
+    assert depth("rt/rosout", True) == 1000

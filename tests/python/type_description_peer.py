@@ -5,9 +5,10 @@ rmw_cyclonedds_cpp mapping (the {guid, seq} header), and one of them again in th
 
 Usage: type_description_peer.py NODE REQUESTS_JSON  (a list of {type_name, type_hash,
 include_type_sources}); prints one JSON line: {"cyclone": [...], "bare": {...}}.
-Or: type_description_peer.py --user-data SECONDS: what every other participant's topic
-writers and readers (`rt/...`) announce in DCPSPublication/DCPSSubscription USER_DATA
-(REP 2011 puts `typehash=RIHS01_...;` there); one JSON line, a list of endpoints.
+Or: type_description_peer.py --user-data SECONDS: what every other participant's writers
+and readers (topics, services, `ros_discovery_info`) announce in DCPSPublication /
+DCPSSubscription: USER_DATA (REP 2011 puts `typehash=RIHS01_...;` there) and the history
+policy; one JSON line, a list of endpoints.
 """
 
 import dataclasses
@@ -157,14 +158,19 @@ def user_data(seconds):
             for s in r.take(N=200):
                 if isinstance(s, InvalidSample) or str(s.participant_key) == own:
                     continue
-                if not s.topic_name.startswith("rt/"):
-                    continue
                 try:
                     data = bytes(s.qos[Policy.Userdata].data)
                 except (KeyError, TypeError, AttributeError):
                     data = b""
+                try:
+                    history = str(s.qos[Policy.History])
+                except (KeyError, TypeError):
+                    history = None
                 seen[str(s.key)] = dict(topic=s.topic_name, type=s.type_name,
-                                        user_data=data.decode("utf-8", "replace"))
+                                        participant=str(s.participant_key),
+                                        writer=r is readers[0],
+                                        user_data=data.decode("utf-8", "replace"),
+                                        history=history)
         time.sleep(0.05)
     print(json.dumps(list(seen.values())))
 

@@ -162,7 +162,10 @@ pub fn watch(participant: &DomainParticipant, name: &str) -> Result<NameCheck, N
             max_blocking_time: DdsDuration::ZERO,
         })
         .history(History::KeepLast { depth: 64 })
-        .build();
+        .build()
+        .with_user_data(ros2_client::builtin_topics::type_hash_user_data(
+            ros_discovery::TYPE_HASH,
+        ));
     let topic = participant
         .create_topic(
             ros_discovery::TOPIC_NAME.to_string(),

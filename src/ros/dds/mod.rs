@@ -14,8 +14,8 @@
 //! | `security.rs` | DDS Security (SROS2) from the environment | error |
 //! | `discovery.rs` | `ros_discovery_info`: one name, one node | error |
 //! | `service.rs` | services answered in either request/reply mapping | error |
-//! | `params_srv.rs` | the parameter store and services | error, qos, service |
-//! | `type_description.rs` | type descriptions, RIHS01 hashes, `~/get_type_description` | error, qos, service |
+//! | `type_description.rs` | type descriptions, RIHS01 hashes (and the USER_DATA that announces them), `~/get_type_description` | error, qos, service |
+//! | `params_srv.rs` | the parameter store and services | error, qos, service, type_description |
 //! | `node.rs` | `RosNode`: publishers, subscriptions, `/clock`, start-up | all but `discovery`, `service` |
 
 pub mod clock;

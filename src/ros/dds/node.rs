@@ -13,6 +13,7 @@
 use std::sync::Arc;
 
 use futures::StreamExt;
+use ros2_client::dds::rustdds::{TopicDescription, TopicKind};
 use ros2_client::dds::{Context, Node, Publisher, ServiceMapping, Subscription};
 use ros2_client::qos::QosProfile;
 use ros2_client::{MessageTypeName, Name, NodeName, NodeOptions};
@@ -94,9 +95,11 @@ impl RosNode {
         })?;
         // The node serves the parameter services itself (see params_srv.rs), so that the
         // request/reply mapping matches the user's RMW.
+        // Nor the `/parameter_events` writer: one per node, the one params_srv.rs publishes on.
         let options = NodeOptions::new()
             .enable_rosout(ros_args.rosout)
-            .start_parameter_services(false);
+            .start_parameter_services(false)
+            .start_parameter_event_publisher(false);
         let node = context
             .new_node(node_name, options)
             .map_err(|e| NodeError::Dds(format!("cannot create node: {e}")))?;
@@ -194,9 +197,23 @@ impl RosNode {
             name: resolved.clone(),
             reason: e.to_string(),
         })?;
+        let type_name = MessageTypeName::new(M::PACKAGE, M::NAME);
         let t = self
             .node
-            .create_topic(&name, MessageTypeName::new(M::PACKAGE, M::NAME), qos)
+            .create_topic(&name, type_name.clone(), qos)
+            .map_err(|e| NodeError::Dds(format!("topic {resolved}: {e}")))?;
+        // The same topic, its QoS with the type hash in USER_DATA (REP 2011), which every
+        // endpoint created on it announces in discovery.
+        let announced = super::type_description::with_type_hash(qos.into(), &M::ros_type());
+        let t = self
+            ._context
+            .domain_participant()
+            .create_topic(
+                t.name(),
+                type_name.dds_msg_type(),
+                &announced,
+                TopicKind::NoKey,
+            )
             .map_err(|e| NodeError::Dds(format!("topic {resolved}: {e}")))?;
         Ok((t, resolved))
     }

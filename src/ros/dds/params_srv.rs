@@ -238,6 +238,7 @@ impl ParamServers {
                     "rcl_interfaces",
                     $ty,
                     &qos,
+                    super::type_description::announced(&format!("rcl_interfaces/srv/{}", $ty)),
                     forced,
                 )?
             };

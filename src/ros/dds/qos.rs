@@ -5,13 +5,8 @@ use std::time::Duration;
 
 use ros2_client::qos::{Durability, History, QosProfile, Reliability, WhenFull};
 
-/// QoS for pgame's topics: the ROS 2 default (reliable, volatile, keep last 10).
-///
-/// Reliability and durability are announced in discovery as set here; the history depth
-/// is not: RustDDS 0.15.1 keeps no history in its publication/subscription data and never
-/// sends `PID_HISTORY`, so peers assume the DDS default (keep last 1) in
-/// `ros2 topic info -v`. Only a patched RustDDS can change that; the local writer and
-/// reader caches do keep 10.
+/// QoS for pgame's topics: the ROS 2 default (reliable, volatile, keep last 10), announced
+/// in discovery as set here, the history depth included (`PID_HISTORY`, patches/rustdds-0.15.1).
 pub fn default_qos() -> QosProfile {
     QosProfile::publisher_default()
         .reliability(Reliability::Reliable {

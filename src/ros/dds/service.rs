@@ -28,8 +28,9 @@ use std::marker::PhantomData;
 use futures::stream::FusedStream;
 use futures::StreamExt;
 use ros2_client::dds::rustdds::{
-    self, bytes::Bytes, no_key, serialization, QosPolicies, RepresentationIdentifier,
-    SampleIdentity, SequenceNumber, Timestamp, TopicKind, WriteOptionsBuilder, GUID,
+    self, bytes::Bytes, no_key, policy::UserData, serialization, QosPolicies,
+    RepresentationIdentifier, SampleIdentity, SequenceNumber, Timestamp, TopicKind,
+    WriteOptionsBuilder, GUID,
 };
 use ros2_client::dds::{Node, ServiceMapping, Subscription};
 use ros2_client::message_info::MessageInfo;
@@ -207,6 +208,9 @@ pub type Incoming<Req> = (ReplyTo, Req);
 impl<Req: DeserializeOwned + 'static, Resp: Serialize> DualServer<Req, Resp> {
     /// Creates the endpoints of service `fq_name` (`/node/list_parameters`) of type
     /// `package/srv/Type` (given as `package`, `type_name`). `forced` pins one mapping.
+    /// `user_data` is what both endpoints announce in discovery (REP 2011: the service
+    /// type's hash, as rmw_cyclonedds_cpp announces it for request and reply alike).
+    #[allow(clippy::too_many_arguments)]
     pub fn create(
         node: &mut Node,
         participant: &rustdds::DomainParticipant,
@@ -214,9 +218,14 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize> DualServer<Req, Resp> {
         package: &str,
         type_name: &str,
         qos: &QosProfile,
+        user_data: Option<UserData>,
         forced: Option<ServiceMapping>,
     ) -> Result<Self, NodeError> {
         let dds_qos: QosPolicies = qos.into();
+        let dds_qos = match user_data {
+            Some(u) => dds_qos.with_user_data(u),
+            None => dds_qos,
+        };
         let dds = |what: &str, e: String| NodeError::Dds(format!("service {fq_name}: {what}: {e}"));
         let rq_topic = participant
             .create_topic(

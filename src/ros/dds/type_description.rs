@@ -17,14 +17,15 @@
 //!   ": "))` writes it, keys in rosidl's order, default values left out, the referenced
 //!   types (every nested type reached, transitively) sorted by name.
 //!
-//! The hashes are what `ros2 topic info -v` would show and what REP 2011 puts in USER_DATA
-//! (`typehash=RIHS01_...;`); RustDDS 0.15.1 cannot announce USER_DATA (docs/known-issues.md,
-//! "Type hashes are served, not announced"), so here they are served by the service only.
+//! The hashes are what `ros2 topic info -v` shows and what REP 2011 puts in each endpoint's
+//! USER_DATA (`typehash=RIHS01_...;`, [`announced`]), which RustDDS sends in discovery with
+//! pgame's patch (patches/rustdds-0.15.1).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::OnceLock;
 
 use futures::StreamExt;
+use ros2_client::dds::rustdds::{policy::UserData, QosPolicies};
 use ros2_client::dds::{Node, ServiceMapping};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
@@ -584,6 +585,27 @@ pub fn type_hash(type_name: &str) -> Result<String, TypeDescError> {
     describe(type_name).map(|d| rihs01(&d))
 }
 
+/// The USER_DATA an endpoint of `type_name` (`pkg/msg/Name`, `pkg/srv/Name`) announces
+/// (REP 2011: `typehash=RIHS01_<hex>;`). A type without an embedded definition is a build
+/// defect: logged, and the endpoint announces nothing (peers then show its hash as invalid).
+pub fn announced(type_name: &str) -> Option<UserData> {
+    match type_hash(type_name) {
+        Ok(h) => Some(ros2_client::builtin_topics::type_hash_user_data(&h)),
+        Err(e) => {
+            log::warn!(target: "pgame::ros", "no type hash to announce for {type_name}: {e}");
+            None
+        }
+    }
+}
+
+/// `qos` with the USER_DATA of `type_name` ([`announced`]).
+pub fn with_type_hash(qos: QosPolicies, type_name: &str) -> QosPolicies {
+    match announced(type_name) {
+        Some(u) => qos.with_user_data(u),
+        None => qos,
+    }
+}
+
 /// The source texts of a description: the type's own file and each referenced type that
 /// has one (the `_Request`/`_Response`/`_Event` parts of a service are in its `.srv`).
 fn sources(d: &TypeDescription) -> Result<Vec<TypeSource>, TypeDescError> {
@@ -660,6 +682,7 @@ pub fn serve(
             "type_description_interfaces",
             "GetTypeDescription",
             &super::qos::default_qos(),
+            announced("type_description_interfaces/srv/GetTypeDescription"),
             forced,
         )?;
     tokio::spawn(async move {
