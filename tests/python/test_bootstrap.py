@@ -34,13 +34,12 @@ def test_plain_build_on_a_fresh_clone_names_the_script_then_builds_the_patched_c
     s = subprocess.run(["bash", "scripts/patch-crates.sh"], cwd=d, capture_output=True,
                        text=True, timeout=120)
     assert s.returncode == 0, s.stderr
-    r = cargo(d, "metadata", "--locked", "--offline", "--format-version", "1")
+    r = cargo(d, "tree", "--locked", "--offline", "-p", "rustdds", "-p", "ros2-client",
+              "--depth", "0")
     assert r.returncode == 0, r.stderr
-    import json
-    pkgs = {p["name"]: p for p in json.loads(r.stdout)["packages"]}
-    for name, version in (("rustdds", "0.15.1"), ("ros2-client", "0.12.1")):
-        manifest = pathlib.Path(pkgs[name]["manifest_path"]).resolve()
-        assert manifest == (d / ".patched" / f"{name}-{version}" / "Cargo.toml").resolve(), manifest
+    roots = sorted(line for line in r.stdout.splitlines() if line.strip())
+    assert roots == [f"ros2-client v0.12.1 ({d / '.patched' / 'ros2-client-0.12.1'})",
+                     f"rustdds v0.15.1 ({d / '.patched' / 'rustdds-0.15.1'})"], r.stdout
     qos = (d / ".patched" / "rustdds-0.15.1" / "src" / "dds" / "qos.rs").read_text()
     assert "pub fn with_user_data" in qos
     status = subprocess.run(["git", "status", "--porcelain"], cwd=d, capture_output=True,
