@@ -5,6 +5,8 @@
 
 pub mod args;
 pub mod dds;
+#[cfg(feature = "live")]
+pub mod live;
 pub mod markers;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;

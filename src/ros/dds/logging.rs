@@ -15,12 +15,20 @@ struct RosLogger {
     rosout: OnceLock<(ros2_client::dds::NodeLoggingHandle, String)>,
 }
 
+/// Records of `tracing` spans (`tracing::span`, `tracing::span::active`): with `tracing`'s
+/// `log` feature, which the Foxglove SDK enables, every span of a dependency that is entered
+/// or left becomes a log record (ros2-client's `rosout_raw` is one, at ERROR). They say no
+/// more than that a function ran.
+fn is_span_record(target: &str) -> bool {
+    target.starts_with("tracing::span")
+}
+
 impl log::Log for RosLogger {
     fn enabled(&self, metadata: &log::Metadata) -> bool {
-        self.inner.enabled(metadata)
+        !is_span_record(metadata.target()) && self.inner.enabled(metadata)
     }
     fn log(&self, record: &log::Record) {
-        if !self.inner.matches(record) {
+        if is_span_record(record.target()) || !self.inner.matches(record) {
             return;
         }
         if QUIET_TRANSPORT.load(std::sync::atomic::Ordering::Relaxed)

@@ -509,6 +509,22 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
         check: checks::non_negative,
         read_only: false,
     },
+    ParamDecl {
+        name: "live.port",
+        default: ParamValue::Integer(0),
+        description: "TCP port of the live view: a Foxglove WebSocket server (channels /live/scene, /live/status, /live/command; needs the `live` feature); 0 = off",
+        range: Range::Integer { from: 0, to: 65535 },
+        check: checks::any,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "live.host",
+        default: ParamValue::String(String::new()),
+        description: "address the live view listens on; empty = 127.0.0.1 (this machine only; 0.0.0.0 for every interface)",
+        range: Range::MaxLen(255),
+        check: checks::any,
+        read_only: true,
+    },
 ];
 
 /// `envelope.*`. Fields the envelope gains later keep their defaults (a full struct literal

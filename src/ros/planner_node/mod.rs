@@ -129,7 +129,13 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             &ros.domain_participant(),
             &ros.fully_qualified_name(),
         )?,
+        #[cfg(feature = "live")]
+        live: start_live_view(ros).await?,
     };
+    #[cfg(not(feature = "live"))]
+    if ros.params().i64("live.port")? != 0 {
+        anyhow::bail!("parameter `live.port`: this pgame_planner is built without the `live` feature (cargo build --features live)");
+    }
     let mut map = map_topic::MapTopic::new(ros, &cfg)?;
     let clock = if use_sim_time {
         RosClock::Sim(ros.sim_clock()?)
@@ -193,6 +199,35 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
             Ok(())
         }
     }
+}
+
+/// The live view (Foxglove WebSocket, src/ros/live.rs) on `live.port`, if not 0.
+#[cfg(feature = "live")]
+async fn start_live_view(ros: &RosNode) -> anyhow::Result<Option<super::live::LiveView>> {
+    let params = ros.params();
+    let port = params.i64("live.port")?;
+    if port == 0 {
+        return Ok(None);
+    }
+    let host = params.string("live.host")?;
+    let host = if host.is_empty() {
+        "127.0.0.1".to_string()
+    } else {
+        host
+    };
+    let port = u16::try_from(port).map_err(|_| anyhow::anyhow!("live.port {port}"))?;
+    let view = super::live::LiveView::start(&ros.fully_qualified_name(), &host, port)
+        .await
+        .map_err(|e| anyhow::anyhow!("parameter `live.port`: {e}"))?;
+    log::info!(
+        target: "pgame::planner",
+        "live view: Foxglove WebSocket on ws://{host}:{} ({}, {}, {})",
+        view.port(),
+        super::live::SCENE_TOPIC,
+        super::live::STATUS_TOPIC,
+        super::live::COMMAND_TOPIC
+    );
+    Ok(Some(view))
 }
 
 fn finish(cfg: &PlannerConfig, stats: &Stats) -> anyhow::Result<()> {

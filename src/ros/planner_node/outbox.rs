@@ -35,6 +35,9 @@ pub(super) struct Pubs {
     pub(super) markers: Publisher<MarkerArray>,
     /// One name, one node: its status goes with every `/diagnostics`.
     pub(super) names: NameCheck,
+    /// The live view (`live.port`), if on.
+    #[cfg(feature = "live")]
+    pub(super) live: Option<crate::ros::live::LiveView>,
 }
 
 /// Where a decision goes: the four topics (a recorder in the tests).
@@ -51,6 +54,12 @@ pub(super) trait Sink: Send {
     fn send_command(&self, cmd: AckermannDriveStamped) -> Instant;
     /// Publishes the decision's `/planner/markers` (after the four).
     fn send_markers(&self, _markers: MarkerArray) {}
+    /// Whether there is a live view to show decisions in ([`Sink::send_live`]).
+    fn wants_live(&self) -> bool {
+        false
+    }
+    /// Shows the decision in the live view (after the topics).
+    fn send_live(&self, _markers: &MarkerArray, _path: &Path, _status: &PlannerStatus) {}
 }
 
 impl Sink for Pubs {
@@ -78,10 +87,29 @@ impl Sink for Pubs {
     }
 
     fn send_command(&self, cmd: AckermannDriveStamped) -> Instant {
+        #[cfg(feature = "live")]
+        let live_cmd = self.live.as_ref().map(|_| cmd.clone());
         if let Err(e) = self.cmd.publish(cmd) {
             log::warn!(target: "pgame::planner", "/ego/command publish failed: {e:?}");
         }
-        Instant::now()
+        let sent = Instant::now();
+        #[cfg(feature = "live")]
+        if let (Some(live), Some(cmd)) = (&self.live, live_cmd) {
+            live.command(&cmd);
+        }
+        sent
+    }
+
+    #[cfg(feature = "live")]
+    fn wants_live(&self) -> bool {
+        self.live.is_some()
+    }
+
+    #[cfg(feature = "live")]
+    fn send_live(&self, markers: &MarkerArray, path: &Path, status: &PlannerStatus) {
+        if let Some(live) = &self.live {
+            live.decision(markers, path, status);
+        }
     }
 
     fn send_markers(&self, markers: MarkerArray) {
@@ -278,8 +306,15 @@ impl Outbox {
         let budget_exceeded = d.status.budget_exceeded;
         let reason = d.status.fallback_reason.clone();
         let diag = diagnostics(header, &d.status, &m, self.overruns);
+        let live = self
+            .sink
+            .wants_live()
+            .then(|| (markers.clone(), path.clone(), d.status.clone()));
         let published = self.sink.send(cmd, d.status, diag, path);
         self.sink.send_markers(markers);
+        if let Some((markers, path, status)) = live {
+            self.sink.send_live(&markers, &path, &status);
+        }
         self.command_sent(published);
 
         self.log_transition(fallback, budget_exceeded, reason, m.time_budget);
