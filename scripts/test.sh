@@ -7,6 +7,8 @@ cd "$(dirname "$0")/.."
 # own network namespace (unshare/nsenter from util-linux, ip from iproute2); the two-host
 # test (test_network.py) drops packets on its veth link with nftables (the kernel has no netem).
 python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1 pytest mcap==1.6.0
+# The live view's protocol client (tests/python/live_peer.py): WebSocket and protobuf.
+python3 -m pip install --quiet --disable-pip-version-check websockets==17.4 protobuf==7.37.1
 # The ament package (ament/, tests/python/test_colcon.py): colcon from PyPI (the extensions
 # `colcon build` and `colcon list` need: CMake and ROS package types, package selection,
 # bash setup files, package information)

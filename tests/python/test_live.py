@@ -4,6 +4,7 @@ traffic node's ego, subscribes, and decodes each decision's foxglove.SceneUpdate
 vehicle of the scene as a box, the ego's planned path, the predictions, once per decision
 (0.5 s of ROS time apart), with the status and the commands as JSON beside them."""
 
+import json
 import subprocess
 
 from conftest import HERE, REPO, start_planner
@@ -60,3 +61,12 @@ def test_a_websocket_client_sees_the_vehicles_and_the_plan_at_the_decision_rate(
     commands = r["messages"]["/live/command"]
     assert len(commands) >= 8 * len(scenes), (len(commands), len(scenes))
     assert all(abs(c["body"]["drive"]["acceleration"]) <= 10 for c in commands)
+
+    # the Foxglove layout shows these very channels
+    layout = json.loads((REPO / "launch_scripts" / "foxglove_layout.json").read_text())
+    panels = layout["configById"]
+    assert panels["3D!pgame"]["topics"]["/live/scene"]["visible"]
+    assert panels["RawMessages!live_status"]["topicPath"] == "/live/status"
+    plotted = {p["value"].split(".")[0] for p in panels["Plot!command"]["paths"]}
+    assert {"/live/command", "/ego/command"} <= plotted
+    assert {"/live/scene", "/live/status", "/live/command"} <= set(channels)
