@@ -121,6 +121,9 @@ def test_endpoints_announce_their_type_hash_and_depth_in_discovery(ns, bin_dir):
             "rr/pgame_planner/set_parametersReply",
             "rq/pgame_traffic/get_parametersRequest"} <= topics, topics
     assert len({e["participant"] for e in eps}) == 2, eps
+    # one /parameter_events writer per node
+    events = [e["participant"] for e in eps if e["topic"] == "rt/parameter_events" and e["writer"]]
+    assert sorted(set(events)) == sorted(events) and len(events) == 2, events
     for e in eps:
         m = re.fullmatch(r"typehash=(RIHS01_[0-9a-f]{64});", e["user_data"])
         assert m, e
