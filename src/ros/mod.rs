@@ -6,6 +6,8 @@
 pub mod args;
 pub mod dds;
 pub mod ecosystem;
+#[cfg(feature = "live")]
+pub mod live;
 pub mod markers;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;
