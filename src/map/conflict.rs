@@ -213,8 +213,13 @@ impl Controls {
             .or_insert(control);
     }
 
-    fn knows(&self, id: LaneletId) -> bool {
-        self.posted.contains_key(&id) || self.gives_way.iter().any(|(a, b)| *a == id || *b == id)
+    /// Every lanelet the rules name.
+    fn ruled(&self) -> HashSet<LaneletId> {
+        self.posted
+            .keys()
+            .copied()
+            .chain(self.gives_way.iter().flat_map(|&(a, b)| [a, b]))
+            .collect()
     }
 }
 
@@ -318,6 +323,9 @@ pub fn conflict_areas(
     controls: &Controls,
 ) -> Result<Vec<ConflictArea>, ConflictError> {
     let mut out = Vec::new();
+    let ruled = controls.ruled();
+    // Each lanelet's approach, looked up once.
+    let mut approach_of: HashMap<LaneletId, &Lanelet> = HashMap::new();
     for a in graph.lanelets() {
         let (lo, hi) = bounds(a);
         let nearby: Vec<&Lanelet> = graph.lanelets_in_box(lo, hi).take(MAX_NEARBY + 2).collect();
@@ -336,7 +344,11 @@ pub fn conflict_areas(
             } else {
                 ConflictKind::Crossing
             };
-            let approaches = [approach(graph, controls, a), approach(graph, controls, b)];
+            let approaches = [a, b].map(|l| {
+                *approach_of
+                    .entry(l.id)
+                    .or_insert_with(|| approach(graph, &ruled, l))
+            });
             let (precedence, basis) = decide(controls, [a, b], approaches, kind);
             out.push(ConflictArea {
                 lanelets: [a.id, b.id],
@@ -424,10 +436,10 @@ fn inside(poly: &[Point2<f64>], p: &Point2<f64>) -> bool {
 
 /// The lanelet whose rules apply to traffic on `l`: `l` itself if the map has rules for it,
 /// else the first of its predecessors (up to [`APPROACH_STEPS`] back) that has; else `l`.
-fn approach<'g>(graph: &'g LaneGraph, controls: &Controls, l: &'g Lanelet) -> &'g Lanelet {
+fn approach<'g>(graph: &'g LaneGraph, ruled: &HashSet<LaneletId>, l: &'g Lanelet) -> &'g Lanelet {
     let mut at = l;
     for _ in 0..=APPROACH_STEPS {
-        if controls.knows(at.id) {
+        if ruled.contains(&at.id) {
             return at;
         }
         match at.predecessors.first().and_then(|&p| graph.get(p)) {
