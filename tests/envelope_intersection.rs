@@ -25,6 +25,7 @@ fn car(ix: &Intersection, id: u32, route: &str, s: f64, v: f64) -> Observed {
         weights: Weights::default(),
         dims: BoxDims::default(),
         believed_player: false,
+        accel: None,
     }
 }
 
@@ -192,6 +193,7 @@ fn a_crosser_that_stops_gaining_speed_after_its_response_time_lets_the_ego_go_fi
         // `players_accel_time`) exactly that assumption, and any other the worst case.
         let player = Observed {
             believed_player: true,
+            accel: None,
             ..other.clone()
         };
         let trusted = restrict(&ix, &me, &[&player], &finite(), &game, &unbounded);

@@ -35,6 +35,7 @@ fn car(id: u32, s: f64, lane: usize, v: f64) -> Observed {
         weights: Weights::default(),
         dims: BoxDims::default(),
         believed_player: false,
+        accel: None,
     }
 }
 

@@ -214,6 +214,7 @@ fn accepts_games_with_non_strategic_vehicles_and_the_envelope() {
         weights: Weights::default(),
         dims,
         believed_player: false,
+        accel: None,
     };
     let truck = BoxDims {
         length: 12.0,

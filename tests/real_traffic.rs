@@ -185,6 +185,7 @@ fn car(id: u32, s: f64, d: f64, v: f64) -> Observed {
         weights: Weights::default(),
         dims: BoxDims::default(),
         believed_player: false,
+        accel: None,
     }
 }
 

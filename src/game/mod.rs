@@ -743,12 +743,22 @@ fn pair_gate(env: &Environment, a: &AgentSpec, b: &AgentSpec) -> bool {
             PairTerm::InverseDistance(t),
             Environment::Intersection(ix),
             Kinematics::Route {
-                route: ra, s: sa, ..
+                route: ra,
+                s: sa,
+                v: va,
             },
             Kinematics::Route {
-                route: rb, s: sb, ..
+                route: rb,
+                s: sb,
+                v: vb,
             },
-        ) => ix.in_conflict(ra, *sa, rb, *sb, t.clearance),
+        ) => {
+            // A vehicle waiting to give way (junctions with rules) is out of the other's
+            // path: the pair costs nothing to either (the gate is symmetric, so the game
+            // stays an exact potential game).
+            ix.in_conflict(ra, *sa, rb, *sb, t.clearance)
+                && !ix.waits_to_give_way(ra, *sa, *va, rb, *sb, *vb)
+        }
         _ => true,
     }
 }

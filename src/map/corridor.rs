@@ -254,7 +254,7 @@ fn spine(graph: &LaneGraph, route: &[LaneletId]) -> Result<(Vec<LaneletId>, usiz
 /// targets, so that a straight edge is one straight line and a circle is followed exactly;
 /// where the curvature changes, the heading error alternates in sign from arc to arc without
 /// growing, and every arc ends on the edge.
-fn fit_arcs(edge: &super::Polyline, piece: f64) -> (Point2<f64>, f64, Vec<(f64, f64)>) {
+pub(crate) fn fit_arcs(edge: &super::Polyline, piece: f64) -> (Point2<f64>, f64, Vec<(f64, f64)>) {
     let total = edge.length();
     let pieces = (total / piece).ceil().max(1.0) as usize;
     let step = total / pieces as f64;
@@ -271,7 +271,22 @@ fn fit_arcs(edge: &super::Polyline, piece: f64) -> (Point2<f64>, f64, Vec<(f64, 
     } else {
         first
     };
-    let (mut p, mut h) = (start, heading0);
+    (start, heading0, arcs_from(edge, piece, start, heading0))
+}
+
+/// Circular arcs from `start` heading `heading`, each ending on `edge` about every `piece`
+/// metres (the points at equal spacing along it) and starting on the previous one's end
+/// tangent: each arc's `(length, curvature)`.
+pub(crate) fn arcs_from(
+    edge: &super::Polyline,
+    piece: f64,
+    start: Point2<f64>,
+    heading: f64,
+) -> Vec<(f64, f64)> {
+    let total = edge.length();
+    let pieces = (total / piece).ceil().max(1.0) as usize;
+    let step = total / pieces as f64;
+    let (mut p, mut h) = (start, heading);
     let mut arcs: Vec<(f64, f64)> = Vec::with_capacity(pieces);
     for k in 1..=pieces {
         let q = edge.at(step * k as f64).0;
@@ -291,7 +306,7 @@ fn fit_arcs(edge: &super::Polyline, piece: f64) -> (Point2<f64>, f64, Vec<(f64, 
         p = q;
         h += 2.0 * alpha;
     }
-    (start, heading0, arcs)
+    arcs
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@ mod error;
 mod formats;
 mod graph;
 mod id;
+pub mod junction;
 pub mod lanelet2;
 pub mod opendrive;
 mod polyline;

@@ -233,6 +233,7 @@ mod tests {
             weights: Weights::default(),
             dims: BoxDims::default(),
             believed_player: false,
+            accel: None,
         }
     }
 

@@ -162,17 +162,20 @@ impl Intentions {
             let (_, speed) = longitudinal(env, &v.kinematics);
             let free = leader_of(env, v, vehicles).is_none_or(|(gap, _)| gap > FREE_GAP);
             self.beliefs.entry(v.id, v.desired_speed);
+            let mut observed_accel = None;
             if let Some(since) = self.beliefs.pending_since(v.id) {
                 let observed = self
                     .tracks
                     .get(v.id)
                     .and_then(|tr| tr.mean_accel_since(since - 1e-9));
+                observed_accel = observed;
                 if let Some(a) = observed {
                     self.beliefs.update(v.id, a, speed, free);
                 }
             }
             let belief = self.beliefs.get(v.id).copied();
             let mut seen = v.clone();
+            seen.accel = seen.accel.or(observed_accel);
             if let Some(b) = belief {
                 if b.updates > 0 && !given(v.id) {
                     seen.desired_speed = b.desired_speed.max(0.1);

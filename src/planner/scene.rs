@@ -21,6 +21,10 @@ pub struct Observed {
     /// (`envelope::EnvelopeParams::players_accel_time`). Always false
     /// without tracks and beliefs (the world's and the node's raw observations).
     pub believed_player: bool,
+    /// Its acceleration as observed (m/s^2; None where nothing measures it). At a junction
+    /// with rules, a vehicle that must give way is trusted to do so only while it is seen
+    /// slowing (the intersection envelope's rule of right of way).
+    pub accel: Option<f64>,
 }
 
 /// Position (x, y) of an observed vehicle.

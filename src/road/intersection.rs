@@ -1,9 +1,13 @@
-//! A 4-way intersection with one lane per direction (right-hand traffic) and fixed routes.
+//! Junctions whose vehicles follow fixed routes as 1-D paths: the paper's 4-way intersection
+//! with one lane per direction (right-hand traffic, [`Intersection::new`]) and any junction of
+//! a map ([`Intersection::from_routes`], built by the map module from a lane graph).
 //!
-//! Each approach offers three routes (straight, left, right); a vehicle on a route is a 1-D
-//! point mass moving along its path. Two routes *conflict* where their centre lines come
-//! closer than `conflict_distance`; the conflict zone is the station interval on each route
-//! where that happens (shared approach lanes count: a follower can run into its leader).
+//! A vehicle on a route is a point mass moving along its path. Two routes *conflict* where
+//! their centre lines come closer than `conflict_distance`; the conflict zone is the station
+//! interval on each route where that happens (shared approach lanes count: a follower can run
+//! into its leader). Where the junction has rules, each pair of crossing routes also says who
+//! gives way ([`Intersection::gives_way`]); the paper's intersection has none (the vehicles
+//! settle the order among themselves).
 
 use super::geometry::{Isometry2, Point2, Vector2};
 use super::path::{Path, Piece};
@@ -62,9 +66,6 @@ impl Approach {
 
 impl Turn {
     pub const ALL: [Turn; 3] = [Turn::Straight, Turn::Left, Turn::Right];
-    fn index(self) -> usize {
-        self as usize
-    }
     pub fn name(self) -> &'static str {
         match self {
             Turn::Straight => "straight",
@@ -74,11 +75,18 @@ impl Turn {
     }
 }
 
+/// Speed at or below which a vehicle that must give way counts as waiting, m/s.
+pub const WAITING: f64 = 0.5;
+
 /// A fixed route through the intersection.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Route {
-    pub approach: Approach,
-    pub turn: Turn,
+    index: usize,
+    name: String,
+    /// The approach lane, numbered within the intersection: routes with the same approach
+    /// share their path up to `box_entry` (same start, same stations), so a vehicle on one
+    /// can follow a vehicle on another.
+    pub approach: usize,
     pub path: Path,
     /// Station where the route enters the intersection box, m.
     pub box_entry: f64,
@@ -87,14 +95,37 @@ pub struct Route {
 }
 
 impl Route {
-    /// Stable index of this route within its intersection (approach-major).
+    /// Stable index of this route within its intersection (on the paper's intersection
+    /// approach-major: `approach * 3 + turn`).
     pub fn index(&self) -> usize {
-        self.approach.index() * 3 + self.turn.index()
+        self.index
     }
-    /// Name such as `south_left`.
+    /// Name such as `south_left` (a map junction's: its lanelets, `101-205-310`).
     pub fn name(&self) -> String {
-        format!("{}_{}", self.approach.name(), self.turn.name())
+        self.name.clone()
     }
+}
+
+/// A route to build an intersection from ([`Intersection::from_routes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RouteSpec {
+    pub name: String,
+    /// Routes with equal `approach` must share their path up to `box_entry`.
+    pub approach: usize,
+    pub path: Path,
+    /// Stations where the route enters and leaves the junction, m.
+    pub box_entry: f64,
+    pub box_exit: f64,
+}
+
+/// Who goes first where two routes cross, as a junction's rules say.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RightOfWay {
+    /// The first route of the pair goes first; the second gives way.
+    First,
+    /// The second goes first.
+    Second,
 }
 
 /// Where two routes come close: the station interval on each.
@@ -125,6 +156,8 @@ pub struct Intersection {
     conflict_distance: f64,
     routes: Vec<Arc<Route>>,
     conflicts: Vec<Option<ConflictZone>>,
+    /// `[a * n + b]`: whether route `a` gives way to route `b` (None: no rule between them).
+    gives_way: Vec<Option<bool>>,
 }
 
 impl Intersection {
@@ -216,15 +249,67 @@ impl Intersection {
                         )
                     }
                 };
-                routes.push(Arc::new(Route {
-                    approach,
-                    turn,
+                routes.push(RouteSpec {
+                    name: format!("{}_{}", approach.name(), turn.name()),
+                    approach: approach.index(),
                     path: Path::new(start, approach.heading_in(), pieces),
                     box_entry: approach_length,
                     box_exit: approach_length + box_len,
-                }));
+                });
             }
         }
+        Self::from_routes(
+            center,
+            lane_width,
+            approach_length,
+            exit_length,
+            conflict_distance,
+            routes,
+        )
+    }
+
+    /// An intersection of any routes: their pairwise conflict zones computed as for the
+    /// paper's. `lane_width`, `approach_length` and `exit_length` describe it for drawing and
+    /// for placing vehicles (the shortest approach and exit of its routes).
+    pub fn from_routes(
+        center: (f64, f64),
+        lane_width: f64,
+        approach_length: f64,
+        exit_length: f64,
+        conflict_distance: f64,
+        specs: Vec<RouteSpec>,
+    ) -> Result<Self, GeometryError> {
+        if specs.is_empty() {
+            return Err(GeometryError::BadParameter {
+                field: "routes",
+                expected: "at least one route",
+                value: 0.0,
+            });
+        }
+        for r in &specs {
+            let len = r.path.length();
+            if !(0.0 <= r.box_entry && r.box_entry <= r.box_exit && r.box_exit <= len) {
+                return Err(GeometryError::BadParameter {
+                    field: "routes.box_entry",
+                    expected: "0 <= box entry <= box exit <= route length",
+                    value: r.box_entry,
+                });
+            }
+        }
+        let routes: Vec<Arc<Route>> = specs
+            .into_iter()
+            .enumerate()
+            .map(|(index, r)| {
+                Arc::new(Route {
+                    index,
+                    name: r.name,
+                    approach: r.approach,
+                    path: r.path,
+                    box_entry: r.box_entry,
+                    box_exit: r.box_exit,
+                })
+            })
+            .collect();
         let n = routes.len();
         let mut conflicts = vec![None; n * n];
         for a in 0..n {
@@ -250,7 +335,61 @@ impl Intersection {
             conflict_distance,
             routes,
             conflicts,
+            gives_way: vec![None; n * n],
         })
+    }
+
+    /// The same intersection with its rules: `(a, b, who)` for each pair of route indices
+    /// whose order the rules fix. Pairs that do not conflict, or name an unknown route, are
+    /// ignored (a rule about routes that never meet changes nothing).
+    pub fn with_right_of_way(mut self, rules: &[(usize, usize, RightOfWay)]) -> Self {
+        let n = self.routes.len();
+        for &(a, b, who) in rules {
+            if a >= n || b >= n || a == b || self.conflicts[a * n + b].is_none() {
+                continue;
+            }
+            let a_yields = who == RightOfWay::Second;
+            self.gives_way[a * n + b] = Some(a_yields);
+            self.gives_way[b * n + a] = Some(!a_yields);
+        }
+        self
+    }
+
+    /// Whether a vehicle on `a` must give way to one on `b` (Some(false): `b` gives way to
+    /// it; None: the junction has no rule for them).
+    pub fn gives_way(&self, a: &Route, b: &Route) -> Option<bool> {
+        self.gives_way
+            .get(a.index() * self.routes.len() + b.index())
+            .copied()
+            .flatten()
+    }
+
+    /// Whether of two vehicles, on `a` at station `sa` with speed `va` and on `b`, one must
+    /// give way to the other and is waiting to: at most [`WAITING`] m/s, its centre before
+    /// the conflict. Symmetric in the two vehicles.
+    #[allow(clippy::too_many_arguments)]
+    pub fn waits_to_give_way(
+        &self,
+        a: &Route,
+        sa: f64,
+        va: f64,
+        b: &Route,
+        sb: f64,
+        vb: f64,
+    ) -> bool {
+        let Some(z) = self.conflict(a, b) else {
+            return false;
+        };
+        match self.gives_way(a, b) {
+            Some(true) => va <= WAITING && sa < z.a.0,
+            Some(false) => vb <= WAITING && sb < z.b.0,
+            None => false,
+        }
+    }
+
+    /// Whether any pair of routes has a rule.
+    pub fn has_rules(&self) -> bool {
+        self.gives_way.iter().any(Option::is_some)
     }
 
     pub fn center(&self) -> (f64, f64) {
@@ -272,8 +411,11 @@ impl Intersection {
         &self.routes
     }
 
-    pub fn route(&self, approach: Approach, turn: Turn) -> Arc<Route> {
-        self.routes[approach.index() * 3 + turn.index()].clone()
+    /// The paper intersection's route from `approach` turning `turn` (None on an
+    /// intersection built otherwise).
+    pub fn route(&self, approach: Approach, turn: Turn) -> Option<Arc<Route>> {
+        self.route_by_name(&format!("{}_{}", approach.name(), turn.name()))
+            .ok()
     }
 
     /// Looks a route up by name (`south_straight`, `east_left`, ...).
@@ -299,17 +441,6 @@ impl Intersection {
             None => false,
             Some(z) => s_a <= z.a.1 + clearance && s_b <= z.b.1 + clearance,
         }
-    }
-
-    /// Centre of the central box, m.
-    pub fn center_point(&self) -> Point2<f64> {
-        self.center
-    }
-
-    /// True when `(x, y)` lies inside the central box.
-    pub fn in_box(&self, x: f64, y: f64) -> bool {
-        let off = Point2::new(x, y) - self.center;
-        off.x.abs() <= self.lane_width && off.y.abs() <= self.lane_width
     }
 }
 
@@ -351,13 +482,13 @@ mod tests {
     #[test]
     fn routes_end_in_the_right_lanes() {
         let ix = default();
-        let r = ix.route(Approach::South, Turn::Right);
+        let r = ix.route(Approach::South, Turn::Right).unwrap();
         let end = r.path.pose(r.path.length());
         assert!((end.y - -2.5).abs() < 1e-9 && end.x > 40.0, "{end:?}");
-        let l = ix.route(Approach::South, Turn::Left);
+        let l = ix.route(Approach::South, Turn::Left).unwrap();
         let end = l.path.pose(l.path.length());
         assert!((end.y - 2.5).abs() < 1e-9 && end.x < -40.0, "{end:?}");
-        let w = ix.route(Approach::West, Turn::Straight);
+        let w = ix.route(Approach::West, Turn::Straight).unwrap();
         let start = w.path.pose(0.0);
         assert!((start.y - -2.5).abs() < 1e-9 && (start.x - -45.0).abs() < 1e-9);
     }
@@ -365,10 +496,10 @@ mod tests {
     #[test]
     fn conflicts_are_symmetric_and_sensible() {
         let ix = default();
-        let s = ix.route(Approach::South, Turn::Straight);
-        let n = ix.route(Approach::North, Turn::Straight);
-        let w = ix.route(Approach::West, Turn::Straight);
-        let sl = ix.route(Approach::South, Turn::Left);
+        let s = ix.route(Approach::South, Turn::Straight).unwrap();
+        let n = ix.route(Approach::North, Turn::Straight).unwrap();
+        let w = ix.route(Approach::West, Turn::Straight).unwrap();
+        let sl = ix.route(Approach::South, Turn::Left).unwrap();
         assert!(
             ix.conflict(&s, &n).is_none(),
             "opposite straights do not meet"

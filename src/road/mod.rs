@@ -9,5 +9,7 @@ mod path;
 
 pub use footprint::{BoxDims, OrientedBox};
 pub use highway::{FrenetPose, Highway, Segment};
-pub use intersection::{Approach, ConflictZone, Intersection, Route, Turn};
+pub use intersection::{
+    Approach, ConflictZone, Intersection, RightOfWay, Route, RouteSpec, Turn, WAITING,
+};
 pub use path::{Path, PathPose, Piece, ProjectionHint};

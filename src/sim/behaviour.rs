@@ -15,6 +15,7 @@ use crate::planner::decider::{DecideRequest, Decider};
 use crate::planner::intentions::Intentions;
 use crate::planner::{build_restricted_game, solve_for};
 use crate::road::geometry::length;
+use crate::road::{Intersection, Route};
 use crate::solve::{Solution, Solver};
 use crate::vehicle::LaneChoice;
 use rand::rngs::StdRng;
@@ -341,7 +342,9 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
     let vs = world.vehicles();
     let ego = &vs[me];
     let v = ego.speed();
-    // Leader: nearest vehicle ahead in the same lane (highway) or on the same approach lane.
+    let ruled = matches!(world.env(), Environment::Intersection(ix) if ix.has_rules());
+    // Leader: nearest vehicle ahead in the same lane (highway) or on the same approach lane
+    // (at a junction with rules also on a route it has merged into).
     let mut leader: Option<(f64, f64)> = None; // (gap, leader speed)
     for (j, o) in vs.iter().enumerate() {
         if j == me {
@@ -366,9 +369,21 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
                     route: rb, s: sb, ..
                 },
             ) => {
-                let same_lane =
-                    ra.index() == rb.index() || (ra.approach == rb.approach && *sb <= rb.box_entry);
-                (same_lane && sb > sa).then_some(sb - sa)
+                // At a junction with rules, a vehicle that has left the shared approach still
+                // leads while the two routes run close (the paper's intersection keeps its
+                // rule: until the box).
+                let shared = |ix: &Intersection| ix.conflict(ra, rb).is_some_and(|z| *sb <= z.b.1);
+                let same_lane = ra.index() == rb.index()
+                    || (ra.approach == rb.approach
+                        && (*sb <= rb.box_entry
+                            || matches!(world.env(), Environment::Intersection(ix) if ruled && shared(ix))));
+                if same_lane {
+                    (sb > sa).then_some(sb - sa)
+                } else if let (Environment::Intersection(ix), true) = (world.env(), ruled) {
+                    merged_leader(ix, ra, *sa, rb, *sb)
+                } else {
+                    None
+                }
             }
             _ => None,
         };
@@ -386,6 +401,15 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
             + (v * p.time_headway + v * (v - vl) / (2.0 * (p.max_accel * p.comfort_decel).sqrt()))
                 .max(0.0);
         a -= p.max_accel * (s_star / gap.max(0.1)).powi(2);
+    }
+    if let (Environment::Intersection(ix), Motion::Route { route, s, .. }, true) =
+        (world.env(), &ego.motion, ruled)
+    {
+        if let Some(stop_at) = rules_stop(world, me, ix, route, *s, p) {
+            let gap = stop_at - s - 0.5 * ego.dims.length;
+            a = a.min(idm_free_and_leader(v, v0, gap, 0.0, p));
+        }
+        return a.clamp(-p.max_brake, p.max_accel);
     }
     // Yielding rule (paper, section V-D): for a threatening vehicle on a conflicting route,
     // brake if its own time to the conflict is not the smaller one, else accelerate.
@@ -432,4 +456,145 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
         }
     }
     a.clamp(-p.max_brake, p.max_accel.max(p.yield_accel))
+}
+
+/// Extra time a vehicle that gives way leaves between clearing a crossing and the arrival of
+/// the vehicle it gives way to, s.
+pub const CRITICAL_GAP: f64 = 1.5;
+/// Room left between a vehicle waiting at a crossing and the crossing, m.
+const STOP_MARGIN: f64 = 1.0;
+
+/// The IDM acceleration behind a leader `gap` m ahead (bumper to bumper) at speed `vl`.
+fn idm_free_and_leader(v: f64, v0: f64, gap: f64, vl: f64, p: &IdmParams) -> f64 {
+    let s_star = p.min_gap
+        + (v * p.time_headway + v * (v - vl) / (2.0 * (p.max_accel * p.comfort_decel).sqrt()))
+            .max(0.0);
+    p.max_accel * (1.0 - (v / v0.max(0.1)).powf(p.exponent) - (s_star / gap.max(0.1)).powi(2))
+}
+
+/// Routes that end in the same lane: the centre-line conflict reaches both ends.
+fn merge_zone(ix: &Intersection, a: &Route, b: &Route) -> Option<crate::road::ConflictZone> {
+    ix.conflict(a, b).filter(|z| {
+        a.index() != b.index() && z.a.1 >= a.path.length() - 1.0 && z.b.1 >= b.path.length() - 1.0
+    })
+}
+
+/// Distance along route `a` to a vehicle on route `b` that is ahead of it in the lane both
+/// routes merge into (it has entered the shared part), if any.
+fn merged_leader(ix: &Intersection, a: &Route, sa: f64, b: &Route, sb: f64) -> Option<f64> {
+    let z = merge_zone(ix, a, b)?;
+    let along = z.a.0 + (sb - z.b.0);
+    (sb >= z.b.0 && along > sa).then_some(along - sa)
+}
+
+/// Time to cover `d` m from speed `v` accelerating at `a` up to `v0`, s.
+fn travel_time(d: f64, v: f64, a: f64, v0: f64) -> f64 {
+    if d <= 0.0 {
+        return 0.0;
+    }
+    let v0 = v0.max(v).max(0.1);
+    let a = a.max(1e-3);
+    let t_top = (v0 - v) / a;
+    let d_top = v * t_top + 0.5 * a * t_top * t_top;
+    if d <= d_top {
+        ((v * v + 2.0 * a * d).sqrt() - v) / a
+    } else {
+        t_top + (d - d_top) / v0
+    }
+}
+
+/// The junction's rules for vehicle `me` on `route` at station `s`: the station before which
+/// it must stop now (the nearest such), if any.
+///
+/// - It gives way to a vehicle on a crossing route unless it has entered the crossing (then it
+///   clears it) or it would clear the crossing [`CRITICAL_GAP`] before that vehicle arrives
+///   at its current speed (gap acceptance). Two vehicles that both wait for each other (a
+///   right-before-left deadlock) are released by id: the lower goes.
+/// - It has priority over a vehicle that gives way to it, but stops for one that has entered
+///   the crossing anyway (right of way is given, not taken).
+/// - Pairs without a rule (lights, all-way stops) use the order of arrival: the one that
+///   reaches the crossing later gives way.
+/// - On merging routes the rules decide who enters the shared lane first; once one has
+///   entered, the other follows it as a leader.
+fn rules_stop(
+    world: &World,
+    me: usize,
+    ix: &Intersection,
+    route: &Route,
+    s: f64,
+    p: &IdmParams,
+) -> Option<f64> {
+    let vs = world.vehicles();
+    let ego = &vs[me];
+    let v = ego.speed();
+    let half = 0.5 * ego.dims.length;
+    let mut stop: Option<f64> = None;
+    for (j, o) in vs.iter().enumerate() {
+        let Motion::Route {
+            route: rb,
+            s: sb,
+            v: vb,
+        } = &o.motion
+        else {
+            continue;
+        };
+        if j == me || rb.approach == route.approach {
+            continue;
+        }
+        let Some(z) = ix.conflict(route, rb) else {
+            continue;
+        };
+        let other_half = 0.5 * o.dims.length;
+        let merge = merge_zone(ix, route, rb).is_some();
+        // Past the crossing (on a merge: in the shared lane, where following takes over).
+        let cleared = |st: f64, entry: f64, exit: f64, h: f64| {
+            if merge {
+                st >= entry + h
+            } else {
+                st > exit + h
+            }
+        };
+        if cleared(*sb, z.b.0, z.b.1, other_half) || cleared(s, z.a.0, z.a.1, half) {
+            continue;
+        }
+        let entry = z.a.0 - half - STOP_MARGIN;
+        // Entered: its centre is where the two centre lines run within the conflict
+        // distance (a body there blocks the other route).
+        let i_entered = s >= z.a.0;
+        let it_entered = *sb >= z.b.0;
+        let must_yield = match ix.gives_way(route, rb) {
+            Some(true) => {
+                if i_entered {
+                    false
+                } else if it_entered {
+                    true
+                } else {
+                    let to_clear = if merge { z.a.0 + half } else { z.a.1 + half };
+                    let t_clear = travel_time(to_clear - s, v, p.max_accel, ego.desired_speed);
+                    let t_arrive = (z.b.0 - other_half - sb).max(0.0) / vb.max(0.1);
+                    let both_waiting = v < 0.5 && *vb < 0.5;
+                    if both_waiting {
+                        ego.id > o.id
+                    } else {
+                        t_arrive < t_clear + CRITICAL_GAP
+                    }
+                }
+            }
+            Some(false) => it_entered && !i_entered,
+            None => {
+                if i_entered != it_entered {
+                    it_entered
+                } else {
+                    let t_me = (z.a.0 - s).max(0.0) / v.max(0.1);
+                    let t_it = (z.b.0 - sb).max(0.0) / vb.max(0.1);
+                    t_me > t_it || (t_me == t_it && ego.id > o.id)
+                }
+            }
+        };
+        // Past its stop line it can no longer wait short of the crossing: it goes on.
+        if must_yield && !i_entered && s <= entry {
+            stop = Some(stop.map_or(entry, |x: f64| x.min(entry)));
+        }
+    }
+    stop
 }

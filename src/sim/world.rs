@@ -207,6 +207,7 @@ impl SimVehicle {
             weights: self.weights,
             dims: self.dims,
             believed_player: false,
+            accel: Some(self.action.accel),
         }
     }
 }

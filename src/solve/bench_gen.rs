@@ -16,7 +16,7 @@ use crate::game::{
     ActionSpace, AgentId, AgentSpec, BoxDims, Environment, Game, GameConfig, InverseDistance,
     Kinematics, PairTerm, TanhBox, Weights, PAPER_ACCELERATIONS,
 };
-use crate::road::{Approach, Highway, Intersection, Turn};
+use crate::road::{Highway, Intersection};
 use crate::vehicle::VehicleState;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -207,7 +207,7 @@ impl IntersectionTraffic {
             .map(|(k, &(ap, turn, s))| AgentSpec {
                 id: AgentId(k as u32 + 1),
                 kinematics: Kinematics::Route {
-                    route: ix.route(Approach::ALL[ap], Turn::ALL[turn]),
+                    route: ix.routes()[ap * 3 + turn].clone(),
                     s,
                     v: rng.gen_range(self.speed.0..=self.speed.1),
                 },

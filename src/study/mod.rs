@@ -11,6 +11,7 @@ pub mod blame;
 pub mod confidence;
 pub mod episodes;
 pub mod highway;
+pub mod junction;
 pub mod manifest;
 pub mod metrics;
 pub mod on_map;

@@ -338,6 +338,7 @@ fn decision(args: &BenchArgs) -> Result<()> {
                 weights: a.weights,
                 dims: a.dims,
                 believed_player: false,
+                accel: None,
             })
             .collect();
         let me = AgentId(1);

@@ -581,8 +581,67 @@ fn constraints(
     others
         .iter()
         .enumerate()
-        .filter_map(|(k, o)| constraint(me, o, &relation(ix, me, o), lim, p).map(|c| (k, c)))
+        .filter_map(|(k, o)| {
+            let rel = relation(ix, me, o);
+            if gives_way_to(ix, me, o, &rel, p) {
+                return None;
+            }
+            constraint(me, o, &rel, lim, p).map(|c| (k, c))
+        })
         .collect()
+}
+
+/// Observed acceleration at or below which a vehicle counts as slowing, m/s^2.
+pub const SLOWING: f64 = -0.3;
+pub use crate::road::WAITING;
+
+/// Does `other`, which the junction's rules make give way to the ego at this crossing, give
+/// way? RSS's rule for routes of different geometry with priority: right of way is given, not
+/// taken, so the ego trusts it only while it is seen doing so: slowing (observed acceleration
+/// at most [`SLOWING`]) or waiting (at most [`WAITING`] m/s), and still able to stop before
+/// its footprint zone braking at `others_min_brake` after holding its acceleration over the
+/// response time. Otherwise the crossing binds the ego as any other (stop before or clear
+/// before). On a junction without rules (the paper's) nothing changes.
+pub fn gives_way_to(
+    ix: &Intersection,
+    me: &Observed,
+    other: &Observed,
+    rel: &Relation,
+    p: &EnvelopeParams,
+) -> bool {
+    let (Some((ra, _, _)), Some((rb, so, vo))) = (route_state(me), route_state(other)) else {
+        return false;
+    };
+    if ix.gives_way(rb, ra) != Some(true) {
+        return false;
+    }
+    // Where its body would enter the crossing (on a merge: the shared lane).
+    let entry = match rel {
+        Relation::Crossing(zone) => zone.other.0,
+        Relation::Leader { .. } | Relation::MergingFollower { .. } if merges(ix, ra, rb) => {
+            match ix.conflict(ra, rb) {
+                Some(z) => z.b.0 - 0.5 * other.dims.length,
+                None => return false,
+            }
+        }
+        _ => return false,
+    };
+    let accel = other.accel.unwrap_or(0.0);
+    let seen = vo <= WAITING || other.accel.is_some_and(|a| a <= SLOWING);
+    if !seen {
+        return false;
+    }
+    // Holding its acceleration over the response time (no harder than the braking it is
+    // assumed to apply, no stronger than any vehicle's), then braking at that.
+    let a = accel.clamp(-p.others_min_brake, p.others_max_accel);
+    let t = p.response_time;
+    let stop = if a < 0.0 && vo + a * t <= 0.0 {
+        so + vo * vo / (-2.0 * a)
+    } else {
+        let v1 = vo + a * t;
+        so + vo * t + 0.5 * a * t * t + v1 * v1 / (2.0 * p.others_min_brake)
+    };
+    stop <= entry - p.margin
 }
 
 /// Is acceleration `a` safe for the ego `me` with respect to every vehicle of `others`?

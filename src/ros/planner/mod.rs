@@ -480,6 +480,7 @@ impl Planner {
             weights,
             dims: v.footprint(),
             believed_player: false,
+            accel: None,
         }
     }
 

@@ -40,6 +40,17 @@ pub struct StudyArgs {
     /// The highway study instead of a table (see `pgame::study::highway`).
     #[arg(long, conflicts_with = "table", requires = "density")]
     pub highway: bool,
+    /// The junction study instead of a table: the ego through a junction of this map
+    /// (`.xml` CommonRoad, `.osm` Lanelet2, `.xodr` OpenDRIVE) among IDM drivers obeying its
+    /// rules, driven by the planner and by the same IDM driver (see `pgame::study::junction`).
+    #[arg(long, value_name = "MAP", conflicts_with_all = ["table", "highway"])]
+    pub junction_map: Option<PathBuf>,
+    /// Junction study: which junction of the map (0: the one with the most lanelets).
+    #[arg(long, default_value_t = 0, requires = "junction_map")]
+    pub junction: usize,
+    /// Junction study: vehicles besides the ego (default 4, the paper's intersection).
+    #[arg(long, requires = "junction_map")]
+    pub vehicles: Option<usize>,
     /// Highway study: carriageway flow, veh/h (all three lanes).
     #[arg(long)]
     pub density: Option<f64>,

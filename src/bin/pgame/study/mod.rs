@@ -1,4 +1,5 @@
 //! `pgame study`: the paper's Tables I–III (`tables.rs`), the highway study (`highway.rs`),
+//! the junction study on a map (`junction.rs`),
 //! the avoidability check of a table's collisions, and `pgame study merge` (`merge.rs`) of a
 //! table's shards. Both studies take the same arguments (`args.rs`) and import nothing of
 //! each other; a table's output directory (manifest, resumable `episodes.csv`, table files)
@@ -6,6 +7,7 @@
 
 mod args;
 mod highway;
+mod junction;
 mod merge;
 mod outputs;
 mod tables;
@@ -23,6 +25,9 @@ pub fn run(args: StudyArgs) -> Result<()> {
     }
     if args.episodes == 0 {
         bail!("--episodes must be at least 1 (got 0)");
+    }
+    if args.junction_map.is_some() {
+        return junction::run(&args);
     }
     if args.highway {
         if args.shard.is_some() {
