@@ -15,7 +15,7 @@ use crate::planner::decider::{DecideRequest, Decider};
 use crate::planner::intentions::Intentions;
 use crate::planner::{build_restricted_game, solve_for};
 use crate::road::geometry::length;
-use crate::road::{Intersection, Route};
+use crate::road::{Intersection, Route, WAITING};
 use crate::solve::{Solution, Solver};
 use crate::vehicle::LaneChoice;
 use rand::rngs::StdRng;
@@ -487,6 +487,64 @@ fn merged_leader(ix: &Intersection, a: &Route, sa: f64, b: &Route, sb: f64) -> O
     (sb >= z.b.0 && along > sa).then_some(along - sa)
 }
 
+/// Whether vehicle `a` stands in the way of vehicle `b` (both on routes): its centre where
+/// its footprint can overlap `b`'s for some position of `b` on its route (the envelope's
+/// footprint conflict zone).
+fn in_the_way(
+    ix: &Intersection,
+    a: &super::world::SimVehicle,
+    b: &super::world::SimVehicle,
+) -> bool {
+    let (
+        Motion::Route {
+            route: ra, s: sa, ..
+        },
+        Motion::Route { route: rb, .. },
+    ) = (&a.motion, &b.motion)
+    else {
+        return false;
+    };
+    ra.approach != rb.approach
+        && crate::planner::envelope::intersection::crossing_zone(ix, ra, a.dims, rb, b.dims)
+            .is_some_and(|z| *sa >= z.ego.0 && *sa <= z.ego.1)
+}
+
+/// A standstill at a junction with rules (every vehicle that has not left it waits: the
+/// right-before-left gridlock of four arms, or a cycle of vehicles each waiting for the next)
+/// is broken as drivers do, one at a time: the driver with the lowest id among those waiting
+/// that nobody stands in the way of goes. None while anything there moves.
+fn released(world: &World, ix: &Intersection) -> Option<usize> {
+    let vs = world.vehicles();
+    let on_route = |k: usize| match &vs[k].motion {
+        Motion::Route { route, s, v } => Some((route, *s, *v)),
+        _ => None,
+    };
+    let mut waiting = Vec::new();
+    for k in 0..vs.len() {
+        let Some((r, s, v)) = on_route(k) else {
+            continue;
+        };
+        if s > r.box_exit {
+            continue;
+        }
+        if v > WAITING {
+            return None;
+        }
+        waiting.push(k);
+    }
+    waiting
+        .iter()
+        .copied()
+        // A vehicle with a safety envelope (the planner) decides by it, not by this rule.
+        .filter(|&k| vs[k].envelope.is_none())
+        .filter(|&k| {
+            !waiting
+                .iter()
+                .any(|&j| j != k && in_the_way(ix, &vs[j], &vs[k]))
+        })
+        .min_by_key(|&k| vs[k].id)
+}
+
 /// Time to cover `d` m from speed `v` accelerating at `a` up to `v0`, s.
 fn travel_time(d: f64, v: f64, a: f64, v0: f64) -> f64 {
     if d <= 0.0 {
@@ -511,7 +569,8 @@ fn travel_time(d: f64, v: f64, a: f64, v0: f64) -> f64 {
 ///   at its current speed (gap acceptance). Two vehicles that both wait for each other (a
 ///   right-before-left deadlock) are released by id: the lower goes.
 /// - It has priority over a vehicle that gives way to it, but stops for one that has entered
-///   the crossing anyway (right of way is given, not taken).
+///   the crossing anyway, or that can no longer stop short of it (braking at `max_brake`) and
+///   gets there first (right of way is given, not taken).
 /// - Pairs without a rule (lights, all-way stops) use the order of arrival: the one that
 ///   reaches the crossing later gives way.
 /// - On merging routes the rules decide who enters the shared lane first; once one has
@@ -528,6 +587,9 @@ fn rules_stop(
     let ego = &vs[me];
     let v = ego.speed();
     let half = 0.5 * ego.dims.length;
+    if v <= WAITING && released(world, ix) == Some(me) {
+        return None;
+    }
     let mut stop: Option<f64> = None;
     for (j, o) in vs.iter().enumerate() {
         let Motion::Route {
@@ -580,7 +642,15 @@ fn rules_stop(
                     }
                 }
             }
-            Some(false) => it_entered && !i_entered,
+            // Priority is given, not taken: it stops for a vehicle that has entered, or that
+            // can no longer stop short of the crossing and gets there first.
+            Some(false) => {
+                let committed =
+                    *vb > WAITING && *sb + vb * vb / (2.0 * p.max_brake) > z.b.0 - other_half;
+                let t_me = (z.a.0 - s).max(0.0) / v.max(0.1);
+                let t_it = (z.b.0 - sb).max(0.0) / vb.max(0.1);
+                !i_entered && (it_entered || (committed && t_it <= t_me))
+            }
             None => {
                 if i_entered != it_entered {
                     it_entered

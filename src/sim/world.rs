@@ -436,9 +436,9 @@ impl World {
     pub fn observed(&self) -> Vec<Observed> {
         self.vehicles.iter().map(SimVehicle::observed).collect()
     }
-    /// The behaviour of vehicle `id`.
+    /// The behaviour of vehicle `id` (None while the behaviours decide, inside [`World::step`]).
     pub fn behaviour(&self, id: AgentId) -> Option<&Behaviour> {
-        self.index_of(id).map(|i| &self.behaviours[i])
+        self.index_of(id).and_then(|i| self.behaviours.get(i))
     }
     /// Replaces the behaviour of vehicle `id` (e.g. to plug in a baseline controller). A
     /// replay moves the vehicle to where its trajectory is now, so that its log stays the

@@ -10,7 +10,8 @@
 //! `U[ego_distance]` m before its route's junction entry; `vehicles` others, each on a route
 //! drawn uniformly, `U[other_distance]` m before their entries, redrawn while two on one
 //! approach are closer than `min_gap` along it or any two closer than `min_gap` in the plane.
-//! Each starts at `U[0.5, 1]` of its desired speed; desired speeds are the route's speed
+//! Each starts at `U[0.5, 1]` of its desired speed, no faster than lets it stop before its
+//! junction entry braking at 2 m/s^2; desired speeds are the route's speed
 //! limit (the lowest along it, a driver's speed through a junction; 50 km/h where the map
 //! posts none), times `U[0.85, 1.1]` for the others.
 //!
@@ -43,6 +44,9 @@ use std::sync::Arc;
 
 /// Speed where the map posts none: 50 km/h, m/s.
 const FALLBACK_SPEED: f64 = 13.9;
+/// Deceleration at which every vehicle can still stop before its junction entry at the
+/// start, m/s^2 (IDM's comfortable 1.5 m/s^2 and the 3 m/s^2 limit, between).
+const STOPPABLE: f64 = 2.0;
 /// Redraws of a situation before the configuration is declared infeasible.
 const MAX_DRAWS: usize = 10_000;
 /// Deceleration at or beyond which an ego decision counts as hard braking, m/s^2 (the action
@@ -108,7 +112,7 @@ pub struct JunctionEpisode {
     pub time_through: Option<f64>,
     /// The ego's first collision: the other's id, the time, and whether the ego was at fault.
     pub collision: Option<(u32, f64, bool)>,
-    /// Collisions between two other vehicles.
+    /// Collisions between two other vehicles, both still on their routes.
     pub traffic_collisions: usize,
     pub ego_mean_speed: f64,
     pub decisions: usize,
@@ -227,7 +231,9 @@ impl JunctionStudy {
                 } else {
                     limit * draw(&mut rng, 0.85, 1.1)
                 };
-                let v = desired * draw(&mut rng, 0.5, 1.0);
+                // No vehicle starts unable to stop before the junction braking at
+                // `STOPPABLE` (it would begin with a rule broken that nobody can help).
+                let v = (desired * draw(&mut rng, 0.5, 1.0)).min((2.0 * STOPPABLE * d).sqrt());
                 placed.push((r.clone(), (r.box_entry - d).max(0.0), v, desired));
             }
             if !self.well_separated(&placed) {
@@ -376,10 +382,20 @@ impl JunctionStudy {
                     out.decision_ms_sum += p.solve_ms;
                 }
             }
+            // Beyond its route's end a path runs straight on along its last tangent, where
+            // the map has no lane: contacts there are not the junction's.
+            let on_route = |id: AgentId| {
+                world
+                    .index_of(id)
+                    .is_some_and(|i| match &world.vehicles()[i].motion {
+                        crate::sim::Motion::Route { route, s, .. } => *s <= route.path.length(),
+                        _ => true,
+                    })
+            };
             out.traffic_collisions += rec
                 .collisions
                 .iter()
-                .filter(|c| c.a != ego_id && c.b != ego_id)
+                .filter(|c| c.a != ego_id && c.b != ego_id && on_route(c.a) && on_route(c.b))
                 .count();
             if let Some(c) = rec
                 .collisions

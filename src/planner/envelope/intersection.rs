@@ -584,7 +584,21 @@ fn constraints(
         .filter_map(|(k, o)| {
             let rel = relation(ix, me, o);
             if gives_way_to(ix, me, o, &rel, p) {
-                return None;
+                // It waits for the ego: the ego may cross its path at any time, but must not
+                // stop in it (that would block the junction for the vehicle giving way).
+                return match rel {
+                    Relation::Crossing(z) => Some((
+                        k,
+                        Constraint::Crossing {
+                            entry: z.ego.0 - p.margin,
+                            exit: z.ego.1 + p.margin,
+                            early: f64::INFINITY,
+                            nominal: f64::INFINITY,
+                            zone: z.ego.0,
+                        },
+                    )),
+                    _ => None,
+                };
             }
             constraint(me, o, &rel, lim, p).map(|c| (k, c))
         })
