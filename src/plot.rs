@@ -382,6 +382,12 @@ fn draw_intersection<DB: DrawingBackend>(
     let (cx, cy) = ix.center();
     let w = ix.lane_width();
     let grey = RGBColor(215, 215, 215);
+    if ix
+        .route(crate::road::Approach::South, crate::road::Turn::Straight)
+        .is_none()
+    {
+        return draw_routes(chart, ix);
+    }
     chart
         .draw_series([
             Rectangle::new([(cx - r, cy - w), (cx + r, cy + w)], grey.filled()),
@@ -397,6 +403,40 @@ fn draw_intersection<DB: DrawingBackend>(
     ] {
         chart
             .draw_series(DashedLineSeries::new(pts, 8, 8, mid.stroke_width(2)))
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+/// A junction of a map: each route's lane as a grey band along its path (the lane width
+/// wide), its centre line dashed.
+fn draw_routes<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    ix: &Intersection,
+) -> Result<(), String> {
+    let grey = RGBColor(215, 215, 215);
+    let mid = RGBColor(250, 250, 250);
+    // Pixels per metre of the chart, for the band's stroke width.
+    let (x0, _) = chart.backend_coord(&(0.0, 0.0));
+    let (x1, _) = chart.backend_coord(&(1.0, 0.0));
+    let px = ((x1 - x0).abs() as f64 * ix.lane_width()).max(1.0) as u32;
+    for route in ix.routes() {
+        let len = route.path.length();
+        let n = (len / 1.0).ceil().max(1.0) as usize;
+        let pts: Vec<(f64, f64)> = (0..=n)
+            .map(|k| {
+                let p = route.path.pose(len * k as f64 / n as f64);
+                (p.x, p.y)
+            })
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), grey.stroke_width(px)))
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(DashedLineSeries::new(pts, 6, 6, mid.stroke_width(1)))
             .map_err(|e| e.to_string())?;
     }
     Ok(())

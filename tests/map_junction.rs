@@ -142,3 +142,15 @@ fn situations_start_without_a_collision_and_stay_on_their_routes() {
         }
     }
 }
+
+#[test]
+fn a_junction_that_is_not_there_is_named() {
+    let path = root().join("params/maps/t_junction.osm");
+    let text = std::fs::read_to_string(path).unwrap();
+    let (graph, controls) = parse_with_controls("osm", &text).unwrap();
+    let areas = conflict_areas(&graph, &controls).unwrap();
+    let err = junction(&graph, &areas, 3, &JunctionParams::default()).unwrap_err();
+    assert_eq!(err.to_string(), "there is no junction 3: the map has 1");
+    let err = junction(&graph, &[], 0, &JunctionParams::default()).unwrap_err();
+    assert!(err.to_string().contains("no junction"), "{err}");
+}

@@ -380,3 +380,74 @@ fn bad_map_input_is_an_error_not_a_panic() {
         );
     }
 }
+
+/// One junction episode on a map: the summary's fields, the log, the figures; the same run
+/// twice writes the same summary.
+#[test]
+fn a_junction_of_a_map_runs_with_its_summary_and_figures() {
+    let map = format!("{}/params/maps/t_junction.xml", env!("CARGO_MANIFEST_DIR"));
+    let dir = out_dir("junction");
+    let args = |d: &Path| {
+        vec![
+            "--map".to_string(),
+            map.clone(),
+            "--junction".into(),
+            "0".into(),
+            "--situation".into(),
+            "4".into(),
+            "--seed".into(),
+            "2".into(),
+            "--out".into(),
+            d.to_str().unwrap().into(),
+        ]
+    };
+    let a = args(&dir);
+    let o = simulate(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    for field in [
+        "collision_count",
+        "ego_at_fault_collisions",
+        "off_road_steps",
+        "ego_mean_speed",
+        "junctions_crossed",
+        "ego_route_completed",
+    ] {
+        assert!(summary.get(field).is_some(), "{field} missing: {summary}");
+    }
+    assert_eq!(summary["ego_at_fault_collisions"], 0, "{summary}");
+    assert_eq!(summary["off_road_steps"], 0, "{summary}");
+    assert_eq!(summary["ego_route_completed"], true, "{summary}");
+    assert_eq!(summary["junctions_crossed"], 1, "{summary}");
+    let lanelets = summary["route_lanelets"].as_array().unwrap();
+    assert!(lanelets.len() >= 3, "{summary}");
+    let log = std::fs::read_to_string(dir.join("log.csv")).unwrap();
+    assert!(log.lines().count() > 20);
+    assert!(starts_with(&dir.join("snapshots.png"), b"\x89PNG"));
+    let again = out_dir("junction-again");
+    let b = args(&again);
+    let o = simulate(
+        &b.iter()
+            .map(String::as_str)
+            .chain(["--no-figures"])
+            .collect::<Vec<_>>(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let second: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(again.join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["time_through"], second["time_through"]);
+    assert_eq!(summary["route"], second["route"]);
+    // A junction the map does not have is refused by name.
+    let o = simulate(&[
+        "--map",
+        &map,
+        "--junction",
+        "5",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("there is no junction 5"));
+}

@@ -185,3 +185,62 @@ fn replay_all_writes_a_scenario_per_situation() {
     assert!(sim.join("summary.json").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The junction study on a map nobody here wrote (CARLA's Town01, OpenDRIVE): both egos over
+/// the same situations, every output file, the planner never at fault.
+#[test]
+fn the_junction_study_runs_on_a_carla_town() {
+    let dir = std::env::temp_dir().join(format!("pgame-study-junction-{}", std::process::id()));
+    let out = dir.to_str().unwrap();
+    let o = pgame(&[
+        "study",
+        "--junction-map",
+        "tests/data/opendrive/Town01.xodr",
+        "--junction",
+        "2",
+        "--episodes",
+        "12",
+        "--seed",
+        "5",
+        "--out",
+        out,
+        "--jobs",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("table.json")).unwrap()).unwrap();
+    assert_eq!(table["junctions"], 12, "{table}");
+    assert!(table["routes"].as_array().unwrap().len() >= 4, "{table}");
+    assert!(table["fit_error"].as_f64().unwrap() <= 0.1, "{table}");
+    let cols = table["columns"].as_array().unwrap();
+    assert_eq!(cols.len(), 2);
+    assert_eq!(cols[0]["ego"], "planner");
+    assert_eq!(cols[0]["episodes"], 12);
+    assert_eq!(cols[0]["ego_at_fault"], 0, "{table}");
+    assert!(cols[0]["completed"].as_u64().unwrap() >= 10, "{table}");
+    let csv = std::fs::read_to_string(dir.join("episodes.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 2 * 12);
+    let md = std::fs::read_to_string(dir.join("table.md")).unwrap();
+    assert!(md.contains("| planner | 12 |"), "{md}");
+    // A junction the map does not have, and a map that is not there, are refused by name.
+    let o = pgame(&[
+        "study",
+        "--junction-map",
+        "tests/data/opendrive/Town01.xodr",
+        "--junction",
+        "99",
+        "--out",
+        out,
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("there is no junction 99: the map has 12"),
+        "{}",
+        stderr(&o)
+    );
+    let o = pgame(&["study", "--junction-map", "no/such/map.osm", "--out", out]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("no/such/map.osm"), "{}", stderr(&o));
+    std::fs::remove_dir_all(&dir).ok();
+}

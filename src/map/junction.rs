@@ -69,6 +69,8 @@ impl Default for JunctionParams {
 pub enum JunctionError {
     #[error("the map has no junction (no two lanelets of different routes meet)")]
     NoJunction,
+    #[error("there is no junction {index}: the map has {count}")]
+    NoSuchJunction { index: usize, count: usize },
     #[error("junction {0}: no route leads through it")]
     NoRoutes(usize),
     #[error("junction {junction}: more than {MAX_ROUTES} routes")]
@@ -154,7 +156,16 @@ pub fn junction(
     params: &JunctionParams,
 ) -> Result<Junction, JunctionError> {
     let groups = junction_groups(graph, areas);
-    let members = groups.get(index).ok_or(JunctionError::NoJunction)?.clone();
+    if groups.is_empty() {
+        return Err(JunctionError::NoJunction);
+    }
+    let members = groups
+        .get(index)
+        .ok_or(JunctionError::NoSuchJunction {
+            index,
+            count: groups.len(),
+        })?
+        .clone();
     build(graph, areas, index, members, params)
 }
 

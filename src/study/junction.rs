@@ -321,6 +321,27 @@ impl JunctionStudy {
         seed: u64,
         k: u64,
     ) -> Result<JunctionEpisode, StudyError> {
+        self.run_episode(ego, seed, k, false).map(|(e, _)| e)
+    }
+
+    /// [`JunctionStudy::episode`] with every step's record (for a log and figures).
+    pub fn episode_with_steps(
+        &self,
+        ego: JunctionEgo,
+        seed: u64,
+        k: u64,
+    ) -> Result<(JunctionEpisode, Vec<crate::sim::StepRecord>), StudyError> {
+        self.run_episode(ego, seed, k, true)
+    }
+
+    fn run_episode(
+        &self,
+        ego: JunctionEgo,
+        seed: u64,
+        k: u64,
+        keep: bool,
+    ) -> Result<(JunctionEpisode, Vec<crate::sim::StepRecord>), StudyError> {
+        let mut kept = Vec::new();
         let sc = self.scenario(ego, seed, k)?;
         let env = Environment::Intersection(self.ix.clone());
         let mut world = sc
@@ -370,6 +391,12 @@ impl JunctionStudy {
             let scene = world.observed();
             let rec = world.step()?;
             speeds.push(rec.vehicles[ego_idx].v);
+            let rec = if keep {
+                kept.push(rec);
+                kept.last().expect("just pushed")
+            } else {
+                &rec
+            };
             for d in rec.decisions.iter().filter(|d| d.id == ego_id) {
                 judge.record(&mut blame, &scene, ego_id, d.action.accel, d.time);
                 out.decisions += 1;
@@ -416,7 +443,7 @@ impl JunctionStudy {
             }
         }
         out.ego_mean_speed = super::metrics::time_average(&speeds);
-        Ok(out)
+        Ok((out, kept))
     }
 
     /// Situations `first..first + episodes` for each ego, in parallel on the current rayon

@@ -6,8 +6,7 @@ use super::args::{prepare_out_dir, StudyArgs};
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use pgame::map::conflict::conflict_areas;
-use pgame::map::junction::{junction, JunctionParams};
-use pgame::map::parse_with_controls;
+use pgame::map::junction::{junction, junction_groups, JunctionParams};
 use pgame::sim::Scenario;
 use pgame::study::junction::{
     paired_times, summarise, JunctionColumn, JunctionConfig, JunctionEgo, JunctionEpisode,
@@ -21,7 +20,13 @@ use std::time::Instant;
 struct Table<'a> {
     map: String,
     junction: usize,
+    /// Junctions the map has (groups of lanelets meeting in conflict areas).
+    junctions: usize,
     routes: Vec<String>,
+    /// Pairs of routes whose order the map's rules fix.
+    ruled_pairs: usize,
+    /// Largest distance between a route's fitted path and the map's centreline, m.
+    fit_error: f64,
     seed: u64,
     first: u64,
     episodes: usize,
@@ -40,18 +45,19 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     let Some(out) = args.out.as_ref() else {
         bail!("--out is required");
     };
-    let ext = map
-        .extension()
-        .and_then(|e| e.to_str())
-        .with_context(|| format!("{}: no file extension to tell the format by", map.display()))?;
-    let text =
-        std::fs::read_to_string(map).with_context(|| format!("reading {}", map.display()))?;
-    let (graph, controls) =
-        parse_with_controls(ext, &text).with_context(|| format!("reading {}", map.display()))?;
+    let (graph, controls) = crate::maps::load_with_controls(map)?;
     let areas = conflict_areas(&graph, &controls)
         .with_context(|| format!("{}: conflict areas", map.display()))?;
+    let junctions = junction_groups(&graph, &areas).len();
     let j = junction(&graph, &areas, args.junction, &JunctionParams::default())
         .with_context(|| format!("{}: junction {}", map.display(), args.junction))?;
+    let ix = &j.intersection;
+    let ruled_pairs = ix
+        .routes()
+        .iter()
+        .flat_map(|a| ix.routes().iter().map(move |b| (a, b)))
+        .filter(|(a, b)| a.index() < b.index() && ix.gives_way(a, b).is_some())
+        .count();
     let base_text = std::fs::read_to_string(&args.scenario)
         .with_context(|| format!("reading {}", args.scenario.display()))?;
     let base = Scenario::parse(&base_text)
@@ -96,7 +102,10 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     let table = Table {
         map: map.display().to_string(),
         junction: args.junction,
+        junctions,
         routes,
+        ruled_pairs,
+        fit_error: j.fit_error,
         seed: args.seed,
         first: args.first,
         episodes: args.episodes,
@@ -127,10 +136,13 @@ fn markdown(t: &Table<'_>) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "Junction {} of {}, {} routes; seed {}, situations {}..{}\n",
+        "Junction {} of {} ({} junctions), {} routes, {} pairs ordered by its rules, fit {:.2} m; seed {}, situations {}..{}\n",
         t.junction,
         t.map,
+        t.junctions,
         t.routes.len(),
+        t.ruled_pairs,
+        t.fit_error,
         t.seed,
         t.first,
         t.first + t.episodes as u64

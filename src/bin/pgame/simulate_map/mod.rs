@@ -11,6 +11,8 @@ use pgame::sim::Episode;
 use pgame::study::on_map::simulate;
 use std::path::{Path, PathBuf};
 
+mod junction;
+
 /// Simulated time of a map run unless `--duration` says otherwise, s.
 const DEFAULT_DURATION: f64 = 60.0;
 
@@ -41,6 +43,14 @@ pub struct MapArgs {
     goal_x: Option<f64>,
     #[arg(long, requires = "start_x", allow_negative_numbers = true)]
     goal_y: Option<f64>,
+    /// `--map`: drive one junction of the map instead of a route's carriageway: junction N
+    /// (0: the one with the most lanelets), the ego and four IDM drivers obeying its rules
+    /// placed as situation --situation of --seed of `pgame study --junction-map`.
+    #[arg(long, value_name = "N", requires = "map", conflicts_with_all = ["start_x", "traffic_density"])]
+    junction: Option<usize>,
+    /// `--junction`: which situation of the seed.
+    #[arg(long, default_value_t = 0, requires = "junction")]
+    situation: u64,
 }
 
 pub fn run(
@@ -53,6 +63,9 @@ pub fn run(
     let Some(path) = &args.map else {
         anyhow::bail!("give --scenario FILE or --map FILE");
     };
+    if let Some(n) = args.junction {
+        return junction::run(path, n, args, out, seed, duration, no_figures);
+    }
     let graph = crate::maps::load(path)?;
     let route = match (args.start_x, args.start_y, args.goal_x, args.goal_y) {
         (Some(sx), Some(sy), Some(gx), Some(gy)) => RouteChoice::Between {
