@@ -2,10 +2,14 @@
 //! 4-arm junction written in `params/maps/`, who gives way to whom as their rules say, and a
 //! short junction study in which the planner is never at fault.
 
+use pgame::game::{ActionSpace, AgentId, BoxDims, GameConfig, Kinematics, Weights};
 use pgame::map::conflict::conflict_areas;
 use pgame::map::junction::{junction, junction_groups, JunctionParams};
 use pgame::map::{parse_with_controls, LaneGraph};
+use pgame::planner::envelope::intersection::{is_safe, route_hypotheses, route_prior, EgoLimits};
+use pgame::planner::envelope::EnvelopeParams;
 use pgame::road::Intersection;
+use pgame::sim::Observed;
 use pgame::sim::Scenario;
 use pgame::study::junction::{summarise, JunctionConfig, JunctionEgo, JunctionStudy};
 use std::path::PathBuf;
@@ -153,4 +157,65 @@ fn a_junction_that_is_not_there_is_named() {
     assert_eq!(err.to_string(), "there is no junction 3: the map has 1");
     let err = junction(&graph, &[], 0, &JunctionParams::default()).unwrap_err();
     assert!(err.to_string().contains("no junction"), "{err}");
+}
+
+fn car_on(ix: &Intersection, id: u32, route: &str, s: f64, v: f64, accel: Option<f64>) -> Observed {
+    Observed {
+        id: AgentId(id),
+        kinematics: Kinematics::Route {
+            route: ix.route_by_name(route).unwrap(),
+            s,
+            v,
+        },
+        desired_speed: 13.9,
+        weights: Weights::default(),
+        dims: BoxDims::default(),
+        believed_player: false,
+        accel,
+    }
+}
+
+/// The ego with priority on the T-junction's main road, and a car coming the other way that
+/// may still turn left across it (it has not reached the fork) and is not slowing: without
+/// route hypotheses its straight-on route leaves the ego free, with them the left turn binds
+/// the ego; once the car slows, it is trusted to give way; once it waits, the ego may go but
+/// not stop in its path.
+#[test]
+fn an_exit_not_yet_known_is_guarded_against_and_a_waiting_car_trusted() {
+    let (_, j) = load("t_junction.osm");
+    let ix = &j.intersection;
+    let ego = car_on(ix, 1, "11-12-13", 35.0, 12.0, None);
+    let straight = |accel| car_on(ix, 2, "21-22-23", 30.0, 9.0, accel);
+    let known = EnvelopeParams::default();
+    let unknown = EnvelopeParams {
+        route_hypotheses: true,
+        ..EnvelopeParams::default()
+    };
+    let space = ActionSpace::paper_interval();
+    let game = GameConfig::default();
+    let safe = |others: &[&Observed], p: &EnvelopeParams, a: f64| {
+        is_safe(ix, &ego, others, a, &EgoLimits::new(&space, &game, p), p)
+    };
+    let hyps = route_hypotheses(ix, &straight(None), &unknown);
+    let mut names: Vec<String> = hyps
+        .iter()
+        .map(|h| match &h.kinematics {
+            Kinematics::Route { route, .. } => route.name(),
+            _ => unreachable!(),
+        })
+        .collect();
+    names.sort();
+    assert_eq!(names, ["21-22-23", "21-43-32"]);
+    let prior = route_prior(ix, &straight(None), &unknown);
+    assert!(
+        matches!(&prior.kinematics, Kinematics::Route { route, .. } if route.name() == "21-22-23")
+    );
+    // Holding its speed: known straight on it is no constraint; an unknown exit is.
+    assert!(safe(&[&straight(Some(0.0))], &known, 0.0));
+    assert!(!safe(&[&straight(Some(0.0))], &unknown, 0.0));
+    // Seen slowing and still able to stop: trusted to give way.
+    assert!(safe(&[&straight(Some(-2.5))], &unknown, 0.0));
+    // Past the fork on its own route its exit is known.
+    let past = car_on(ix, 2, "21-22-23", 55.0, 9.0, Some(0.0));
+    assert_eq!(route_hypotheses(ix, &past, &unknown).len(), 1);
 }

@@ -103,6 +103,25 @@ impl Decider {
             shape,
             solver,
         } = *req;
+        // Where a vehicle's exit is still unknown, the game predicts the prior route
+        // (the envelope guards against every route it may take).
+        let hidden: Vec<Observed>;
+        let vehicles = match (env, &cfg.envelope) {
+            (Environment::Intersection(ix), Some(p)) if p.route_hypotheses => {
+                hidden = vehicles
+                    .iter()
+                    .map(|v| {
+                        if v.id == me {
+                            v.clone()
+                        } else {
+                            crate::planner::envelope::intersection::route_prior(ix, v, p)
+                        }
+                    })
+                    .collect();
+                &hidden[..]
+            }
+            _ => vehicles,
+        };
         let Some(intentions) = &mut self.intentions else {
             let (game, restriction) = build_game_holding(env, me, vehicles, cfg, &cfg.predicted)?;
             let game = shape(game)?;

@@ -97,7 +97,11 @@ impl Default for JunctionConfig {
             other_distance: (5.0, 45.0),
             min_gap: 8.0,
             duration: 40.0,
-            envelope: EnvelopeParams::default(),
+            // The ego does not know where the others will leave the junction.
+            envelope: EnvelopeParams {
+                route_hypotheses: true,
+                ..EnvelopeParams::default()
+            },
         }
     }
 }

@@ -581,7 +581,9 @@ fn constraints(
     others
         .iter()
         .enumerate()
-        .filter_map(|(k, o)| {
+        .flat_map(|(k, o)| route_hypotheses(ix, o, p).into_iter().map(move |h| (k, h)))
+        .filter_map(|(k, h)| {
+            let o = &h;
             let rel = relation(ix, me, o);
             if gives_way_to(ix, me, o, &rel, p) {
                 // It waits for the ego: the ego may cross its path at any time, but must not
@@ -603,6 +605,59 @@ fn constraints(
             constraint(me, o, &rel, lim, p).map(|c| (k, c))
         })
         .collect()
+}
+
+/// The routes `other` may still take, as observed vehicles: with
+/// [`EnvelopeParams::route_hypotheses`], every route of its approach while it has not passed
+/// the approach's end (the routes share their path and stations up to there, so only the
+/// route changes); else its own.
+pub fn route_hypotheses(ix: &Intersection, other: &Observed, p: &EnvelopeParams) -> Vec<Observed> {
+    let Some((route, s, _)) = route_state(other) else {
+        return vec![other.clone()];
+    };
+    if !p.route_hypotheses || s > route.box_entry {
+        return vec![other.clone()];
+    }
+    ix.routes()
+        .iter()
+        .filter(|r| r.approach == route.approach && s <= r.box_entry)
+        .map(|r| {
+            let mut h = other.clone();
+            if let Kinematics::Route { route: hr, .. } = &mut h.kinematics {
+                *hr = r.clone();
+            }
+            h
+        })
+        .collect()
+}
+
+/// The route the game predicts `other` on while its exit is unknown (see
+/// [`route_hypotheses`]): the straightest of its approach (least heading change from start
+/// to end), ties to the lowest index. Its own route once it has passed the approach's end.
+pub fn route_prior(ix: &Intersection, other: &Observed, p: &EnvelopeParams) -> Observed {
+    let Some((route, s, _)) = route_state(other) else {
+        return other.clone();
+    };
+    if !p.route_hypotheses || s > route.box_entry {
+        return other.clone();
+    }
+    let turn = |r: &Route| {
+        let (a, b) = (
+            r.path.pose(0.0).heading,
+            r.path.pose(r.path.length()).heading,
+        );
+        crate::road::geometry::wrap_angle(b - a).abs()
+    };
+    let best = ix
+        .routes()
+        .iter()
+        .filter(|r| r.approach == route.approach && s <= r.box_entry)
+        .min_by(|a, b| turn(a).total_cmp(&turn(b)).then(a.index().cmp(&b.index())));
+    let mut h = other.clone();
+    if let (Some(b), Kinematics::Route { route: hr, .. }) = (best, &mut h.kinematics) {
+        *hr = b.clone();
+    }
+    h
 }
 
 /// Observed acceleration at or below which a vehicle counts as slowing, m/s^2.

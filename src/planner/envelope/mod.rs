@@ -54,6 +54,11 @@ pub struct EnvelopeParams {
     /// Lateral speed above which an other vehicle counts as changing lanes (highway), m/s:
     /// it then occupies the lane it is moving into as well as its own.
     pub lateral_motion: f64,
+    /// At a junction, guard against every route a vehicle could still take: one that has not
+    /// yet passed the fork of its approach binds the ego as each route of that approach
+    /// would (intersections only; default off: the paper's intersection gives every vehicle
+    /// its route). The game then predicts it on its approach's straightest route.
+    pub route_hypotheses: bool,
 }
 
 impl Default for EnvelopeParams {
@@ -70,6 +75,7 @@ impl Default for EnvelopeParams {
             margin: 1.0,
             lateral_margin: 0.5,
             lateral_motion: 0.5,
+            route_hypotheses: false,
         }
     }
 }
@@ -113,6 +119,7 @@ impl EnvelopeParams {
             margin: 1.0,
             lateral_margin: 0.5,
             lateral_motion: 0.5,
+            route_hypotheses: false,
         }
     }
 
