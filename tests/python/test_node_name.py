@@ -28,4 +28,6 @@ def test_two_planners_under_one_name_report_it_and_a_third_does_not(ns, bin_dir)
     logs = [p.err_file.read() for p in same + [other]]
     for log in logs[:2]:
         assert "ERROR" in log and "is also used by participant" in log, log[-3000:]
+        # each ERROR once: not again as ros2-client's echo of the /rosout record
+        assert "[rosout]" not in log, log[-3000:]
     assert "is also used by participant" not in logs[2], logs[2][-3000:]

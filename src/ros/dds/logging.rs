@@ -23,12 +23,26 @@ fn is_span_record(target: &str) -> bool {
     target.starts_with("tracing::span")
 }
 
+/// The echo ros2-client's `rosout_raw` makes of every record it publishes on `/rosout`: a
+/// `tracing` event `[rosout] (<logger>) <message>` from its `rosout` module, which `tracing`'s
+/// `log` feature turns into a log record. The records sent to `/rosout` are pgame's own,
+/// printed already; the default filter lets ros2-client's errors through, so without this
+/// every ERROR of pgame's would print twice.
+fn is_rosout_echo(target: &str) -> bool {
+    target == "ros2_client::rosout"
+}
+
+/// Records the terminal does not show whatever the filter: span records and rosout echoes.
+fn never_shown(target: &str) -> bool {
+    is_span_record(target) || is_rosout_echo(target)
+}
+
 impl log::Log for RosLogger {
     fn enabled(&self, metadata: &log::Metadata) -> bool {
-        !is_span_record(metadata.target()) && self.inner.enabled(metadata)
+        !never_shown(metadata.target()) && self.inner.enabled(metadata)
     }
     fn log(&self, record: &log::Record) {
-        if is_span_record(record.target()) || !self.inner.matches(record) {
+        if never_shown(record.target()) || !self.inner.matches(record) {
             return;
         }
         if QUIET_TRANSPORT.load(std::sync::atomic::Ordering::Relaxed)
@@ -135,6 +149,14 @@ mod tests {
     fn logger_names_follow_rcl() {
         assert_eq!(rcl_logger_name("/pgame_planner"), "pgame_planner");
         assert_eq!(rcl_logger_name("/car1/pgame_planner"), "car1.pgame_planner");
+    }
+
+    #[test]
+    fn rosout_echoes_and_spans_are_not_shown_pgames_records_are() {
+        assert!(never_shown("ros2_client::rosout"));
+        assert!(never_shown("tracing::span::active"));
+        assert!(!never_shown("ros2_client::node"));
+        assert!(!never_shown("pgame::planner"));
     }
 
     #[test]
