@@ -28,6 +28,9 @@
                                  # localization/kinematic_state, size from vehicle.length/width)
       objects: ""                # "" = pgame (VehicleStateArray on traffic/vehicles) | predicted_objects |
                                  # tracked_objects (autoware_perception_msgs on perception/object_recognition/...)
+      reliability: ""            # "" = reliable | best_effort: the QoS reliability both input subscriptions
+                                 # request; a reliable one never matches a best-effort publisher (sensor-data
+                                 # QoS), a best-effort one matches both kinds but repairs no lost sample
     output:
       control: false             # also every command as autoware_control_msgs/Control on control/command/control_cmd
     stats_file: ""               # timing statistics (JSON) written at shutdown

@@ -50,7 +50,8 @@ VehicleBelief[] beliefs
 PredictedTrajectory[] predictions   # per agent, the ego first
 
 # The inputs this decision was taken from, as the parameters input.ego and input.objects chose
-# them: "ego: <type> on <topic>; objects: <type> on <topic>" (topics as resolved, after remaps)
+# them: "ego: <type> on <topic>; objects: <type> on <topic>; <reliability>" (topics as resolved,
+# after remaps; reliability as input.reliability chose it: "reliable" or "best_effort")
 string inputs
 # With use_sim_time: the inputs ("ego", "objects") whose sample stamped at this decision's
 # instant had not arrived when the bounded wait for it ended (time_budget of wall time); the

@@ -7,7 +7,11 @@ float64 p_player             # probability it plays the game (follows the equili
 float64 p_follower           # probability it is a follower (IDM-like: keeps its lane, reacts to its
                              # leader, does not yield to the ego)
 float64 p_constant_speed     # probability it keeps its speed whatever happens
-string most_likely           # "player", "follower" or "constant_speed"
+float64 p_predicted_path     # probability it follows the predicted path a perception stack gave for it
+                             # (autoware_perception_msgs/PredictedObjects, input.objects:=predicted_objects:
+                             # its most confident path); 0 for a vehicle that comes without one. The four
+                             # probabilities sum to 1
+string most_likely           # "player", "follower", "constant_speed" or "predicted_path"
 float64 desired_speed        # [m/s] estimated (the announced one when VehicleState.desired_speed is set)
 uint32 updates               # observations the belief rests on (0 = the prior only)
 bool predicted               # true: this decision's game held it to its most likely model's prediction

@@ -11,7 +11,13 @@
 //!   equilibrium profile);
 //! - *follower*: an IDM driver (Treiber, Hennecke, Helbing 2000) reacting to its leader and
 //!   not yielding to anyone else;
-//! - *constant speed*: ignores everybody.
+//! - *constant speed*: ignores everybody;
+//! - *predicted path*: does what a perception stack predicted for it (Autoware's most
+//!   confident `PredictedPath`, [`super::predicted_path`]), expressed as the action whose
+//!   rollout best reproduces that path over the horizon. It is in play only for a vehicle
+//!   that comes with a path: it then takes [`BeliefParams::predicted_path_share`] of the
+//!   probability from the others, and gives it back when the paths stop coming. A vehicle
+//!   that never has one is believed exactly as if the hypothesis did not exist.
 //!
 //! Each decision records what every hypothesis predicts for the coming period
 //! ([`Predictions`]); at the next decision the observed mean acceleration (from the track)
@@ -26,7 +32,10 @@
 //! game over the remaining players: with the prediction's strategy fixed, a player's pair
 //! term with it depends on the player's own strategy only, i.e. it is one more self term,
 //! and Theorem 3's potential over the players is unchanged in form (the single-strategy
-//! agent has no deviation to check).
+//! agent has no deviation to check). An external predicted path changes nothing in this
+//! argument: it never enters a cost term; it only weighs what another vehicle is predicted
+//! to do, and when it is the most likely kind it is one more single action the vehicle is
+//! held to, like the follower's or the constant speed's.
 
 pub use crate::drivers::IdmModel;
 use crate::game::AgentId;
@@ -40,26 +49,23 @@ pub enum DriverKind {
     Player,
     Follower,
     ConstantSpeed,
+    /// Follows the predicted path a perception stack gave for it.
+    PredictedPath,
 }
 
 impl DriverKind {
-    pub const ALL: [DriverKind; 3] = [
+    pub const ALL: [DriverKind; 4] = [
         DriverKind::Player,
         DriverKind::Follower,
         DriverKind::ConstantSpeed,
+        DriverKind::PredictedPath,
     ];
     pub fn name(self) -> &'static str {
         match self {
             DriverKind::Player => "player",
             DriverKind::Follower => "follower",
             DriverKind::ConstantSpeed => "constant_speed",
-        }
-    }
-    fn index(self) -> usize {
-        match self {
-            DriverKind::Player => 0,
-            DriverKind::Follower => 1,
-            DriverKind::ConstantSpeed => 2,
+            DriverKind::PredictedPath => "predicted_path",
         }
     }
 }
@@ -103,6 +109,11 @@ pub struct BeliefParams {
     /// Consecutive fitting updates trust needs (the prior alone earns no trust; one miss
     /// withdraws it at once).
     pub trust_updates: u32,
+    /// The probability the *predicted path* hypothesis starts with when a vehicle's first
+    /// path comes, taken from the others in proportion (0..1); also its share of the prior
+    /// the posterior is mixed with while paths come. As much as follower or constant speed
+    /// start with: a perception stack's prediction is one more opinion, not the truth.
+    pub predicted_path_share: f64,
 }
 
 impl Default for BeliefParams {
@@ -116,6 +127,7 @@ impl Default for BeliefParams {
             trust_probability: 0.8,
             trust_fit: 1.0,
             trust_updates: 2,
+            predicted_path_share: 0.25,
         }
     }
 }
@@ -130,13 +142,19 @@ pub struct Predictions {
     pub follower: f64,
     /// Always 0.
     pub constant: f64,
+    /// The acceleration of the predicted path the vehicle came with (`None`: it came with
+    /// none, and the hypothesis is not weighed).
+    pub predicted_path: Option<f64>,
 }
 
 /// The belief about one vehicle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Belief {
-    /// Probabilities of player, follower, constant speed.
+    /// Probabilities of player, follower, constant speed; with `p_predicted_path` they sum
+    /// to 1.
     pub probabilities: [f64; 3],
+    /// Probability of the predicted path (0 while the vehicle comes without one).
+    pub p_predicted_path: f64,
     /// Estimated desired speed, m/s.
     pub desired_speed: f64,
     /// Updates so far.
@@ -150,13 +168,60 @@ impl Belief {
     pub fn new(params: &BeliefParams, desired_speed: f64) -> Self {
         Self {
             probabilities: params.prior,
+            p_predicted_path: 0.0,
             desired_speed,
             updates: 0,
             player_fits: 0,
         }
     }
     pub fn probability(&self, kind: DriverKind) -> f64 {
-        self.probabilities[kind.index()]
+        match kind {
+            DriverKind::Player => self.probabilities[0],
+            DriverKind::Follower => self.probabilities[1],
+            DriverKind::ConstantSpeed => self.probabilities[2],
+            DriverKind::PredictedPath => self.p_predicted_path,
+        }
+    }
+
+    /// A path came for the vehicle: the *predicted path* hypothesis comes into play with
+    /// `predicted_path_share`, taken from the others in proportion (no-op when in play).
+    pub fn admit_predicted_path(&mut self, params: &BeliefParams) {
+        if self.p_predicted_path > 0.0 {
+            return;
+        }
+        let share = params.predicted_path_share.clamp(0.0, 1.0);
+        for p in &mut self.probabilities {
+            *p *= 1.0 - share;
+        }
+        self.p_predicted_path = share;
+    }
+
+    /// The paths stopped coming: the hypothesis leaves play, its probability given back to
+    /// the others in proportion (no-op when not in play).
+    pub fn withdraw_predicted_path(&mut self) {
+        if self.p_predicted_path <= 0.0 {
+            return;
+        }
+        let rest: f64 = self.probabilities.iter().sum();
+        if rest > 1e-300 {
+            for p in &mut self.probabilities {
+                *p /= rest;
+            }
+        } else {
+            self.probabilities = [1.0, 0.0, 0.0];
+        }
+        self.p_predicted_path = 0.0;
+    }
+
+    /// The prior the posterior is mixed with: the configured one, with the predicted path's
+    /// share carved out of it while that hypothesis is in play.
+    fn prior(&self, params: &BeliefParams) -> ([f64; 3], f64) {
+        if self.p_predicted_path > 0.0 {
+            let share = params.predicted_path_share.clamp(0.0, 1.0);
+            (params.prior.map(|p| p * (1.0 - share)), share)
+        } else {
+            (params.prior, 0.0)
+        }
     }
     /// The most likely kind (ties go to *player*, the paper's assumption).
     pub fn most_likely(&self) -> DriverKind {
@@ -201,20 +266,32 @@ impl Belief {
             predicted.player.map(like),
             Some(like(predicted.follower)),
             Some(like(predicted.constant)),
+            // Weighed only while in play (a path came with the vehicle).
+            predicted
+                .predicted_path
+                .filter(|_| self.p_predicted_path > 0.0)
+                .map(like),
         ];
         // A hypothesis that could not be weighed keeps the mean likelihood of the others,
         // so its probability is not moved by its absence.
         let known: Vec<f64> = l.iter().flatten().copied().collect();
         let mean = known.iter().sum::<f64>() / known.len() as f64;
-        let post: [f64; 3] = std::array::from_fn(|k| self.probabilities[k] * l[k].unwrap_or(mean));
+        let p = [
+            self.probabilities[0],
+            self.probabilities[1],
+            self.probabilities[2],
+            self.p_predicted_path,
+        ];
+        let post: [f64; 4] = std::array::from_fn(|k| p[k] * l[k].unwrap_or(mean));
         let total: f64 = post.iter().sum();
         if !(total.is_finite() && total > 1e-300) {
             // Nothing explains it at all: learn nothing rather than divide by zero.
             return;
         }
         let f = params.forgetting.clamp(0.0, 1.0);
-        self.probabilities =
-            std::array::from_fn(|k| (1.0 - f) * post[k] / total + f * params.prior[k]);
+        let (prior, prior_path) = self.prior(params);
+        self.probabilities = std::array::from_fn(|k| (1.0 - f) * post[k] / total + f * prior[k]);
+        self.p_predicted_path = (1.0 - f) * post[3] / total + f * prior_path;
         self.updates = self.updates.saturating_add(1);
     }
 
@@ -347,6 +424,7 @@ mod tests {
                 player: Some(-2.0 - 0.1 * k as f64),
                 follower: 0.6,
                 constant: 0.0,
+                predicted_path: None,
             };
             b.update(noisy(&mut rng, 0.0), &pred, &p);
         }
@@ -367,6 +445,7 @@ mod tests {
                 player: Some(eq),
                 follower: 0.2,
                 constant: 0.0,
+                predicted_path: None,
             };
             b.update(noisy(&mut rng, eq), &pred, &p);
         }
@@ -384,6 +463,7 @@ mod tests {
             player: Some(eq),
             follower: 0.3,
             constant: 0.0,
+            predicted_path: None,
         };
         let mut trusted_after = None;
         for k in 0..6 {
@@ -425,6 +505,7 @@ mod tests {
             player: Some(1.0),
             follower: 0.3,
             constant: 0.0,
+            predicted_path: None,
         };
         for _ in 0..6 {
             b.update(2.5, &pred, &p);
@@ -455,6 +536,7 @@ mod tests {
             player: Some(0.0),
             follower: 0.0,
             constant: 0.0,
+            predicted_path: None,
         };
         b.update(0.1, &pred, &p);
         for k in 0..3 {
@@ -465,6 +547,7 @@ mod tests {
             player: None,
             follower: 1.0,
             constant: 0.0,
+            predicted_path: None,
         };
         let before = b.probability(DriverKind::Player);
         b.update(0.0, &pred, &p);
@@ -501,5 +584,78 @@ mod tests {
             assert!((back - v0).abs() < 1e-9, "{back} vs {v0}");
         }
         assert_eq!(desired_speed_from_free_accel(&idm, 15.0, -1.0), None);
+    }
+
+    /// A perception stack predicts the vehicle brakes, the equilibrium and the follower
+    /// model that it keeps going, and it brakes: the predicted path gains the weight, and
+    /// loses it again to the prior shares once the paths stop coming.
+    #[test]
+    fn a_path_that_brakes_makes_the_braking_hypothesis_gain_weight() {
+        let p = BeliefParams::default();
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut b = Belief::new(&p, 25.0);
+        b.admit_predicted_path(&p);
+        assert_eq!(
+            b.probability(DriverKind::PredictedPath),
+            p.predicted_path_share
+        );
+        let total = |b: &Belief| b.probabilities.iter().sum::<f64>() + b.p_predicted_path;
+        assert!((total(&b) - 1.0).abs() < 1e-12);
+        let pred = Predictions {
+            player: Some(0.5),
+            follower: 0.3,
+            constant: 0.0,
+            predicted_path: Some(-2.0),
+        };
+        let before = b.probability(DriverKind::PredictedPath);
+        b.update(noisy(&mut rng, -2.0), &pred, &p);
+        assert!(b.probability(DriverKind::PredictedPath) > before, "{b:?}");
+        for _ in 0..3 {
+            b.update(noisy(&mut rng, -2.0), &pred, &p);
+        }
+        assert_eq!(b.most_likely(), DriverKind::PredictedPath, "{b:?}");
+        assert!(b.probability(DriverKind::PredictedPath) > 0.8, "{b:?}");
+        assert!((total(&b) - 1.0).abs() < 1e-12);
+        // A path that does not describe it loses to the hypothesis that does.
+        let mut c = Belief::new(&p, 25.0);
+        c.admit_predicted_path(&p);
+        for _ in 0..4 {
+            c.update(noisy(&mut rng, 0.0), &pred, &p);
+        }
+        assert_eq!(c.most_likely(), DriverKind::ConstantSpeed, "{c:?}");
+        assert!(c.probability(DriverKind::PredictedPath) < 0.05, "{c:?}");
+        b.withdraw_predicted_path();
+        assert_eq!(b.probability(DriverKind::PredictedPath), 0.0);
+        assert!((total(&b) - 1.0).abs() < 1e-12);
+        assert_ne!(b.most_likely(), DriverKind::PredictedPath);
+    }
+
+    /// Without a path the hypothesis does not exist: the same updates give bit for bit the
+    /// beliefs they gave before it was added (the simulator's runs do not move).
+    #[test]
+    fn without_a_path_the_beliefs_are_those_of_three_hypotheses() {
+        let p = BeliefParams::default();
+        let mut b = Belief::new(&p, 10.0);
+        let pred = Predictions {
+            player: None,
+            follower: 0.6,
+            constant: 0.0,
+            predicted_path: Some(-3.0),
+        };
+        b.update(0.5, &pred, &p);
+        // Bayes' rule over the three, by hand.
+        let like = |m: f64| {
+            let z = (0.5 - m) / p.accel_sigma;
+            (-0.5 * z * z).exp()
+        };
+        let (lf, lc) = (like(0.6), like(0.0));
+        let mean = 0.5 * (lf + lc);
+        let post = [p.prior[0] * mean, p.prior[1] * lf, p.prior[2] * lc];
+        let total: f64 = post.iter().sum();
+        for (k, post_k) in post.iter().enumerate() {
+            let want = (1.0 - p.forgetting) * post_k / total + p.forgetting * p.prior[k];
+            assert_eq!(b.probabilities[k], want, "{k}: {b:?}");
+        }
+        assert_eq!(b.p_predicted_path, 0.0);
     }
 }

@@ -81,6 +81,20 @@ impl Decider {
         }
     }
 
+    /// Records the predicted path a perception stack gave with the state of `id` observed
+    /// at `t` (s), or that it came without one ([`Intentions::expect`]). Without intentions
+    /// nothing is kept: the paper's planner has no beliefs for a path to weigh in.
+    pub fn expect(
+        &mut self,
+        id: AgentId,
+        t: f64,
+        path: Option<super::predicted_path::PredictedPath>,
+    ) {
+        if let Some(i) = &mut self.intentions {
+            i.expect(id, t, path);
+        }
+    }
+
     /// Forgets every track and belief (a new episode: time went backwards).
     pub fn reset(&mut self) {
         if let Some(i) = &mut self.intentions {
@@ -116,7 +130,8 @@ impl Decider {
                 beliefs: Vec::new(),
             });
         };
-        let prepared = intentions.prepare(now, env, me, vehicles, given);
+        let horizon = cfg.game.horizon.dt * cfg.game.horizon.steps as f64;
+        let prepared = intentions.prepare(now, env, me, vehicles, given, horizon);
         let mut predicted = cfg.predicted.clone();
         for p in &prepared.predicted {
             if !predicted.iter().any(|(id, _)| *id == p.0) {
@@ -362,5 +377,77 @@ mod tests {
             "the estimate replaces what was not given: {}",
             desired(&estimated)
         );
+    }
+
+    /// A car braking at 2 m/s^2 comes with a predicted path that brakes so: the beliefs
+    /// come to hold it to the path's action, the braking the game then plans around.
+    #[test]
+    fn a_car_that_follows_its_predicted_path_is_held_to_it() {
+        use crate::planner::beliefs::DriverKind;
+        use crate::planner::predicted_path::PredictedPath;
+        let (env, cfg, solver) = (road(), PlannerConfig::paper(), ExactPfo::default());
+        let car_at = |t: f64| {
+            let v = 20.0 - 2.0 * t;
+            vehicle(CAR, 30.0 + 20.0 * t - t * t, 1, v, 25.0)
+        };
+        let path_at = |t: f64| {
+            let points = (0..=8)
+                .map(|k| {
+                    let tk = t + 0.5 * k as f64;
+                    (30.0 + 20.0 * tk - tk * tk, 7.5)
+                })
+                .collect();
+            PredictedPath::new(points, 0.5, 0.7).expect("valid")
+        };
+        let mut decider = tracking();
+        let mut last = None;
+        for k in 0..6 {
+            for s in 0..10 {
+                let t = 0.5 * k as f64 + 0.05 * s as f64;
+                decider
+                    .observe(t, &env, &vehicle(EGO, 25.0 * t, 0, 25.0, 25.0))
+                    .expect("time advances");
+                decider.observe(t, &env, &car_at(t)).expect("time advances");
+                decider.expect(CAR, t, Some(path_at(t)));
+            }
+            let now = 0.5 * k as f64 + 0.45;
+            let vehicles = vec![vehicle(EGO, 25.0 * now, 0, 25.0, 25.0), car_at(now)];
+            let decided = decider
+                .decide(&DecideRequest::new(
+                    &env, &cfg, now, EGO, &vehicles, &solver,
+                ))
+                .expect("decision");
+            last = Some(decided);
+        }
+        let decided = last.expect("decisions");
+        let belief = decided
+            .beliefs
+            .iter()
+            .find(|b| b.id == CAR)
+            .expect("belief");
+        assert_eq!(belief.most_likely, DriverKind::PredictedPath, "{belief:?}");
+        let held = decided
+            .predicted
+            .iter()
+            .find(|(id, _)| *id == CAR)
+            .map(|(_, a)| *a)
+            .expect("held to the path");
+        assert!((held.accel + 2.0).abs() < 1e-6, "{held:?}");
+        // The paths stop: the hypothesis leaves play at the next decision.
+        decider.expect(CAR, 3.0, None);
+        let now = 3.45;
+        let vehicles = vec![vehicle(EGO, 25.0 * now, 0, 25.0, 25.0), car_at(now)];
+        let decided = decider
+            .decide(&DecideRequest::new(
+                &env, &cfg, now, EGO, &vehicles, &solver,
+            ))
+            .expect("decision");
+        let belief = decided
+            .beliefs
+            .iter()
+            .find(|b| b.id == CAR)
+            .expect("belief");
+        assert_eq!(belief.belief.p_predicted_path, 0.0, "{belief:?}");
+        assert_ne!(belief.most_likely, DriverKind::PredictedPath);
     }
 }

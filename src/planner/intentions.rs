@@ -9,22 +9,37 @@
 //!   vehicle's estimated desired speed) and the predictions for vehicles not believed to
 //!   play (held as single-strategy agents, see [`super::PlannerConfig::predicted`]);
 //! - after solving, [`Intentions::record`]: stores what every hypothesis predicts for the
-//!   coming period, from the equilibrium profile and the follower model.
+//!   coming period, from the equilibrium profile, the follower model and the vehicle's
+//!   predicted path;
+//! - whenever a perception stack predicts a vehicle's path, [`Intentions::expect`]: the
+//!   most confident path of its latest state (or none), read at the next decision as the
+//!   *predicted path* hypothesis ([`super::predicted_path`]).
 
 use super::beliefs::{Belief, BeliefParams, Beliefs, DriverKind, Predictions};
+use super::predicted_path::PredictedPath;
 use super::scene::Observed;
 use super::tracks::{Sample, TrackError, TrackParams, Tracks};
 use crate::game::{Action, ActionSpace, AgentId, Environment, Game, Kinematics, TrajPoint};
+use std::collections::HashMap;
 
 /// A vehicle ahead closer than this (bumper gap, m) means the vehicle is not driving freely,
 /// so its speed says nothing about its desired speed.
 const FREE_GAP: f64 = 60.0;
+
+/// \[s\] A predicted path older than this at a decision is not read (its vehicle's newer
+/// states came without one, or stopped coming).
+pub const MAX_PATH_AGE: f64 = 1.0;
 
 /// Tracks and beliefs of one deciding vehicle.
 #[derive(Debug, Clone, Default)]
 pub struct Intentions {
     tracks: Tracks,
     beliefs: Beliefs,
+    /// Per vehicle, the latest predicted path a perception stack gave and when.
+    paths: HashMap<AgentId, (f64, PredictedPath)>,
+    /// The action each vehicle's path stood for at the last [`Intentions::prepare`], for
+    /// [`Intentions::record`].
+    path_actions: HashMap<AgentId, Action>,
 }
 
 /// One vehicle's belief as reported on the status topic and in logs.
@@ -99,6 +114,21 @@ impl Intentions {
         Self {
             tracks: Tracks::new(tracks),
             beliefs: Beliefs::new(beliefs),
+            paths: HashMap::new(),
+            path_actions: HashMap::new(),
+        }
+    }
+
+    /// The predicted path a perception stack gave with the state of `id` observed at `t`
+    /// (s), or `None` when that state came without one (an earlier path is then forgotten).
+    pub fn expect(&mut self, id: AgentId, t: f64, path: Option<PredictedPath>) {
+        match path {
+            Some(p) if t.is_finite() => {
+                self.paths.insert(id, (t, p));
+            }
+            _ => {
+                self.paths.remove(&id);
+            }
         }
     }
 
@@ -112,6 +142,8 @@ impl Intentions {
     pub fn clear(&mut self) {
         self.tracks.clear();
         self.beliefs.clear();
+        self.paths.clear();
+        self.path_actions.clear();
     }
 
     /// The belief about `id`, if it is tracked.
@@ -142,6 +174,8 @@ impl Intentions {
     /// deciding vehicle (never predicted, its desired speed kept); the desired speeds of the
     /// vehicles in `given` came with their states and are kept too (in the simulator every
     /// desired speed is common knowledge, as in the paper), the others' are the estimates.
+    /// A vehicle's predicted path (fresh: [`MAX_PATH_AGE`]) is read as the action that
+    /// reproduces it over `horizon` seconds.
     pub fn prepare(
         &mut self,
         now: f64,
@@ -149,9 +183,15 @@ impl Intentions {
         me: AgentId,
         vehicles: &[Observed],
         given: &dyn Fn(AgentId) -> bool,
+        horizon: f64,
     ) -> Prepared {
         let dropped = self.tracks.prune(now);
         self.beliefs.forget(&dropped);
+        for id in &dropped {
+            self.paths.remove(id);
+        }
+        self.paths.retain(|_, (t, _)| now - *t <= MAX_PATH_AGE);
+        self.path_actions.clear();
         let mut out = Vec::with_capacity(vehicles.len());
         let mut predicted = Vec::new();
         for v in vehicles {
@@ -173,6 +213,19 @@ impl Intentions {
                     self.beliefs.update(v.id, a, speed, free);
                 }
             }
+            let path_action = self
+                .paths
+                .get(&v.id)
+                .map(|(_, p)| p.as_action(env, &v.kinematics, horizon));
+            let params = *self.beliefs.params();
+            let b = self.beliefs.entry(v.id, v.desired_speed);
+            match path_action {
+                Some(a) => {
+                    b.admit_predicted_path(&params);
+                    self.path_actions.insert(v.id, a);
+                }
+                None => b.withdraw_predicted_path(),
+            }
             let belief = self.beliefs.get(v.id).copied();
             let mut seen = v.clone();
             seen.accel = seen.accel.or(observed_accel);
@@ -187,6 +240,12 @@ impl Intentions {
                     DriverKind::Follower => {
                         let a = self.follower_accel(env, &seen, vehicles);
                         predicted.push((v.id, Action::keep(a)));
+                    }
+                    DriverKind::PredictedPath => {
+                        // In play only with a path (withdrawn above otherwise).
+                        if let Some(a) = path_action {
+                            predicted.push((v.id, a));
+                        }
                     }
                 }
             }
@@ -249,6 +308,7 @@ impl Intentions {
                     player,
                     follower,
                     constant: 0.0,
+                    predicted_path: self.path_actions.get(&v.id).map(|a| a.accel),
                 },
             );
         }

@@ -9,8 +9,10 @@
 //!   within its own set).
 //!
 //! - [`tracks`]: per vehicle id, a short history of observed states.
-//! - [`beliefs`]: per track, which kind of driver it is (player, follower, constant speed)
-//!   and its desired speed, updated each decision from what it did.
+//! - [`beliefs`]: per track, which kind of driver it is (player, follower, constant speed,
+//!   or following the path a perception stack predicted for it) and its desired speed,
+//!   updated each decision from what it did.
+//! - [`predicted_path`]: such a predicted path, checked and read as the game's action.
 //! - [`intentions`]: tracks and beliefs around one vehicle's decisions (observe, prepare the
 //!   scene, record the predictions), used by the simulator and the node alike.
 //! - [`decider`]: the decision core (tracks, beliefs, envelope, game, solve) of one deciding
@@ -43,6 +45,7 @@ pub mod envelope;
 pub mod input;
 pub mod intentions;
 pub mod manoeuvre;
+pub mod predicted_path;
 pub mod scene;
 pub mod stitch;
 pub mod tracks;

@@ -283,7 +283,9 @@ pub struct VehicleBelief {
     pub p_player: f64,
     pub p_follower: f64,
     pub p_constant_speed: f64,
-    /// `player`, `follower` or `constant_speed`.
+    /// Follows the predicted path a perception stack gave (0 without one).
+    pub p_predicted_path: f64,
+    /// `player`, `follower`, `constant_speed` or `predicted_path`.
     pub most_likely: String,
     /// [m/s]
     pub desired_speed: f64,
@@ -341,7 +343,7 @@ pub struct PlannerStatus {
     /// Beliefs about the other vehicles in the scene (empty without intentions).
     pub beliefs: Vec<VehicleBelief>,
     pub predictions: Vec<PredictedTrajectory>,
-    /// The inputs the decision was taken from: "ego: <type> on <topic>; objects: ...".
+    /// The inputs the decision was taken from: "ego: <type> on <topic>; objects: ...; <reliability>".
     pub inputs: String,
     /// Sim time: the inputs whose sample of this instant had not come when the bounded wait
     /// ended (`"ego"`, `"objects"`); empty when all came.

@@ -1,14 +1,20 @@
 """Independent peer for the ecosystem's messages (PyPI cyclonedds; the Autoware and
 nav_msgs types typed by hand in autoware_idl.py from the upstream .msg files).
 
-  drive SECONDS KIND   publish the ego as nav_msgs/Odometry on /localization/kinematic_state
+  drive SECONDS KIND [QOS [EGO_UNTIL]]
+                       publish the ego as nav_msgs/Odometry on /localization/kinematic_state
                        and the others as KIND (predicted | tracked) objects at 20 Hz: a slow
                        car ahead in the ego's lane (a lane change is worth it) and one in the
                        right lane; the ego is a kinematic bicycle driven by the /ego/command
                        it receives. From 1.5 s on, bad objects ride along (NaN speed, a zero
                        length box, shape type 5), and once, an array of 100 objects. Collects
                        /planner/trajectory, /planner/path, /planner/status, /ego/command and
-                       /diagnostics; prints one JSON summary.
+                       /diagnostics; prints one JSON summary. KIND braking: predicted
+                       objects whose car ahead brakes at 2 m/s^2 from 1 s on, with a predicted
+                       path that says so, and a right-lane car with no path. QOS: reliable (default, the
+                       ROS 2 default) or best_effort (rclcpp's SensorDataQoS reliability) for
+                       the two input writers. EGO_UNTIL: stop publishing the odometry after
+                       that many seconds (the planner falls back: "ego state stale").
 """
 
 import json
@@ -50,12 +56,31 @@ def bbox(length, width):
     return a.Shape(type=0, dimensions=a.Vector3(x=length, y=width, z=1.5))
 
 
+def fnv1a(n):
+    """The planner's vehicle id of the object uuid(n) (FNV-1a of its 16 bytes)."""
+    h = 0x811C9DC5
+    for b in [n] * 16:
+        h = ((h ^ b) * 0x01000193) & 0xFFFFFFFF
+    return h
+
+
+def braking_path(x, y, v, a_, steps=9, dt=0.5, floor=5.0):
+    """Poses of a car at (x, y) with speed v braking at a_ (< 0) down to `floor` m/s."""
+    out, s = [], 0.0
+    for k in range(steps):
+        out.append(a.Pose(position=a.Point(x=x + s, y=y), orientation=quat(0.0)))
+        v_next = max(floor, v + a_ * dt)
+        s += 0.5 * (v + v_next) * dt
+        v = v_next
+    return out
+
+
 def predicted(n, x, y, v, shape):
     o = a.PredictedObject(object_id=uuid(n), existence_probability=1.0,
                           classification=[a.ObjectClassification(label=1, probability=1.0)], shape=shape)
     o.kinematics.initial_pose_with_covariance.pose = a.Pose(position=a.Point(x=x, y=y), orientation=quat(0.0))
     o.kinematics.initial_twist_with_covariance.twist.linear.x = v
-    # one predicted path, constant speed (the planner does not read it: see the docs)
+    # one predicted path, constant speed (what the car does)
     o.kinematics.predicted_paths = [a.PredictedPath(
         path=[a.Pose(position=a.Point(x=x + v * 0.5 * k, y=y), orientation=quat(0.0)) for k in range(9)],
         time_step=a.Duration(sec=0, nanosec=500_000_000), confidence=1.0)]
@@ -71,8 +96,9 @@ def tracked(n, x, y, v, shape):
     return o
 
 
-def drive(seconds, kind):
+def drive(seconds, kind, qos="reliable", ego_until=None):
     peer = p.Peer()
+    from cyclonedds.core import Policy, Qos
     from cyclonedds.pub import DataWriter
     from cyclonedds.sub import DataReader
     from cyclonedds.topic import Topic
@@ -82,15 +108,23 @@ def drive(seconds, kind):
 
     obj_cls, obj_topic, make = {
         "predicted": (a.PredictedObjects, "/perception/object_recognition/objects", predicted),
+        "braking": (a.PredictedObjects, "/perception/object_recognition/objects", predicted),
         "tracked": (a.TrackedObjects, "/perception/object_recognition/tracking/objects", tracked),
     }[kind]
-    odom_w = DataWriter(peer.dp, topic("/localization/kinematic_state", a.Odometry), qos=peer.qos)
-    obj_w = DataWriter(peer.dp, topic(obj_topic, obj_cls), qos=peer.qos)
+    # the input writers' QoS: the ROS 2 default, or best effort, keep last 5 (SensorDataQoS)
+    in_qos = {"reliable": peer.qos,
+              "best_effort": Qos(Policy.Reliability.BestEffort, Policy.Durability.Volatile,
+                                 Policy.History.KeepLast(5))}[qos]
+    odom_w = DataWriter(peer.dp, topic("/localization/kinematic_state", a.Odometry), qos=in_qos)
+    obj_w = DataWriter(peer.dp, topic(obj_topic, obj_cls), qos=in_qos)
     traj_r = DataReader(peer.dp, topic("/planner/trajectory", a.Trajectory), qos=peer.qos)
     ctl_r = DataReader(peer.dp, topic("/control/command/control_cmd", a.Control), qos=peer.qos)
     cmd_r, st_r, dg_r = peer.reader("/ego/command"), peer.reader("/planner/status"), peer.reader("/diagnostics")
     path_r = peer.reader("/planner/path")
-    ok = all(p.wait_matched(e, 20) for e in (odom_w, obj_w, traj_r, cmd_r, st_r, dg_r, path_r))
+    ok = all(p.wait_matched(e, 20) for e in (traj_r, cmd_r, st_r, dg_r, path_r))
+    # a writer the planner's readers refuse (QoS) never matches: waiting for it would only
+    # delay the run, so its match is looked at once the readers have matched
+    inputs_matched = all(p.wait_matched(e, 5) for e in (odom_w, obj_w))
     ego = dict(x=0.0, y=7.5, phi=0.0, v=25.0)
     lead = dict(x=40.0, v=15.0)
     right = dict(x=-30.0, v=22.0)
@@ -109,6 +143,8 @@ def drive(seconds, kind):
         ego["y"] += ego["v"] * math.sin(ego["phi"] + beta) * dt
         ego["phi"] += ego["v"] / LR * math.sin(beta) * dt
         ego["v"] = max(0.0, ego["v"] + accel * dt)
+        if kind == "braking" and now - start > 1.0:
+            lead["v"] = max(5.0, lead["v"] - 2.0 * dt)
         lead["x"] += lead["v"] * dt
         right["x"] += right["v"] * dt
         t_ns = time.time_ns()
@@ -116,11 +152,20 @@ def drive(seconds, kind):
         odom = a.Odometry(header=hdr, child_frame_id="base_link")
         odom.pose.pose = a.Pose(position=a.Point(x=ego["x"], y=ego["y"]), orientation=quat(ego["phi"]))
         odom.twist.twist.linear.x = ego["v"]
-        odom_w.write(odom)
+        if ego_until is None or now - start < float(ego_until):
+            odom_w.write(odom)
         objs = [make(1, lead["x"], 7.5, lead["v"], bbox(4.5, 1.8)),
                 make(2, right["x"], 2.5, right["v"], bbox(4.5, 1.8))]
         t = now - start
-        if t > 1.5:
+        if kind == "braking":
+            # the perception stack's prediction: the car ahead brakes, once it does; the
+            # right-lane car comes with no path
+            braking = t > 1.0
+            objs[0].kinematics.predicted_paths[0].path = braking_path(
+                lead["x"], 7.5, lead["v"], -2.0 if braking else 0.0)
+            objs[0].kinematics.predicted_paths[0].confidence = 0.8
+            objs[1].kinematics.predicted_paths = []
+        if t > 1.5 and kind != "braking":
             nan = make(3, ego["x"] + 60.0, 12.5, float("nan"), bbox(4.5, 1.8))
             zero = make(4, ego["x"] + 70.0, 12.5, 20.0, bbox(0.0, 1.8))
             odd = make(5, ego["x"] + 80.0, 12.5, 20.0, a.Shape(type=5, dimensions=a.Vector3(x=4.5, y=1.8, z=1.5)))
@@ -148,16 +193,23 @@ def drive(seconds, kind):
         time.sleep(0.05)
 
     # every trajectory against the path, status and command of its decision
-    checked, mismatches = 0, []
+    checked, mismatches, fallback_stops = 0, [], 0
     for tr in trajs:
         st = ns_of(tr.header.stamp)
         path, status = paths.get(st), statuses.get(st)
         if path is None or status is None or st not in cmds:
             continue
         checked += 1
-        if len(tr.points) != len(path.poses) or not tr.points:
-            mismatches.append((st, "length", len(tr.points), len(path.poses)))
+        # a fallback's trajectory is its braking path carried on to a stop point (speed 0)
+        stops = not status.fallback or (
+            tr.points and tr.points[-1].longitudinal_velocity_mps == 0.0
+            and tr.points[-1].acceleration_mps2 == 0.0)
+        same_length = status.fallback or len(tr.points) == len(path.poses)
+        if not same_length or not tr.points or not stops:
+            mismatches.append((st, "length", len(tr.points), len(path.poses), status.fallback))
             continue
+        if status.fallback:
+            fallback_stops += 1
         for k, (pt, ps) in enumerate(zip(tr.points, path.poses)):
             same_pose = (pt.pose.position.x, pt.pose.position.y, pt.pose.orientation.z, pt.pose.orientation.w) == \
                 (ps.pose.position.x, ps.pose.position.y, ps.pose.orientation.z, ps.pose.orientation.w)
@@ -174,8 +226,17 @@ def drive(seconds, kind):
             if s.name.endswith("inputs"):
                 keys = {kv.key: kv.value for kv in s.values}
     sts = [statuses[k] for k in sorted(statuses)]
+    # per object (1: ahead, 2: right lane), its belief in each status: (most likely,
+    # p_predicted_path, held to a prediction, p_constant_speed)
+    beliefs = {n: [(b.most_likely, b.p_predicted_path, b.predicted, b.p_constant_speed)
+                   for s in sts for b in s.beliefs
+                   if b.id == fnv1a(n)] for n in (1, 2)}
     print(json.dumps(dict(
-        matched=ok, trajectories=len(trajs), checked=checked, mismatches=mismatches[:5],
+        beliefs=beliefs, fallback_stops=fallback_stops,
+        matched=ok and inputs_matched, outputs_matched=ok, inputs_matched=inputs_matched,
+        decisions=sum(1 for s in sts if not s.fallback),
+        fallback_reasons=sorted({s.fallback_reason for s in sts if s.fallback}),
+        trajectories=len(trajs), checked=checked, mismatches=mismatches[:5],
         controls=len(controls),
         # every Control is the /ego/command of its stamp
         controls_differing=[k for k, v in controls.items() if k in drives and drives[k] != v][:5],
@@ -191,4 +252,4 @@ def drive(seconds, kind):
 
 if __name__ == "__main__":
     if sys.argv[1] == "drive":
-        drive(float(sys.argv[2]), sys.argv[3])
+        drive(float(sys.argv[2]), sys.argv[3], *sys.argv[4:6])

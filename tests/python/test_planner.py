@@ -68,13 +68,15 @@ def test_peer_gets_commands_at_20_hz_and_status_and_path_at_the_decision_rate(ns
         assert len(s["envelope_binding_ids"]) == len(s["envelope_rules"])
     assert len(normal) >= 6
     # Tracks and beliefs (parameter `intentions`, on without a scenario): one belief per
-    # other vehicle of the game, a distribution over the three driver kinds.
+    # other vehicle of the game, a distribution over the driver kinds (no predicted path: a
+    # VehicleStateArray carries none).
     for s in normal:
         assert len(s["beliefs"]) == s["num_agents"] - 1, s["beliefs"]
         for b in s["beliefs"]:
-            p = (b["p_player"], b["p_follower"], b["p_constant_speed"])
+            p = (b["p_player"], b["p_follower"], b["p_constant_speed"], b["p_predicted_path"])
             assert all(0.0 <= x <= 1.0 for x in p) and abs(sum(p) - 1.0) < 1e-9, b
             assert b["most_likely"] in ("player", "follower", "constant_speed"), b
+            assert b["p_predicted_path"] == 0.0, b
             assert math.isfinite(b["desired_speed"]) and b["desired_speed"] > 0.0, b
             assert b["id"] != 0 and b["predicted"] in (False, True), b
             # trust (the envelope's) only for a likely player

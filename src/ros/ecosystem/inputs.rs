@@ -9,11 +9,12 @@
 
 use crate::game::BoxDims;
 use crate::planner::input::{Rejection, LANE_UNKNOWN};
+use crate::planner::predicted_path::{PathError, PredictedPath};
 use crate::ros::msgs::{Header, Pose, Quaternion, VehicleState};
 
 use super::wire::{
-    Odometry, PredictedObject, PredictedObjects, Shape, TrackedObject, TrackedObjectKinematics,
-    TrackedObjects, Twist, Uuid,
+    Odometry, PredictedObject, PredictedObjects, PredictedPath as WirePath, Shape, TrackedObject,
+    TrackedObjectKinematics, TrackedObjects, Twist, Uuid,
 };
 
 /// The ego's id when it comes from `Odometry` (the ego is conventionally 0).
@@ -38,6 +39,13 @@ pub struct Converted {
     pub rejected: Vec<Rejected>,
     /// Objects in the array.
     pub received: usize,
+    /// Per vehicle read from a `PredictedObjects`, its most confident predicted path, or
+    /// `None` when it came with none that could be read (empty for the other inputs, whose
+    /// messages carry no paths).
+    pub paths: Vec<(u32, Option<PredictedPath>)>,
+    /// Why the predicted paths of a vehicle were not read, one entry per such vehicle (the
+    /// vehicle itself is kept, without a path).
+    pub path_rejections: Vec<String>,
 }
 
 /// \[rad\] the yaw of a quaternion (rotation about +z), or why it has none.
@@ -249,10 +257,44 @@ fn convert<T>(
     out
 }
 
-/// `PredictedObjects` as vehicle states (the initial pose and twist; the predicted paths
-/// are not read: see docs/ros-interface.md).
+/// \[s\] a `builtin_interfaces/Duration`, or `None` when it is none (nanoseconds beyond a
+/// second).
+fn seconds(d: &crate::ros::msgs::Duration) -> Option<f64> {
+    (d.nanosec < 1_000_000_000).then(|| f64::from(d.sec) + 1e-9 * f64::from(d.nanosec))
+}
+
+/// One wire path, checked ([`PredictedPath::new`]); the positions of its poses.
+fn read_path(p: &WirePath) -> Result<PredictedPath, PathError> {
+    let dt = seconds(&p.time_step).unwrap_or(f64::NAN);
+    PredictedPath::new(
+        p.path
+            .iter()
+            .map(|q| (q.position.x, q.position.y))
+            .collect(),
+        dt,
+        f64::from(p.confidence),
+    )
+}
+
+/// The most confident of an object's predicted paths, or why none of them is read (one bad
+/// path rejects them all: the most confident one cannot be told without it).
+fn most_confident_path(paths: &[WirePath]) -> Result<Option<PredictedPath>, String> {
+    if paths.len() > crate::planner::predicted_path::MAX_PATHS {
+        return Err(PathError::TooMany(paths.len()).to_string());
+    }
+    let read: Vec<PredictedPath> = paths
+        .iter()
+        .enumerate()
+        .map(|(i, p)| read_path(p).map_err(|e| format!("predicted path {i}: {e}")))
+        .collect::<Result<_, _>>()?;
+    PredictedPath::most_confident(read).map_err(|e| e.to_string())
+}
+
+/// `PredictedObjects` as vehicle states (the initial pose and twist) with, per vehicle, its
+/// most confident predicted path; paths that cannot be read are rejected per vehicle
+/// (`path_rejections`), the vehicle kept.
 pub fn from_predicted_objects(m: &PredictedObjects, max: usize) -> Converted {
-    convert(&m.header, &m.objects, max, |o: &PredictedObject| {
+    let mut out = convert(&m.header, &m.objects, max, |o: &PredictedObject| {
         let k = &o.kinematics;
         object_state(
             &m.header,
@@ -261,7 +303,25 @@ pub fn from_predicted_objects(m: &PredictedObjects, max: usize) -> Converted {
             &k.initial_twist_with_covariance.twist,
             &o.shape,
         )
-    })
+    });
+    if m.objects.len() > max {
+        return out;
+    }
+    for o in &m.objects {
+        let id = object_id(&o.object_id);
+        if !out.vehicles.iter().any(|v| v.id == id) {
+            continue;
+        }
+        match most_confident_path(&o.kinematics.predicted_paths) {
+            Ok(p) => out.paths.push((id, p)),
+            Err(why) => {
+                out.path_rejections
+                    .push(format!("vehicle {id} (object): {why}"));
+                out.paths.push((id, None));
+            }
+        }
+    }
+    out
 }
 
 /// `TrackedObjects` as vehicle states. An orientation known only up to its sign is turned
@@ -447,6 +507,98 @@ mod tests {
         // a zero-length box converts; the plausibility rules reject its size
         assert_eq!(c.vehicles.len(), 1);
         assert_eq!(c.vehicles[0].length, 0.0);
+    }
+
+    /// A path of `n + 1` poses from (x, y) at speed v, braking at `a`, every `dt_ns`.
+    fn braking_path(x: f64, y: f64, v: f64, a: f64, n: usize, dt_ns: i64) -> WirePath {
+        let dt = dt_ns as f64 * 1e-9;
+        WirePath {
+            path: (0..=n)
+                .map(|k| {
+                    let t = k as f64 * dt;
+                    pose(x + v * t + 0.5 * a * t * t, y, 0.0)
+                })
+                .collect(),
+            time_step: crate::ros::msgs::Duration {
+                sec: dt_ns.div_euclid(1_000_000_000) as i32,
+                nanosec: dt_ns.rem_euclid(1_000_000_000) as u32,
+            },
+            confidence: 0.6,
+        }
+    }
+
+    #[test]
+    fn the_most_confident_predicted_path_comes_with_its_vehicle() {
+        let mut o = object(1, 50.0, 7.5, 20.0, bbox(4.5, 1.8));
+        let mut sure = braking_path(50.0, 7.5, 20.0, -2.0, 8, 500_000_000);
+        sure.confidence = 0.9;
+        o.kinematics.predicted_paths =
+            vec![braking_path(50.0, 7.5, 20.0, 0.0, 8, 500_000_000), sure];
+        let bare = object(2, 80.0, 2.5, 20.0, bbox(4.5, 1.8));
+        let m = PredictedObjects {
+            header: Header::default(),
+            objects: vec![o, bare],
+        };
+        let c = from_predicted_objects(&m, 64);
+        assert!(
+            c.rejected.is_empty() && c.path_rejections.is_empty(),
+            "{c:?}"
+        );
+        assert_eq!(c.paths.len(), 2);
+        let (id, path) = &c.paths[0];
+        assert_eq!(*id, c.vehicles[0].id);
+        let path = path.as_ref().expect("a path");
+        assert_eq!(path.confidence(), f64::from(0.9f32));
+        assert!((path.fitted_accel(20.0, 4.0) + 2.0).abs() < 1e-9);
+        assert_eq!(c.paths[1], (c.vehicles[1].id, None));
+    }
+
+    #[test]
+    fn unreadable_predicted_paths_are_rejected_and_the_vehicle_kept() {
+        let with = |paths: Vec<WirePath>| {
+            let mut o = object(1, 50.0, 7.5, 20.0, bbox(4.5, 1.8));
+            o.kinematics.predicted_paths = paths;
+            from_predicted_objects(
+                &PredictedObjects {
+                    header: Header::default(),
+                    objects: vec![o],
+                },
+                64,
+            )
+        };
+        let good = braking_path(50.0, 7.5, 20.0, 0.0, 8, 500_000_000);
+        let mut nan = good.clone();
+        nan.path[3].position.x = f64::NAN;
+        let mut unsure = good.clone();
+        unsure.confidence = f32::NAN;
+        let mut overlong = good.clone();
+        overlong.time_step.nanosec = 1_500_000_000;
+        for (bad, says) in [
+            (
+                braking_path(50.0, 7.5, 20.0, 0.0, 8, -500_000_000),
+                "time_step",
+            ),
+            (braking_path(50.0, 7.5, 20.0, 0.0, 8, 0), "time_step"),
+            (overlong, "time_step"),
+            (nan, "not finite"),
+            (unsure, "confidence"),
+            (
+                braking_path(50.0, 7.5, 20.0, 0.0, 600, 10_000_000),
+                "more than",
+            ),
+        ] {
+            let c = with(vec![good.clone(), bad]);
+            assert_eq!(c.vehicles.len(), 1, "the vehicle stays: {c:?}");
+            assert_eq!(c.paths, vec![(c.vehicles[0].id, None)]);
+            assert_eq!(c.path_rejections.len(), 1, "{c:?}");
+            assert!(
+                c.path_rejections[0].contains(says),
+                "{:?}",
+                c.path_rejections
+            );
+        }
+        let c = with(vec![good; 17]);
+        assert!(c.path_rejections[0].contains("17 predicted paths"), "{c:?}");
     }
 
     #[test]

@@ -31,6 +31,7 @@ use crate::planner::decider::Decider;
 use crate::planner::ego::{DecisionRequest, EgoPlanner, PlanSampling};
 use crate::planner::input::{self, Report};
 use crate::planner::intentions::Intentions;
+use crate::planner::predicted_path::PredictedPath;
 use crate::planner::scene::nearest_first;
 use crate::planner::{ActionKind, Observed, PlanError, PlannerConfig as SimPlannerConfig};
 use crate::sim::scenario::{Scenario, SolverKind};
@@ -155,6 +156,9 @@ pub struct Planner {
 struct Tracking {
     decider: Mutex<Decider>,
     arrivals: Mutex<std::collections::VecDeque<(f64, Observed)>>,
+    /// Per vehicle, the newest predicted path (or its absence) that came with its state,
+    /// and when: at most one per vehicle of the scene, so bounded by `max_vehicles`.
+    paths: Mutex<HashMap<u32, (f64, Option<PredictedPath>)>>,
 }
 
 /// Arrivals kept between two decisions: 50 Hz x 0.5 s x 320 vehicles. Past it the oldest
@@ -170,6 +174,7 @@ fn new_decider(intentions: bool) -> Arc<Tracking> {
     Arc::new(Tracking {
         decider: Mutex::new(Decider::new(intentions.then(Intentions::default))),
         arrivals: Mutex::default(),
+        paths: Mutex::default(),
     })
 }
 
@@ -357,10 +362,28 @@ impl Planner {
         queue.drain(..excess);
     }
 
+    /// Queues, per vehicle, the predicted path that came with its state at `t` seconds (node
+    /// clock), or its absence, for the beliefs (no-op without intentions); the next decision
+    /// reads the newest of each.
+    pub fn expect_paths(
+        &self,
+        paths: impl IntoIterator<Item = (u32, Option<PredictedPath>)>,
+        t: f64,
+    ) {
+        if !self.cfg.intentions || !t.is_finite() {
+            return;
+        }
+        let mut queue = lock(&self.decider.paths);
+        for (id, p) in paths {
+            queue.insert(id, (t, p));
+        }
+    }
+
     /// Forgets what earlier decisions carry over, every track and belief and the lane change
     /// in progress (a new episode: the clock went backwards).
     pub fn reset_episode(&self) {
         lock(&self.decider.arrivals).clear();
+        lock(&self.decider.paths).clear();
         lock(&self.decider.decider).reset();
         lock(&self.ego).reset();
     }
@@ -535,10 +558,14 @@ impl Planner {
         let budget = deadline.map(|d| d.saturating_duration_since(Instant::now()));
         let solver = self.solver(budget);
         let arrived = std::mem::take(&mut *lock(&self.decider.arrivals));
+        let paths = std::mem::take(&mut *lock(&self.decider.paths));
         let mut decider = lock(&self.decider.decider);
         for (t, o) in &arrived {
             // A refused sample (time did not advance) leaves the track as it was.
             let _ = decider.observe(*t, &self.env, o);
+        }
+        for (id, (t, p)) in paths {
+            decider.expect(AgentId(id), t, p);
         }
         let request = DecisionRequest {
             env: &self.env,

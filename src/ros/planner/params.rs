@@ -10,6 +10,7 @@ use crate::vehicle::BicycleParams;
 use std::path::Path;
 
 use super::super::args::{checks, ArgsError, ParamDecl, ParamValue, Params, Range};
+use super::super::dds::qos::InputReliability;
 use super::super::ecosystem::{EgoSource, ObjectsSource};
 
 /// Planner parameters (`params/planner.yaml`), validated.
@@ -81,6 +82,8 @@ pub struct PlannerConfig {
     pub ego_source: EgoSource,
     /// Where the other vehicles come from (`input.objects`).
     pub objects_source: ObjectsSource,
+    /// The reliability the input subscriptions request (`input.reliability`).
+    pub input_reliability: InputReliability,
     /// Every command also as an `autoware_control_msgs/Control` (`output.control`).
     pub control_output: bool,
 }
@@ -298,6 +301,14 @@ pub static PLANNER_PARAMS: &[ParamDecl] = &[
         description: "where the other vehicles come from: pgame (pgame_msgs/VehicleStateArray on traffic/vehicles), predicted_objects (autoware_perception_msgs/PredictedObjects on perception/object_recognition/objects) or tracked_objects (TrackedObjects on perception/object_recognition/tracking/objects); empty = pgame",
         range: Range::MaxLen(32),
         check: check_objects_source,
+        read_only: true,
+    },
+    ParamDecl {
+        name: "input.reliability",
+        default: ParamValue::String(String::new()),
+        description: "reliability the ego and objects subscriptions request: reliable (every sample of a reliable publisher arrives or is repaired; a best-effort publisher, such as one with sensor-data QoS, does not match) or best_effort (matches reliable and best-effort publishers alike; a sample lost on the wire stays lost); empty = reliable",
+        range: Range::MaxLen(32),
+        check: check_input_reliability,
         read_only: true,
     },
     ParamDecl {
@@ -653,6 +664,17 @@ fn check_objects_source(v: &ParamValue) -> Result<(), String> {
     }
 }
 
+fn check_input_reliability(v: &ParamValue) -> Result<(), String> {
+    match v.as_str() {
+        Some("") => Ok(()),
+        Some(s) if InputReliability::parse(s).is_some() => Ok(()),
+        _ => Err(format!(
+            "unknown reliability {v}; available: {}",
+            InputReliability::NAMES.join(", ")
+        )),
+    }
+}
+
 fn check_solver(v: &ParamValue) -> Result<(), String> {
     match v.as_str() {
         Some("") => Ok(()),
@@ -738,6 +760,8 @@ impl PlannerConfig {
             ego_source: EgoSource::parse(&p.string("input.ego")?).unwrap_or(EgoSource::Pgame),
             objects_source: ObjectsSource::parse(&p.string("input.objects")?)
                 .unwrap_or(ObjectsSource::Pgame),
+            input_reliability: InputReliability::parse(&p.string("input.reliability")?)
+                .unwrap_or(InputReliability::Reliable),
             control_output: p.bool("output.control")?,
         };
         let bad = |name: &str, reason: String| ArgsError::BadParameter {

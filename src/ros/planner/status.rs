@@ -137,6 +137,7 @@ pub(super) fn belief_messages(d: &Decided) -> Vec<VehicleBelief> {
                 p_player: p,
                 p_follower: f,
                 p_constant_speed: c,
+                p_predicted_path: b.belief.p_predicted_path,
                 most_likely: b.most_likely.name().to_string(),
                 desired_speed: b.belief.desired_speed,
                 updates: b.belief.updates,

@@ -41,6 +41,8 @@ pub(super) struct Inputs {
     scenes_kept: u64,
     /// Samples that could not be decoded (both topics).
     undecodable: u64,
+    /// Vehicles whose predicted paths could not be read (the vehicle kept without one).
+    paths_rejected: u64,
 }
 
 /// What the inputs' counters say, as `/planner/status` and `/diagnostics` report them.
@@ -51,6 +53,7 @@ pub(super) struct InputReport {
     pub(super) last_rejection: String,
     pub(super) scenes_kept: u64,
     pub(super) undecodable: u64,
+    pub(super) paths_rejected: u64,
 }
 
 /// The inputs as one publication sees them: copies, taken under the lock once.
@@ -78,6 +81,7 @@ impl Inputs {
                 last_rejection: self.last_rejection.clone(),
                 scenes_kept: self.scenes_kept,
                 undecodable: self.undecodable,
+                paths_rejected: self.paths_rejected,
             },
         }
     }
@@ -110,6 +114,16 @@ impl Inputs {
         if log_due(self.undecodable, 10) {
             log::warn!(target: "pgame::planner", "undecodable {topic} sample dropped ({} so far)", self.undecodable);
         }
+    }
+
+    /// Counts a vehicle whose predicted paths were not read, for `why`; logs the 1st, 10th,
+    /// 100th, ...
+    pub(super) fn path_rejected(&mut self, why: String) {
+        self.paths_rejected += 1;
+        if log_due(self.paths_rejected, 10) {
+            log::warn!(target: "pgame::planner", "predicted paths rejected ({} so far): {why}", self.paths_rejected);
+        }
+        self.last_rejection = why;
     }
 
     /// Counts a rejected vehicle of `/traffic/vehicles`.

@@ -63,6 +63,7 @@ mod decision_loop;
 mod inputs;
 mod map_topic;
 mod outbox;
+mod qos_watch;
 mod readers;
 mod shared;
 mod stats;
@@ -127,9 +128,10 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
         ros.resolve_topic(cfg.objects_source.topic()),
     );
     let inputs = format!(
-        "ego: {} on {ego_topic}; objects: {} on {objects_topic}",
+        "ego: {} on {ego_topic}; objects: {} on {objects_topic}; {}",
         cfg.ego_source.ros_type(),
-        cfg.objects_source.ros_type()
+        cfg.objects_source.ros_type(),
+        cfg.input_reliability.name()
     );
     let readers = InputReaders::subscribe(ros, &cfg)?;
     let pubs = Pubs {
@@ -182,6 +184,11 @@ async fn run(ros: &mut RosNode, cfg: PlannerConfig, use_sim_time: bool) -> anyho
     if let RosClock::Sim(c) = &clock {
         readers::hook_clock(&shared, c);
     }
+    qos_watch::spawn(
+        ros.domain_participant(),
+        vec![ego_topic.clone(), objects_topic.clone()],
+        cfg.input_reliability,
+    );
     readers.spawn(&shared, &clock, ego_topic, objects_topic);
 
     let ctx = LoopCtx {
@@ -240,22 +247,25 @@ struct InputReaders {
 }
 
 impl InputReaders {
+    /// Subscribes to the inputs `input.ego` and `input.objects` name, with the reliability
+    /// `input.reliability` requests.
     fn subscribe(ros: &mut RosNode, cfg: &PlannerConfig) -> anyhow::Result<InputReaders> {
+        let qos = cfg.input_reliability.qos();
+        let topic = cfg.ego_source.topic();
         let ego = match cfg.ego_source {
-            EgoSource::Pgame => EgoReader::Native(ros.subscription(EgoSource::Pgame.topic())?),
+            EgoSource::Pgame => EgoReader::Native(ros.subscription_with_qos(topic, qos.clone())?),
             EgoSource::Odometry => {
-                EgoReader::Odometry(ros.subscription(EgoSource::Odometry.topic())?)
+                EgoReader::Odometry(ros.subscription_with_qos(topic, qos.clone())?)
             }
         };
+        let topic = cfg.objects_source.topic();
         let scene = match cfg.objects_source {
-            ObjectsSource::Pgame => {
-                SceneReader::Native(ros.subscription(ObjectsSource::Pgame.topic())?)
-            }
+            ObjectsSource::Pgame => SceneReader::Native(ros.subscription_with_qos(topic, qos)?),
             ObjectsSource::PredictedObjects => {
-                SceneReader::Predicted(ros.subscription(ObjectsSource::PredictedObjects.topic())?)
+                SceneReader::Predicted(ros.subscription_with_qos(topic, qos)?)
             }
             ObjectsSource::TrackedObjects => {
-                SceneReader::Tracked(ros.subscription(ObjectsSource::TrackedObjects.topic())?)
+                SceneReader::Tracked(ros.subscription_with_qos(topic, qos)?)
             }
         };
         Ok(InputReaders { ego, scene })

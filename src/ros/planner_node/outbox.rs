@@ -12,7 +12,9 @@ use super::stats::Stats;
 use crate::game::BoxDims;
 use crate::ros::dds::clock::ClockCounts;
 use crate::ros::dds::discovery::NameCheck;
-use crate::ros::ecosystem::outputs::{control_message, trajectory_message};
+use crate::ros::ecosystem::outputs::{
+    control_message, stopping_trajectory_message, trajectory_message,
+};
 use crate::ros::ecosystem::wire::{Control, Trajectory};
 use crate::ros::markers;
 use crate::ros::msgs::*;
@@ -330,7 +332,13 @@ impl Outbox {
         d.status.late_inputs = m.late_inputs.clone();
         let cmd = command_message(header.clone(), &d.command);
         let path = path_message(&header, &d.plan);
-        let trajectory = trajectory_message(&header, &d.plan, f64::from(cmd.drive.acceleration));
+        let first_accel = f64::from(cmd.drive.acceleration);
+        // A fallback's trajectory goes on to standstill (a stop point at its end).
+        let trajectory = if d.status.fallback {
+            stopping_trajectory_message(&header, &d.plan, first_accel)
+        } else {
+            trajectory_message(&header, &d.plan, first_accel)
+        };
         let markers = markers::marker_array(&header, &m.scene, &d.status);
         self.active = Some(ActivePlan {
             t_ns: m.t_ns,
@@ -434,6 +442,10 @@ fn diagnostics(header: Header, s: &PlannerStatus, m: &Meta, overruns: u64) -> Di
     input_values.push(KeyValue::new("clock_forward_jumps", clock.forward_jumps));
     input_values.push(KeyValue::new("scenes_kept", scenes_kept));
     input_values.push(KeyValue::new("undecodable_samples", undecodable));
+    input_values.push(KeyValue::new(
+        "rejected_predicted_paths",
+        m.inputs.paths_rejected,
+    ));
     input_values.push(KeyValue::new("last_rejection", last_rejection));
     let (level, message) = if s.fallback {
         (

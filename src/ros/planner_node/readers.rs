@@ -59,7 +59,7 @@ pub(super) fn native_scene(m: VehicleStateArray, _: &PlannerConfig) -> Converted
         received: m.vehicles.len(),
         header: m.header,
         vehicles: m.vehicles,
-        rejected: Vec::new(),
+        ..Converted::default()
     }
 }
 
@@ -126,6 +126,9 @@ pub(super) fn spawn_traffic_reader<M: RosMessage + Sync>(
             for (r, why) in incoming.rejected.into_iter().chain(screened.rejected) {
                 inp.count(r, why);
             }
+            for why in incoming.path_rejections {
+                inp.path_rejected(why);
+            }
             match keep_scene(
                 inp.current_scene(),
                 &publisher,
@@ -136,6 +139,12 @@ pub(super) fn spawn_traffic_reader<M: RosMessage + Sync>(
                 None => {
                     if let Some(t) = observed_at(&clock, now, stamp, planner.cfg.state_timeout) {
                         planner.observe(&screened.accepted, t as f64 * 1e-9);
+                        // Paths only of the vehicles the screen accepted.
+                        let paths = incoming
+                            .paths
+                            .into_iter()
+                            .filter(|(id, _)| screened.accepted.iter().any(|v| v.id == *id));
+                        planner.expect_paths(paths, t as f64 * 1e-9);
                     }
                     inp.scene_accepted(screened.accepted, now, stamp, publisher);
                 }
