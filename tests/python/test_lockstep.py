@@ -2,16 +2,17 @@
 ego state, then /clock, then the traffic (the traffic last, back to back, no pause) and
 drives the ego by the commands it receives gets the same /ego/command stream, bit for bit,
 from two runs of the same scenario with two fresh planners, and the same again when it
-publishes the traffic first, or first and last in turns: each decision waits for every input's sample of its instant,
-and the tracks take each sample at its stamp, not at its arrival."""
+publishes the traffic first, or first and last in turns, and so do the beliefs on every
+status: each decision waits for every input's sample of its instant, and the tracks take
+each sample at its stamp, not at its arrival."""
 
 from conftest import HERE, start_planner
 
 
-def one_run(ns, bin_dir, order, seconds=8.0):
+def one_run(ns, bin_dir, order, seconds=8.0, *extra):
     planner = start_planner(ns, bin_dir, "-p", "use_sim_time:=true", "-p", "ego_desired_speed:=30.0")
     try:
-        r = ns.peer(HERE / "lockstep_peer.py", "run", str(seconds), order, timeout=120)
+        r = ns.peer(HERE / "lockstep_peer.py", "run", str(seconds), order, *extra, timeout=120)
         print({k: v for k, v in r.items() if k != "commands"}, len(r["commands"]), r["commands"][::20])
         return r
     finally:
@@ -32,6 +33,14 @@ def test_traffic_published_last_gives_identical_commands_run_to_run(ns, bin_dir)
                         (d, "the traffic first and last in turns")):
         diff = [(x, y) for x, y in zip(a["commands"], other["commands"]) if x != y]
         assert not diff, f"{what}: {len(diff)} of {len(a['commands'])} commands differ, first {diff[:3]}"
+        # and the beliefs each status reports, bit for bit: what the tracks made of the
+        # traffic. Tracks that take a sample at its arrival (the clock of the moment it
+        # came, before or after /clock of its instant) fail here while the commands still
+        # agree: such a planner gave 16 of 17 statuses different beliefs between two runs
+        # of this very order.
+        assert len(other["beliefs"]) == len(a["beliefs"]) >= 16, (len(a["beliefs"]), len(other["beliefs"]))
+        diff = [(x, y) for x, y in zip(a["beliefs"], other["beliefs"]) if x != y]
+        assert not diff, f"{what}: {len(diff)} of {len(a['beliefs'])} statuses' beliefs differ, first {diff[:1]}"
     # the scenario is not trivial: the ego's decisions follow the car ahead, which brakes
     # and speeds up in turns
     assert len({cmd[1] for cmd in a["commands"]}) >= 3, a["commands"][::10]
@@ -45,3 +54,16 @@ def test_a_decision_without_its_instants_traffic_says_so(ns, bin_dir):
     decisions = [t for t, _ in r["late"]]
     assert decisions == [0, 500_000_000, 1_000_000_000], r["late"]
     assert all(late == ["objects"] for _, late in r["late"]), r["late"]
+
+
+def test_each_decision_plans_with_the_traffic_of_its_instant(ns, bin_dir):
+    """The traffic comes 20 ms after the ego and /clock (a perception output later than the
+    localisation), and the traffic of each 50 ms step names its step (a car of id 1000 + k):
+    every decision's game holds the car of its own instant, never the one of the step
+    before (the bounded wait for each input's sample of the instant)."""
+    r = one_run(ns, bin_dir, "ego,clock,pause20,traffic", 4.0, "marked")
+    assert r["matched"] and len(r["commands"]) == r["steps"], r
+    decided = r["decided_on"]
+    assert len(decided) >= 8, decided
+    wrong = [(t, ks) for t, ks in decided if ks != [t // 50_000_000]]
+    assert not wrong, f"{len(wrong)} of {len(decided)} decisions on another instant's traffic: {wrong[:5]}"
