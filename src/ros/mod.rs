@@ -8,6 +8,8 @@ pub mod dds;
 pub mod ecosystem;
 #[cfg(feature = "live")]
 pub mod live;
+#[cfg(feature = "live")]
+pub mod live_sim;
 pub mod markers;
 #[cfg(feature = "mcap")]
 pub mod mcap_log;

@@ -2,7 +2,8 @@
 Foxglove's (live_peer.py: PyPI websockets and protobuf) connects while the planner drives the
 traffic node's ego, subscribes, and decodes each decision's foxglove.SceneUpdate: every
 vehicle of the scene as a box, the ego's planned path, the predictions, once per decision
-(0.5 s of ROS time apart), with the status and the commands as JSON beside them."""
+(0.5 s of ROS time apart), with the status and the commands as JSON beside them. The same
+view served by `pgame simulate --live`, stepping a scenario at a wall-clock rate."""
 
 import json
 import subprocess
@@ -70,3 +71,42 @@ def test_a_websocket_client_sees_the_vehicles_and_the_plan_at_the_decision_rate(
     plotted = {p["value"].split(".")[0] for p in panels["Plot!command"]["paths"]}
     assert {"/live/command", "/ego/command"} <= plotted
     assert {"/live/scene", "/live/status", "/live/command"} <= set(channels)
+
+
+def test_pgame_simulate_live_serves_the_same_view(ns, bin_dir, tmp_path):
+    # lane-change scenario 1 at 2x real time: 10 s of simulated time in about 5 s
+    sim = ns.popen([bin_dir / "pgame", "simulate", "--scenario", SCENARIO, "--out", tmp_path,
+                    "--no-figures", "--duration", "10", "--live", "--live-port", str(PORT),
+                    "--live-rate", "2"])
+    r = ns.peer(HERE / "live_peer.py", str(PORT), "3", timeout=60)
+    sim.wait(30)
+    assert sim.returncode == 0, ns.logs()
+    assert (tmp_path / "summary.json").exists()
+    assert r["subprotocol"] == "foxglove.sdk.v1" and r["server"]["name"] == "pgame simulate", r["server"]
+    channels = {c["topic"]: c for c in r["channels"]}
+    assert channels["/live/scene"]["schemaName"] == "foxglove.SceneUpdate"
+    assert channels["/live/status"]["encoding"] == channels["/live/command"]["encoding"] == "json"
+    statuses = {m["log_time"]: m["body"] for m in r["messages"]["/live/status"]}
+    scenes = r["messages"]["/live/scene"]
+    # 3 s of wall time at 2x: about 12 decisions
+    assert len(scenes) >= 8 and all(m["log_time"] in statuses for m in scenes), (len(scenes), len(statuses))
+    for m in scenes:
+        s = statuses[m["log_time"]]
+        entities = {e["id"]: e for e in m["body"]["entities"]}
+        feet = {k: e for k, e in entities.items() if k.startswith("footprints/")}
+        assert len(feet) == 5, sorted(entities)  # the ego and four others
+        assert not s["fallback"] and s["solver"] == "pfo" and s["ne_gap"] == 0.0, s
+        ego_id = s["predictions"][0]["id"]
+        ego = feet[f"footprints/{ego_id}"]["cubes"][0]["pose"]["position"]
+        path = entities["ego_path"]["lines"][0]["points"]
+        assert len(path) >= 8 and abs(path[0]["x"] - ego["x"]) < 1e-6 and path[-1]["x"] > path[0]["x"] + 20
+        # each player's equilibrium action rolled out from its state: one trajectory each
+        trajs = sorted(k for k in entities if k.startswith("trajectories/"))
+        assert trajs == sorted(f"trajectories/{p['id']}" for p in s["predictions"]) and trajs
+        assert all(len(p["x"]) == 9 for p in s["predictions"]), s["predictions"]  # T = 8 steps
+    times = sorted(m["log_time"] for m in scenes)
+    gaps = {(b - a) / 1e9 for a, b in zip(times, times[1:])}
+    assert gaps == {0.5}, gaps  # every decision of the simulated time, once
+    commands = r["messages"]["/live/command"]
+    assert len(commands) >= 8 * len(scenes), (len(commands), len(scenes))
+    assert all(abs(c["body"]["drive"]["acceleration"]) <= 10 for c in commands)

@@ -89,6 +89,71 @@ pub struct SimulateArgs {
     #[cfg(feature = "mcap")]
     #[arg(long, value_name = "FILE", conflicts_with = "map")]
     mcap: Option<PathBuf>,
+    /// Also serve the run as it goes on the live view (the planner node's: Foxglove WebSocket
+    /// protocol, channels /live/scene, /live/status, /live/command), stepping at wall-clock
+    /// rate (`--live-rate`). Needs the cargo feature `live`.
+    #[arg(long, conflicts_with = "map")]
+    live: bool,
+    /// `--live`: TCP port of the live view (0: any free port, printed).
+    #[arg(long, default_value_t = 8765, requires = "live")]
+    live_port: u16,
+    /// `--live`: address the live view listens on (0.0.0.0 for every interface).
+    #[arg(long, default_value = "127.0.0.1", requires = "live")]
+    live_host: String,
+    /// `--live`: simulated seconds per wall-clock second (1 = real time).
+    #[arg(long, default_value_t = 1.0, requires = "live")]
+    live_rate: f64,
+}
+
+/// The episode, stepped at `rate` simulated seconds per wall-clock second, each step served
+/// on the live view on `host:port` (src/ros/live_sim.rs).
+#[cfg(feature = "live")]
+fn run_live(
+    world: &mut pgame::sim::World,
+    duration: f64,
+    solver: &str,
+    (host, port, rate): (&str, u16, f64),
+) -> Result<pgame::sim::Episode> {
+    use pgame::ros::live::LiveView;
+    use pgame::ros::live_sim::step_messages;
+    use std::time::{Duration, Instant};
+    if !(rate.is_finite() && rate > 0.0 && rate <= 1000.0) {
+        anyhow::bail!("--live-rate must be in (0, 1000] simulated seconds per second, got {rate}");
+    }
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(1)
+        .enable_all()
+        .build()?;
+    let view = rt
+        .block_on(LiveView::start("pgame simulate", host, port))
+        .map_err(|e| anyhow::anyhow!("--live: {e}"))?;
+    log::info!(
+        "live view: Foxglove WebSocket on ws://{host}:{} (/live/scene, /live/status, /live/command), {rate}x real time",
+        view.port()
+    );
+    let dt = world.config().sim_dt;
+    let n = (duration / dt).round() as u64;
+    let (start, mut decisions) = (Instant::now(), 0u64);
+    let mut steps = Vec::with_capacity(n as usize);
+    for _ in 0..n {
+        let record = world.step()?;
+        let m = step_messages(world, &record, decisions, solver);
+        if let Some((markers, path, status)) = &m.decision {
+            view.decision(markers, path, status);
+            decisions += 1;
+        }
+        view.command(&m.command);
+        steps.push(record);
+        let due = start + Duration::from_secs_f64(world.time() / rate);
+        std::thread::sleep(due.saturating_duration_since(Instant::now()));
+    }
+    drop(view);
+    rt.shutdown_timeout(Duration::from_millis(300));
+    Ok(pgame::sim::Episode {
+        ego: world.ego(),
+        sim_dt: dt,
+        steps,
+    })
 }
 
 /// The simulator's command-driven ego: the game's bicycle (the vehicle the planner knows),
@@ -164,14 +229,30 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     if !(duration.is_finite() && duration > 0.0) {
         anyhow::bail!("--duration must be a positive number of seconds, got {duration}");
     }
+    #[cfg(feature = "live")]
+    let solver = opts.solver.unwrap_or(scenario.solver).name();
     let mut world = scenario.build_world(opts)?;
     if args.ego_plant == EgoPlantArg::Command {
         let plant = command_plant(&world, args.command_latency)?;
         world.set_ego_plant(plant);
     }
     let env = world.env().clone();
-    let episode = run_episode(&mut world, duration)
-        .with_context(|| format!("simulating scenario '{}'", scenario.name))?;
+    let episode = if args.live {
+        #[cfg(feature = "live")]
+        {
+            let live = (args.live_host.as_str(), args.live_port, args.live_rate);
+            run_live(&mut world, duration, solver, live)
+                .with_context(|| format!("simulating scenario '{}'", scenario.name))?
+        }
+        #[cfg(not(feature = "live"))]
+        anyhow::bail!(
+            "--live: this pgame is built without the cargo feature `live` (the live view); \
+             build it with: cargo build --release --locked --features live --bin pgame"
+        )
+    } else {
+        run_episode(&mut world, duration)
+            .with_context(|| format!("simulating scenario '{}'", scenario.name))?
+    };
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let timing = episode.timing();
