@@ -3,7 +3,7 @@
 //! confidence), expressed the way the game's models are: as the one action, an
 //! acceleration held over the horizon and on a highway a lane choice, whose rollout best
 //! reproduces the path. The beliefs weigh that action as one more hypothesis about the
-//! vehicle ([`super::beliefs::DriverKind::PredictedPath`]) beside the planner's own.
+//! vehicle (the *predicted path* driver kind) beside the planner's own.
 //!
 //! Paths come from outside and are bounded and checked here: at most [`MAX_PATHS`] per
 //! vehicle and [`MAX_PATH_POINTS`] positions per path, a positive time step, finite
