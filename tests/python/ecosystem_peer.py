@@ -124,7 +124,7 @@ def drive(seconds, kind, qos="reliable", ego_until=None):
     ok = all(p.wait_matched(e, 20) for e in (traj_r, cmd_r, st_r, dg_r, path_r))
     # a writer the planner's readers refuse (QoS) never matches: waiting for it would only
     # delay the run, so its match is looked at once the readers have matched
-    inputs_matched = all(p.wait_matched(e, 5) for e in (odom_w, obj_w))
+    inputs_matched = all(p.wait_matched(e, 2) for e in (odom_w, obj_w))
     ego = dict(x=0.0, y=7.5, phi=0.0, v=25.0)
     lead = dict(x=40.0, v=15.0)
     right = dict(x=-30.0, v=22.0)
