@@ -65,13 +65,9 @@ fn vehicle_msg(r: &VehicleRecord, v: Option<&SimVehicle>, h: &Header) -> Vehicle
     }
 }
 
-/// Where the path law starts vehicle `r`: its state at the step, on its route if it has one.
-fn measurement(
-    world: &World,
-    r: &VehicleRecord,
-    v: Option<&SimVehicle>,
-    cap: bool,
-) -> EgoMeasurement {
+/// Where the path law starts vehicle `r`: its state at the step, on its route if it has one,
+/// its positive accelerations stopping at its desired speed where the game's strategies do.
+fn measurement(world: &World, r: &VehicleRecord, v: Option<&SimVehicle>) -> EgoMeasurement {
     let state = ModelState {
         x: r.x,
         y: r.y,
@@ -92,7 +88,11 @@ fn measurement(
     EgoMeasurement {
         state,
         kinematics,
-        speed_cap: (cap && world.config().planner.game.saturate_at_desired)
+        speed_cap: world
+            .config()
+            .planner
+            .game
+            .saturate_at_desired
             .then(|| v.map(|v| v.desired_speed))
             .flatten(),
     }
@@ -172,6 +172,8 @@ fn shaper<'a>(world: &'a World, control: &'a ControlSettings) -> CommandShaper<'
     }
 }
 
+/// The shaper's control settings: [`CommandShaper::path_for`], the one use here, reads none
+/// of them (they shape commands, which the simulator's record already has).
 fn control_settings() -> ControlSettings {
     ControlSettings {
         control_rate: 20.0,
@@ -183,12 +185,7 @@ fn control_settings() -> ControlSettings {
 /// The ego's planned path: its action rolled out from its state at the decision.
 fn ego_path(world: &World, r: &VehicleRecord, action: &Action, h: &Header) -> Path {
     let control = control_settings();
-    let start = measurement(
-        world,
-        r,
-        world.vehicles().iter().find(|v| v.id == r.id),
-        true,
-    );
+    let start = measurement(world, r, world.vehicles().iter().find(|v| v.id == r.id));
     let t0 = h.stamp.to_nanos();
     Path {
         header: h.clone(),
@@ -231,7 +228,7 @@ fn status(
         .filter_map(|(id, a)| {
             let r = record.vehicles.iter().find(|v| v.id == *id)?;
             let v = world.vehicles().iter().find(|v| v.id == *id);
-            let start = measurement(world, r, v, *id == d.id);
+            let start = measurement(world, r, v);
             let pts = at_steps(&shaper.path_for(&start, a), dt);
             Some(PredictedTrajectory {
                 id: id.0,
@@ -309,5 +306,70 @@ fn status(
         predictions,
         inputs: "pgame simulate (no DDS)".into(),
         ..Default::default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::scenario::RunOptions;
+    use crate::sim::Scenario;
+
+    /// Lane-change scenario 1 until the ego's second decision: its scene holds every
+    /// vehicle, its path starts at the ego, every player has its trajectory, and the status
+    /// carries the solver's evidence.
+    #[test]
+    fn a_decision_of_the_simulated_ego_is_its_scene_path_and_status() {
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/params/scenarios/lane_change_1.yaml"
+        );
+        let scenario = Scenario::load(std::path::Path::new(file)).expect("scenario");
+        let mut world = scenario.build_world(RunOptions::default()).expect("world");
+        let mut decided = Vec::new();
+        let mut commands = 0u64;
+        while decided.len() < 2 {
+            let record = world.step().expect("step");
+            let m = step_messages(&world, &record, decided.len() as u64, "pfo");
+            assert_eq!(m.command.header.frame_id, FRAME);
+            commands += 1;
+            if let Some(d) = m.decision {
+                decided.push((record, d));
+            }
+        }
+        let (record, (markers, path, status)) = &decided[1];
+        assert_eq!(status.decision, 1);
+        let t_ns = (record.time * 1e9).round() as i64;
+        assert_eq!(status.header.stamp.to_nanos(), t_ns);
+        assert!(
+            status.potential.is_finite() && status.ne_gap == 0.0,
+            "{status:?}"
+        );
+        assert_eq!(status.solver, "pfo");
+        let at = |id: u32| {
+            record
+                .vehicles
+                .iter()
+                .find(|v| v.id.0 == id)
+                .expect("vehicle")
+        };
+        let ego = at(world.ego().0);
+        let p0 = &path.poses[0].pose.position;
+        assert_eq!((p0.x, p0.y), (ego.x, ego.y));
+        assert!(path.poses.len() > 8);
+        assert_eq!(status.predictions[0].id, world.ego().0, "the ego first");
+        let horizon = world.config().planner.game.horizon.steps;
+        for p in &status.predictions {
+            assert_eq!(p.x.len(), horizon + 1, "{p:?}");
+            assert_eq!(p.x[0], at(p.id).x, "from its state at the decision");
+        }
+        let footprints = markers
+            .markers
+            .iter()
+            .filter(|m| m.ns == super::super::markers::NS_FOOTPRINTS)
+            .count();
+        assert_eq!(footprints, record.vehicles.len());
+        // A command every step, a decision every decision period (the first at step 0).
+        assert_eq!(commands, world.config().steps_per_decision + 1);
     }
 }

@@ -156,8 +156,9 @@ pub struct Planner {
 struct Tracking {
     decider: Mutex<Decider>,
     arrivals: Mutex<std::collections::VecDeque<(f64, Observed)>>,
-    /// Per vehicle, the newest predicted path (or its absence) that came with its state,
-    /// and when: at most one per vehicle of the scene, so bounded by `max_vehicles`.
+    /// The predicted paths (or their absence) of the newest scene's vehicles, and when the
+    /// scene came: each scene replaces the last (a vehicle it lacks is not in the next
+    /// decision's scene either), so at most `max_vehicles` entries.
     paths: Mutex<HashMap<u32, (f64, Option<PredictedPath>)>>,
 }
 
@@ -362,9 +363,9 @@ impl Planner {
         queue.drain(..excess);
     }
 
-    /// Queues, per vehicle, the predicted path that came with its state at `t` seconds (node
-    /// clock), or its absence, for the beliefs (no-op without intentions); the next decision
-    /// reads the newest of each.
+    /// Keeps, per vehicle of a scene that came at `t` seconds (node clock), the predicted
+    /// path that came with its state, or its absence, for the beliefs (no-op without
+    /// intentions): the next decision reads those of the newest scene.
     pub fn expect_paths(
         &self,
         paths: impl IntoIterator<Item = (u32, Option<PredictedPath>)>,
@@ -373,10 +374,7 @@ impl Planner {
         if !self.cfg.intentions || !t.is_finite() {
             return;
         }
-        let mut queue = lock(&self.decider.paths);
-        for (id, p) in paths {
-            queue.insert(id, (t, p));
-        }
+        *lock(&self.decider.paths) = paths.into_iter().map(|(id, p)| (id, (t, p))).collect();
     }
 
     /// Forgets what earlier decisions carry over, every track and belief and the lane change
