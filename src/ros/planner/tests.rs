@@ -1059,3 +1059,22 @@ fn odometry_and_objects_on_a_map_are_map_coordinates() {
         assert!(m.is_some(), "trajectory point ({x}, {y}) is on the map");
     }
 }
+
+#[test]
+fn input_reliability_is_reliable_unless_best_effort_and_nothing_else() {
+    use crate::ros::dds::qos::InputReliability;
+    assert_eq!(cfg_with(&[]).input_reliability, InputReliability::Reliable);
+    let be = cfg_with(&["-p", "input.reliability:=best_effort"]);
+    assert_eq!(be.input_reliability, InputReliability::BestEffort);
+    for bad in ["sensor_data", "BEST_EFFORT", "keep_last"] {
+        let arg = format!("input.reliability:={bad}");
+        let args = parse_ros_args(["--ros-args", "-p", &arg]).expect("args");
+        let e = Params::resolve(PLANNER_PARAMS, &args, "/", "n")
+            .expect_err(&arg)
+            .to_string();
+        assert!(
+            e.contains("`input.reliability`") && e.contains("reliable, best_effort"),
+            "{e}"
+        );
+    }
+}
