@@ -52,7 +52,7 @@ enum Command {
     /// Benchmark the solvers on random situations (decision time and solution quality).
     Bench(bench::BenchArgs),
     /// Run one scenario episode; write summary.json, log.csv and figures.
-    Simulate(SimulateArgs),
+    Simulate(Box<SimulateArgs>),
     /// Drive a CommonRoad scenario's planning problem through its recorded traffic; write
     /// result.json, log.csv, the CommonRoad solution file and figures.
     Replay(ReplayArgs),
@@ -82,7 +82,7 @@ fn main() -> anyhow::Result<()> {
         }
         Command::Bench(args) => bench::run(args),
         #[cfg(all(feature = "studies", feature = "figures"))]
-        Command::Simulate(args) => simulate::run(args),
+        Command::Simulate(args) => simulate::run(*args),
         #[cfg(all(feature = "studies", feature = "figures"))]
         Command::Replay(args) => replay::run(args),
         #[cfg(all(feature = "studies", feature = "figures"))]
