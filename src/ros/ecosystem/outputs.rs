@@ -73,10 +73,10 @@ pub const STOP_STEP: f64 = 0.5;
 /// up to the first whose planned speed is 0 and, when the plan ends still moving (it spans
 /// the game's horizon), points every [`STOP_STEP`] straight on along its last heading,
 /// braking at the plan's deceleration, to the point where the speed reaches 0. That last
-/// point has speed 0 and acceleration 0: a stop point, as Autoware's planners end a
-/// trajectory that stops, so a controller tracking it brings the vehicle to a halt even if
-/// no newer trajectory comes. Without a usable ego state the plan has no point to start
-/// from and the trajectory stays empty (the command still brakes).
+/// point has speed 0 and acceleration 0: a stop point, so that a controller tracking the
+/// trajectory halts the vehicle even if no newer trajectory comes. Without a usable ego
+/// state the plan has no point to start from and the trajectory stays empty (the command
+/// still brakes).
 pub fn stopping_trajectory_message(
     header: &Header,
     plan: &EgoPlan,
