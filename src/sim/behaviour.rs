@@ -418,22 +418,15 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
     {
         let mut yield_to = false;
         let mut go = false;
-        for (j, o) in vs.iter().enumerate() {
-            let Motion::Route {
-                route: rb,
-                s: sb,
-                v: vb,
-            } = &o.motion
-            else {
-                continue;
-            };
-            if j == me || rb.approach == route.approach {
-                continue;
-            }
-            let Some(z) = ix.conflict(route, rb) else {
-                continue;
-            };
-            if !ix.in_conflict(route, *s, rb, *sb, 0.0) {
+        for Crossing {
+            other: o,
+            route: rb,
+            s: sb,
+            v: vb,
+            zone: z,
+        } in crossings(world, me, ix, route)
+        {
+            if !ix.in_conflict(route, *s, rb, sb, 0.0) {
                 continue;
             }
             let (pa, pb) = (ego.pose(), o.pose());
@@ -456,6 +449,43 @@ pub fn idm_accel(world: &World, me: usize, p: &IdmParams) -> f64 {
         }
     }
     a.clamp(-p.max_brake, p.max_accel.max(p.yield_accel))
+}
+
+/// Another vehicle on a route that meets vehicle `me`'s from another approach.
+struct Crossing<'a> {
+    other: &'a super::world::SimVehicle,
+    route: &'a Route,
+    s: f64,
+    v: f64,
+    /// The two routes' conflict zone (`a` on `me`'s route).
+    zone: crate::road::ConflictZone,
+}
+
+/// The vehicles whose routes meet the route of vehicle `me` from another approach, in the
+/// world's order.
+fn crossings<'a>(
+    world: &'a World,
+    me: usize,
+    ix: &'a Intersection,
+    route: &'a Route,
+) -> impl Iterator<Item = Crossing<'a>> + 'a {
+    world
+        .vehicles()
+        .iter()
+        .enumerate()
+        .filter(move |(j, _)| *j != me)
+        .filter_map(move |(_, o)| match &o.motion {
+            Motion::Route { route: rb, s, v } if rb.approach != route.approach => {
+                ix.conflict(route, rb).map(|zone| Crossing {
+                    other: o,
+                    route: rb,
+                    s: *s,
+                    v: *v,
+                    zone,
+                })
+            }
+            _ => None,
+        })
 }
 
 /// Extra time a vehicle that gives way leaves between clearing a crossing and the arrival of
@@ -591,21 +621,14 @@ fn rules_stop(
         return None;
     }
     let mut stop: Option<f64> = None;
-    for (j, o) in vs.iter().enumerate() {
-        let Motion::Route {
-            route: rb,
-            s: sb,
-            v: vb,
-        } = &o.motion
-        else {
-            continue;
-        };
-        if j == me || rb.approach == route.approach {
-            continue;
-        }
-        let Some(z) = ix.conflict(route, rb) else {
-            continue;
-        };
+    for Crossing {
+        other: o,
+        route: rb,
+        s: sb,
+        v: vb,
+        zone: z,
+    } in crossings(world, me, ix, route)
+    {
         let other_half = 0.5 * o.dims.length;
         let merge = merge_zone(ix, route, rb).is_some();
         // Past the crossing (on a merge: in the shared lane, where following takes over).
@@ -616,14 +639,14 @@ fn rules_stop(
                 st > exit + h
             }
         };
-        if cleared(*sb, z.b.0, z.b.1, other_half) || cleared(s, z.a.0, z.a.1, half) {
+        if cleared(sb, z.b.0, z.b.1, other_half) || cleared(s, z.a.0, z.a.1, half) {
             continue;
         }
         let entry = z.a.0 - half - STOP_MARGIN;
         // Entered: its centre is where the two centre lines run within the conflict
         // distance (a body there blocks the other route).
         let i_entered = s >= z.a.0;
-        let it_entered = *sb >= z.b.0;
+        let it_entered = sb >= z.b.0;
         let must_yield = match ix.gives_way(route, rb) {
             Some(true) => {
                 if i_entered {
@@ -634,7 +657,7 @@ fn rules_stop(
                     let to_clear = if merge { z.a.0 + half } else { z.a.1 + half };
                     let t_clear = travel_time(to_clear - s, v, p.max_accel, ego.desired_speed);
                     let t_arrive = (z.b.0 - other_half - sb).max(0.0) / vb.max(0.1);
-                    let both_waiting = v < 0.5 && *vb < 0.5;
+                    let both_waiting = v < 0.5 && vb < 0.5;
                     if both_waiting {
                         ego.id > o.id
                     } else {
@@ -646,7 +669,7 @@ fn rules_stop(
             // can no longer stop short of the crossing and gets there first.
             Some(false) => {
                 let committed =
-                    *vb > WAITING && *sb + vb * vb / (2.0 * p.max_brake) > z.b.0 - other_half;
+                    vb > WAITING && sb + vb * vb / (2.0 * p.max_brake) > z.b.0 - other_half;
                 let t_me = (z.a.0 - s).max(0.0) / v.max(0.1);
                 let t_it = (z.b.0 - sb).max(0.0) / vb.max(0.1);
                 !i_entered && (it_entered || (committed && t_it <= t_me))
