@@ -93,6 +93,8 @@ pub struct Junction {
     pub members: BTreeSet<LaneletId>,
     /// Largest distance between a route's path and the map's centreline, m.
     pub fit_error: f64,
+    /// How many junctions the map has ([`junction_groups`]).
+    pub junctions: usize,
 }
 
 /// The junctions of a map: groups of lanelets that meet in conflict areas, with their
@@ -166,7 +168,7 @@ pub fn junction(
             count: groups.len(),
         })?
         .clone();
-    build(graph, areas, index, members, params)
+    build(graph, areas, index, members, groups.len(), params)
 }
 
 /// An approach's fitted path, shared by the routes that come from it.
@@ -192,6 +194,7 @@ fn build(
     areas: &[ConflictArea],
     index: usize,
     members: BTreeSet<LaneletId>,
+    junctions: usize,
     params: &JunctionParams,
 ) -> Result<Junction, JunctionError> {
     let inside = |id: &LaneletId| members.contains(id);
@@ -435,6 +438,7 @@ fn build(
         lanelets,
         members,
         fit_error,
+        junctions,
     })
 }
 

@@ -6,7 +6,7 @@ use super::args::{prepare_out_dir, StudyArgs};
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use pgame::map::conflict::conflict_areas;
-use pgame::map::junction::{junction, junction_groups, JunctionParams};
+use pgame::map::junction::{junction, JunctionParams};
 use pgame::sim::Scenario;
 use pgame::study::junction::{
     paired_times, summarise, JunctionColumn, JunctionConfig, JunctionEgo, JunctionEpisode,
@@ -48,7 +48,6 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     let (graph, controls) = crate::maps::load_with_controls(map)?;
     let areas = conflict_areas(&graph, &controls)
         .with_context(|| format!("{}: conflict areas", map.display()))?;
-    let junctions = junction_groups(&graph, &areas).len();
     let j = junction(&graph, &areas, args.junction, &JunctionParams::default())
         .with_context(|| format!("{}: junction {}", map.display(), args.junction))?;
     let ix = &j.intersection;
@@ -102,7 +101,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     let table = Table {
         map: map.display().to_string(),
         junction: args.junction,
-        junctions,
+        junctions: j.junctions,
         routes,
         ruled_pairs,
         fit_error: j.fit_error,
