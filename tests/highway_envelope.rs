@@ -468,3 +468,88 @@ fn our_planner_never_collides_among_idm_traffic_and_slow_trucks() {
     }
     eprintln!("paper's planner was to blame in {paper} of the scenes");
 }
+
+/// A road of 3 lanes of 5 m whose rightmost lane (an acceleration lane) ends at 300 m.
+fn road_with_ramp() -> Arc<Highway> {
+    Arc::new(
+        Highway::straight(3, 5.0, 5000.0)
+            .unwrap()
+            .with_lane_extents(&[pgame::road::LaneExtent {
+                lane: 0,
+                from: 50.0,
+                to: 300.0,
+            }])
+            .unwrap(),
+    )
+}
+
+/// Distance the ego covers holding `a` for the response time, then braking at `b`.
+fn stop_distance(v: f64, a: f64, rho: f64, b: f64) -> f64 {
+    let v1 = (v + a * rho).max(0.0);
+    v * rho + 0.5 * a * rho * rho + v1 * v1 / (2.0 * b)
+}
+
+#[test]
+fn the_end_of_a_lane_is_a_wall_the_ego_stops_short_of() {
+    let road = road_with_ramp();
+    let p = EnvelopeParams::highway();
+    let room = envelope::highway::LANE_END_ROOM;
+    // In the acceleration lane at 25 m/s (wanting 40), front at 222.5 m, 77.5 m short of the
+    // lane's end: keeping the lane is safe only for accelerations whose fallback stops
+    // `room + margin` short of the end; changing left may use the room.
+    let fast = |mut o: Observed| {
+        o.desired_speed = 40.0;
+        o
+    };
+    let ego = fast(car(1, 220.0, 0, 25.0));
+    let r = restrict(&road, &ego, &[]);
+    let acts = finite(&r);
+    assert!(r.bound && !r.minimal_risk, "{r:?}");
+    let ActionSpace::Finite(all) = ActionSpace::lane_change() else {
+        unreachable!()
+    };
+    let mut checked = 0;
+    for a in all {
+        let slack = 300.0
+            - room
+            - p.margin
+            - (222.5 + stop_distance(25.0, a.accel, p.response_time, p.ego_brake));
+        if a.lane == LaneChoice::Keep && slack.abs() > 0.2 {
+            assert_eq!(acts.contains(&a), slack > 0.0, "{a:?}: slack {slack}");
+            checked += 1;
+        }
+        if a.lane == LaneChoice::Right {
+            assert!(!acts.contains(&a), "no lane right of the rightmost: {a:?}");
+        }
+    }
+    assert_eq!(checked, 7);
+    assert!(acts.iter().any(|a| a.lane == LaneChoice::Keep));
+    assert!(acts
+        .iter()
+        .any(|a| a.lane == LaneChoice::Left && a.accel > 0.0));
+    assert!(!r.binding.is_empty());
+    assert!(r
+        .binding
+        .iter()
+        .all(|b| b.by == AgentId(1) && b.rule == Rule::LaneEnd));
+    // Too close to stop in the lane or to leave it: the minimal-risk braking.
+    let late = fast(car(1, 270.0, 0, 25.0));
+    let r = restrict(&road, &late, &[]);
+    assert!(r.minimal_risk, "{r:?}");
+    assert_eq!(finite(&r), &[Action::keep(-p.ego_brake)]);
+    // In lane 1 the ramp's end binds nothing but a change into it.
+    let beside = fast(car(1, 270.0, 1, 25.0));
+    let r = restrict(&road, &beside, &[]);
+    let acts = finite(&r);
+    assert!(acts
+        .iter()
+        .any(|a| a.lane == LaneChoice::Keep && a.accel == 3.0));
+    assert!(acts.iter().all(|a| a.lane != LaneChoice::Right));
+    // Before the acceleration lane begins, it cannot be entered.
+    let before = fast(car(1, 20.0, 1, 25.0));
+    let r = restrict(&road, &before, &[]);
+    assert!(finite(&r).iter().all(|a| a.lane != LaneChoice::Right));
+    // On the same road without lane ends a change right from lane 1 is open.
+    let r = restrict(&self::road(3), &beside, &[]);
+    assert!(finite(&r).iter().any(|a| a.lane == LaneChoice::Right));
+}

@@ -178,3 +178,56 @@ fn two_drivers_do_not_merge_side_by_side_into_the_middle_lane() {
     assert_eq!(idm_mobil_decide(&w, 0, &p).lane, LaneChoice::Left);
     assert_eq!(idm_mobil_decide(&w, 2, &p).lane, LaneChoice::Right);
 }
+
+/// A 3-lane road whose rightmost lane is an acceleration lane from 50 m to 300 m.
+fn world_with_ramp(vehicles: &str) -> World {
+    let text = format!(
+        "name: t\nduration: 60.0\nroad:\n  highway:\n    lanes: 3\n    lane_width: 5.0\n    \
+         segments:\n      - {{length: 5000.0, curvature: 0.0}}\n    \
+         lane_extents:\n      - {{lane: 0, from: 50.0, to: 300.0}}\nvehicles:\n{vehicles}"
+    );
+    Scenario::parse(&text)
+        .expect("valid scenario")
+        .build_world(Default::default())
+        .expect("world")
+}
+
+#[test]
+fn a_driver_leaves_a_lane_that_ends_and_never_drives_past_its_end() {
+    // Alone on the acceleration lane (no incentive to change but the lane's end), then with
+    // a car beside it in lane 2 that it must let pass.
+    for vehicles in [
+        "  - {id: 1, lane: 1, s: 60.0, speed: 20.0, desired_speed: 30.0, behaviour: idm_mobil}\n",
+        "  - {id: 1, lane: 1, s: 60.0, speed: 20.0, desired_speed: 30.0, behaviour: idm_mobil}\n  \
+         - {id: 2, lane: 2, s: 60.0, speed: 20.0, desired_speed: 20.0, behaviour: constant_speed}\n",
+    ] {
+        let mut w = world_with_ramp(vehicles);
+        let mut left_at = None;
+        for _ in 0..(30.0 / 0.05) as u64 {
+            let rec = w.step().expect("step");
+            assert!(rec.collisions.is_empty(), "{vehicles}");
+            let (s, d) = frenet(&w, 0);
+            assert!(
+                d > 5.0 - 1.0 || s + 2.25 <= 300.0 + 0.5,
+                "{vehicles}: in the ended lane at s {s}, d {d}"
+            );
+            if left_at.is_none() && d - 1.0 >= 5.0 {
+                left_at = Some(s);
+            }
+            assert!(!rec.vehicles[0].off_road, "{vehicles}: off the road at s {s}, d {d}");
+        }
+        assert!(left_at.is_some_and(|s| s < 300.0), "{vehicles}: left at {left_at:?}");
+    }
+    // Nobody moves into a lane that ends ahead: a car in lane 2 keeps out of the ramp's lane
+    // however slow its leader (MOBIL's keep-right bias would otherwise take it there).
+    let mut w = world_with_ramp(
+        "  - {id: 1, lane: 2, s: 60.0, speed: 25.0, desired_speed: 30.0, behaviour: idm_mobil}\n  \
+         - {id: 2, lane: 2, s: 90.0, speed: 10.0, desired_speed: 10.0, behaviour: constant_speed}\n  \
+         - {id: 3, lane: 3, s: 75.0, speed: 10.0, desired_speed: 10.0, behaviour: constant_speed}\n",
+    );
+    for _ in 0..(10.0 / 0.05) as u64 {
+        w.step().expect("step");
+        let (_, d) = frenet(&w, 0);
+        assert!(d > 5.0 - 1.0, "entered the ending lane: d {d}");
+    }
+}

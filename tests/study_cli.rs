@@ -244,3 +244,92 @@ fn the_junction_study_runs_on_a_carla_town() {
     assert!(stderr(&o).contains("no/such/map.osm"), "{}", stderr(&o));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The on-ramp study on the motorway map: both egos over the same situations, the merge and
+/// the safety counts in the table agree with the episodes, nobody is at fault; a map without
+/// an acceleration lane and an on-ramp the map does not have are refused by name.
+#[test]
+fn on_ramp_study_runs_both_egos_on_the_motorway_map() {
+    let dir = std::env::temp_dir().join(format!("pgame-on-ramp-{}", std::process::id()));
+    let out = dir.to_str().unwrap();
+    let o = pgame(&[
+        "study",
+        "--on-ramp-map",
+        "params/maps/motorway_ramps.osm",
+        "--episodes",
+        "10",
+        "--seed",
+        "3",
+        "--out",
+        out,
+        "--jobs",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("table.json")).unwrap()).unwrap();
+    assert_eq!(
+        table["ramp_lanelets"],
+        serde_json::json!([102, 103, 104]),
+        "{table}"
+    );
+    assert_eq!(table["target"], 204, "{table}");
+    let cols = table["columns"].as_array().unwrap();
+    assert_eq!(cols.len(), 2);
+    let csv = std::fs::read_to_string(dir.join("episodes.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 2 * 10);
+    for (c, ego) in cols.iter().zip(["planner", "idm_mobil"]) {
+        assert_eq!(c["ego"], ego);
+        assert_eq!(c["episodes"], 10);
+        assert_eq!(c["ego_at_fault"], 0, "{table}");
+        let merged = rows
+            .iter()
+            .filter(|r| r[0] == ego && !r[4].is_empty())
+            .count();
+        assert_eq!(c["merged"], merged as u64, "{table}");
+        // A merge is before the lane's end: the ego's front short of it.
+        for r in rows.iter().filter(|r| r[0] == ego && !r[5].is_empty()) {
+            assert!(r[5].parse::<f64>().unwrap() >= 0.0, "{r:?}");
+        }
+    }
+    // The same situations for both egos: one density per situation.
+    for k in 0..10 {
+        let d: Vec<&str> = rows
+            .iter()
+            .filter(|r| r[1] == k.to_string())
+            .map(|r| r[2])
+            .collect();
+        assert_eq!(d.len(), 2);
+        assert_eq!(d[0], d[1]);
+    }
+    let o = pgame(&[
+        "study",
+        "--on-ramp-map",
+        "params/maps/t_junction.osm",
+        "--out",
+        out,
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("acceleration lanes"), "{}", stderr(&o));
+    let o = pgame(&[
+        "study",
+        "--on-ramp-map",
+        "params/maps/motorway_ramps.osm",
+        "--on-ramp",
+        "3",
+        "--out",
+        out,
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("there is no number 3"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

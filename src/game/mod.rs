@@ -481,7 +481,17 @@ impl Game {
         let mut c = a.weights.speed * cost::speed_tracking(traj, a.desired_speed);
         if let Environment::Highway(road) = &self.env {
             if a.weights.off_road != 0.0 {
-                let off = traj.iter().filter(|p| road.is_off_road(p.d)).count();
+                // Where lanes start and end (an on-ramp), a point in a lane that does not
+                // exist at its station is off the road: staying in an acceleration lane past
+                // its end costs what leaving the road costs. The term depends on the agent's
+                // own trajectory only, so the game stays an exact potential game.
+                let off = if road.has_lane_extents() {
+                    traj.iter()
+                        .filter(|p| road.is_off_road_at(p.s, p.d))
+                        .count()
+                } else {
+                    traj.iter().filter(|p| road.is_off_road(p.d)).count()
+                };
                 c += a.weights.off_road * self.config.off_road_penalty * off as f64;
             }
         }

@@ -22,7 +22,7 @@
 use super::graph::{LaneGraph, LaneletId};
 use crate::error::GeometryError;
 use crate::road::geometry::{heading_vector, left_normal, length, wrap_angle as wrap, Point2};
-use crate::road::{Highway, Segment};
+use crate::road::{Highway, LaneExtent, Segment};
 use thiserror::Error;
 
 /// Lengths of the fitted arcs tried, m, longest first: 20 m keeps a road of a few kilometres
@@ -66,6 +66,9 @@ pub struct Corridor {
     pub truncated_at: Option<LaneletId>,
     /// Largest distance between the map's left edge and the fitted one, m.
     pub fit_error: f64,
+    /// The lanes that do not run the whole corridor (an on-ramp's acceleration lane, a lane
+    /// that ends), with the stations where the map has them.
+    pub lane_extents: Vec<LaneExtent>,
 }
 
 impl Corridor {
@@ -119,9 +122,20 @@ impl Corridor {
         let spine = full[first..last].to_vec();
         let mut edge: Vec<Point2<f64>> = Vec::new();
         let mut widths = Vec::new();
-        let mut lanes = 1;
+        // The planner's lanes at each spine lanelet: the carriageway's lanes from the right
+        // up to the edge's lanelet (a turn bay opening left of the edge lies outside).
+        let lanes_here: Vec<usize> = groups[first..last]
+            .iter()
+            .zip(&edge_lanelets[first..last])
+            .map(|(group, left)| {
+                group
+                    .iter()
+                    .position(|g| g == left)
+                    .map_or(group.len(), |e| e + 1)
+            })
+            .collect();
+        let lanes = lanes_here.iter().copied().max().unwrap_or(1).max(1);
         for (group, &left) in groups[first..last].iter().zip(&edge_lanelets[first..last]) {
-            lanes = lanes.max(group.len());
             for g in group {
                 if let Some(l) = graph.get(*g) {
                     widths.push(l.width_at(l.length() / 2.0));
@@ -168,6 +182,7 @@ impl Corridor {
                 spine: spine.clone(),
                 truncated_at,
                 fit_error: 0.0,
+                lane_extents: Vec::new(),
             };
             let road = match corridor.highway() {
                 Ok(road) => road,
@@ -194,7 +209,10 @@ impl Corridor {
             }
         }
         match (best, refused) {
-            (Some(c), _) => Ok(c),
+            (Some(mut c), _) => {
+                c.lane_extents = lane_extents(graph, &c, &edge_lanelets[first..last], &lanes_here)?;
+                Ok(c)
+            }
             (None, Some(e)) => Err(e.into()),
             (None, None) => Err(CorridorError::EmptyRoute),
         }
@@ -202,8 +220,86 @@ impl Corridor {
 
     /// The planner's road.
     pub fn highway(&self) -> Result<Highway, GeometryError> {
-        Highway::new(self.lanes, self.lane_width, self.origin, &self.segments)
+        Highway::new(self.lanes, self.lane_width, self.origin, &self.segments)?
+            .with_lane_extents(&self.lane_extents)
     }
+}
+
+/// Where the planner's lanes exist along the corridor: lane `L` (0 = rightmost) exists beside
+/// spine lanelet `k` when the carriageway there has at least `lanes - L` lanes up to its
+/// edge (`lanes_here[k]`), over the stations of the edge lanelet `edge_lanelets[k]`. Lanes
+/// that exist along the whole corridor get no extent; an extent that reaches the corridor's
+/// first or last lanelet runs on past that end of the road (`-inf` / `+inf`).
+fn lane_extents(
+    graph: &LaneGraph,
+    corridor: &Corridor,
+    edge_lanelets: &[LaneletId],
+    lanes_here: &[usize],
+) -> Result<Vec<LaneExtent>, CorridorError> {
+    if lanes_here.iter().all(|&n| n == corridor.lanes) {
+        return Ok(Vec::new());
+    }
+    let road = Highway::new(
+        corridor.lanes,
+        corridor.lane_width,
+        corridor.origin,
+        &corridor.segments,
+    )?;
+    let last = edge_lanelets.len().saturating_sub(1);
+    let stations: Vec<(f64, f64)> = edge_lanelets
+        .iter()
+        .enumerate()
+        .map(|(k, id)| {
+            let l = graph.get(*id).ok_or(CorridorError::UnknownLanelet(*id))?;
+            let (a, b) = (l.centre.first(), l.centre.last());
+            let from = if k == 0 {
+                f64::NEG_INFINITY
+            } else {
+                road.to_frenet(a.x, a.y).s
+            };
+            let to = if k == last {
+                f64::INFINITY
+            } else {
+                road.to_frenet(b.x, b.y).s
+            };
+            Ok((from, to))
+        })
+        .collect::<Result<_, CorridorError>>()?;
+    let mut extents = Vec::new();
+    for lane in 0..corridor.lanes {
+        let exists = |k: usize| lanes_here[k] + lane >= corridor.lanes;
+        if (0..lanes_here.len()).all(exists) {
+            continue;
+        }
+        let mut run: Option<(f64, f64)> = None;
+        for (k, &(from, to)) in stations.iter().enumerate() {
+            if exists(k) {
+                run = Some(run.map_or((from, to), |(a, _)| (a, to)));
+            } else if let Some((a, b)) = run.take() {
+                extents.push(LaneExtent {
+                    lane,
+                    from: a,
+                    to: b,
+                });
+            }
+        }
+        if let Some((a, b)) = run {
+            extents.push(LaneExtent {
+                lane,
+                from: a,
+                to: b,
+            });
+        }
+        if !extents.iter().any(|e| e.lane == lane) {
+            // Never beside the spine: the lane exists nowhere.
+            extents.push(LaneExtent {
+                lane,
+                from: f64::NEG_INFINITY,
+                to: f64::NEG_INFINITY,
+            });
+        }
+    }
+    Ok(extents)
 }
 
 /// The route's lanelets along successors, lane changes folded in, extended backwards; and the
@@ -228,8 +324,11 @@ fn spine(graph: &LaneGraph, route: &[LaneletId]) -> Result<(Vec<LaneletId>, usiz
             spine.push(id);
         }
     }
+    // Backwards along the carriageway's leftmost lane, whose left bound is the corridor's
+    // edge: from an on-ramp's acceleration lane the edge is still the motorway's, not the
+    // ramp that converges onto it.
     let mut behind = 0.0;
-    let mut head = first;
+    let mut head = *graph.same_direction_group(first).last().unwrap_or(&first);
     while behind < BEHIND {
         let Some(p) = graph
             .get(head)

@@ -36,6 +36,22 @@ pub struct FrenetPose {
     pub curvature: f64,
 }
 
+/// Where one lane of a highway exists: an open station interval `[from, to]` along the right
+/// edge (`from` may be `-inf`, `to` `+inf` where the lane runs past the road's ends). A lane
+/// with no extents exists along the whole road, as every lane of the paper's roads does; a
+/// map's carriageway gives extents to the lanes that start or end along it (an on-ramp's
+/// acceleration lane, a lane drop).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LaneExtent {
+    /// Lane index, 0 = rightmost.
+    pub lane: usize,
+    /// First station of the lane, m.
+    pub from: f64,
+    /// Last station of the lane, m: where it ends (a merge or a drop).
+    pub to: f64,
+}
+
 /// A multi-lane highway.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Highway {
@@ -44,6 +60,9 @@ pub struct Highway {
     edge: Path,
     /// Origin of the edge when it is one straight line along +x (fast projection).
     straight: Option<Point2<f64>>,
+    /// Per lane, the station intervals where it exists, sorted; empty for a lane that runs
+    /// the whole road (every lane unless [`Highway::with_lane_extents`] says otherwise).
+    extents: Vec<Vec<(f64, f64)>>,
 }
 
 impl Highway {
@@ -127,7 +146,73 @@ impl Highway {
             lane_width,
             straight: edge.straight_x_origin(),
             edge,
+            extents: vec![Vec::new(); lanes],
         })
+    }
+
+    /// The road with lanes that exist only over `extents` (each lane named there exists over
+    /// the union of its intervals; the others along the whole road).
+    pub fn with_lane_extents(mut self, extents: &[LaneExtent]) -> Result<Self, GeometryError> {
+        for e in extents {
+            if e.lane >= self.lanes {
+                return Err(GeometryError::BadParameter {
+                    field: "lane_extents.lane",
+                    expected: "below the lane count",
+                    value: e.lane as f64,
+                });
+            }
+            if e.from.is_nan() || e.to.is_nan() || e.from > e.to {
+                return Err(GeometryError::BadParameter {
+                    field: "lane_extents",
+                    expected: "from <= to",
+                    value: e.to - e.from,
+                });
+            }
+            self.extents[e.lane].push((e.from, e.to));
+        }
+        for spans in &mut self.extents {
+            spans.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        Ok(self)
+    }
+
+    /// The lanes that do not run the whole road, with where they exist.
+    pub fn lane_extents(&self) -> Vec<LaneExtent> {
+        self.extents
+            .iter()
+            .enumerate()
+            .flat_map(|(lane, spans)| {
+                spans
+                    .iter()
+                    .map(move |&(from, to)| LaneExtent { lane, from, to })
+            })
+            .collect()
+    }
+
+    /// True when some lane starts or ends along the road.
+    pub fn has_lane_extents(&self) -> bool {
+        self.extents.iter().any(|e| !e.is_empty())
+    }
+
+    /// Whether lane `lane` exists at station `s` (never for an index outside the road).
+    pub fn lane_exists(&self, lane: i64, s: f64) -> bool {
+        let Some(spans) = usize::try_from(lane).ok().and_then(|l| self.extents.get(l)) else {
+            return false;
+        };
+        spans.is_empty() || spans.iter().any(|&(a, b)| a <= s && s <= b)
+    }
+
+    /// Where lane `lane`, which exists at `s`, ends ahead of `s` (None when it runs on past the
+    /// road's end, or does not exist at `s`).
+    pub fn lane_end(&self, lane: i64, s: f64) -> Option<f64> {
+        let spans = usize::try_from(lane)
+            .ok()
+            .and_then(|l| self.extents.get(l))?;
+        spans
+            .iter()
+            .find(|&&(a, b)| a <= s && s <= b)
+            .map(|&(_, b)| b)
+            .filter(|b| b.is_finite())
     }
 
     pub fn lanes(&self) -> usize {
@@ -163,6 +248,12 @@ impl Highway {
     /// The road-departure test of the paper: the centre is outside `0 <= d <= W_d`.
     pub fn is_off_road(&self, d: f64) -> bool {
         d < 0.0 || d > self.width()
+    }
+
+    /// [`Highway::is_off_road`] where lanes start and end: also off the road in a lane that
+    /// does not exist at station `s` (past the end of an on-ramp's acceleration lane).
+    pub fn is_off_road_at(&self, s: f64, d: f64) -> bool {
+        self.is_off_road(d) || !self.lane_exists(self.lane_of(d).min(self.lanes as i64 - 1), s)
     }
 
     /// Road frame of a global position.
@@ -283,6 +374,36 @@ mod tests {
             assert!((f.s - s).abs() < 1e-6, "s {s} -> {}", f.s);
             assert!((f.d - d).abs() < 1e-6, "d {d} -> {}", f.d);
         }
+    }
+
+    #[test]
+    fn lanes_with_extents_start_and_end() {
+        let h = Highway::straight(3, 4.0, 1000.0)
+            .unwrap()
+            .with_lane_extents(&[LaneExtent {
+                lane: 0,
+                from: 100.0,
+                to: 350.0,
+            }])
+            .unwrap();
+        assert!(h.has_lane_extents());
+        assert!(!h.lane_exists(0, 50.0) && h.lane_exists(0, 200.0) && !h.lane_exists(0, 351.0));
+        assert!(h.lane_exists(1, 50.0) && h.lane_exists(2, 999.0) && !h.lane_exists(3, 10.0));
+        assert_eq!(h.lane_end(0, 200.0), Some(350.0));
+        assert_eq!(h.lane_end(1, 200.0), None);
+        assert_eq!(h.lane_end(0, 400.0), None);
+        // Off the road in the acceleration lane past its end, on it before; the left edge
+        // counts as the leftmost lane's.
+        assert!(h.is_off_road_at(400.0, 2.0) && !h.is_off_road_at(300.0, 2.0));
+        assert!(!h.is_off_road_at(400.0, 12.0) && h.is_off_road_at(400.0, 12.1));
+        assert_eq!(h.lane_extents().len(), 1);
+        let bad = |lane, from, to| {
+            Highway::straight(3, 4.0, 100.0)
+                .unwrap()
+                .with_lane_extents(&[LaneExtent { lane, from, to }])
+                .is_err()
+        };
+        assert!(bad(3, 0.0, 10.0) && bad(0, 10.0, 5.0) && bad(0, f64::NAN, 10.0));
     }
 
     #[test]

@@ -8,7 +8,7 @@ mod intersection;
 mod path;
 
 pub use footprint::{BoxDims, OrientedBox};
-pub use highway::{FrenetPose, Highway, Segment};
+pub use highway::{FrenetPose, Highway, LaneExtent, Segment};
 pub use intersection::{
     Approach, ConflictZone, Intersection, RightOfWay, Route, RouteSpec, Turn, WAITING,
 };

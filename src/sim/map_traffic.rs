@@ -11,10 +11,13 @@
 //! and only where the map has the lane (a vehicle is placed where a lanelet of the carriageway
 //! lies under its centre, driving its direction).
 //!
-//! The planner's road has one lane count and follows the map's edge to [`MAX_FIT_ERROR`], so a
-//! route ends where the carriageway gains or loses a lane or bends more tightly than that.
+//! The planner's road follows the map's edge to [`MAX_FIT_ERROR`], so a route ends where the
+//! carriageway bends more tightly than that; lanes that start or end along it (an on-ramp's
+//! acceleration lane, a lane drop on the right) are the road's lane extents, which the
+//! planner, the envelope and the IDM/MOBIL drivers treat as the end of the lane.
 //! What this does not hold yet: traffic on other carriageways (crossing or oncoming roads),
-//! right of way at junctions, lanes that start or end along the route (ramps, lane drops).
+//! right of way at junctions (the junction study's), a lane drop on the left (the edge
+//! breaks there and the corridor ends).
 //! The run's map check ([`on_lanelet`]) measures how far the vehicles keep to the map's
 //! lanelets.
 
@@ -54,6 +57,9 @@ const MAX_FIT_ERROR: f64 = 0.4;
 /// A drawn route stops before it comes back this close to itself, m (a road frame that passes
 /// a place twice would give a vehicle there two stations).
 const SELF_CLEARANCE: f64 = 40.0;
+/// A vehicle is placed in a lane that ends (an acceleration lane) only this long before its
+/// end at its speed, s: time to find a gap and change out.
+const MIN_TIME_TO_LANE_END: f64 = 8.0;
 /// Longest episode, s.
 pub const MAX_DURATION: f64 = 3600.0;
 /// Highest density, vehicles per km and lane (jam density is about 130).
@@ -222,23 +228,15 @@ fn comes_back(graph: &LaneGraph, route: &[LaneletId], next: LaneletId) -> bool {
         })
 }
 
-/// The corridor of `route` and the route cut to it: where the lane count changes, at the
-/// corridor's end, and then to the
+/// The corridor of `route` and the route cut to it: at the corridor's end, and then to the
 /// longest first part whose corridor follows the map's carriageway within [`MAX_FIT_ERROR`]
 /// (a bend tighter than the planner's road can follow ends the route before it).
 fn corridor_of(
     graph: &LaneGraph,
     route: &[LaneletId],
 ) -> Result<(Corridor, Vec<LaneletId>), MapTrafficError> {
-    // Where the carriageway gains or loses a lane (a ramp, a lane drop, a turn bay), the
-    // route ends: the planner's road has one lane count along its length.
-    let lanes = |id: &LaneletId| graph.same_direction_group(*id).len();
-    let same_lanes = route
-        .iter()
-        .position(|id| lanes(id) != route.first().map_or(0, lanes))
-        .unwrap_or(route.len())
-        .max(1);
-    let route = &route[..same_lanes];
+    // Lanes that start or end along the route (a ramp, a lane drop on the right) are the
+    // corridor's lane extents; where the carriageway's edge breaks the corridor ends.
     let corridor = Corridor::along(graph, route)?;
     let end = corridor
         .truncated_at
@@ -430,6 +428,13 @@ pub fn on_map(
                 let desired = lane_limit.unwrap_or(limit)
                     * rng.gen_range(DESIRED_SPEED_SPREAD.0..DESIRED_SPEED_SPREAD.1);
                 let speed = desired * 0.9;
+                // Not in a lane that ends before the vehicle could leave it.
+                if road
+                    .lane_end(lane, here)
+                    .is_some_and(|end| end - here < speed * MIN_TIME_TO_LANE_END)
+                {
+                    continue;
+                }
                 let clear_of_ego = lane != ego_lane
                     || (here - ego_pose.s).abs() > size.length + EGO_CLEARANCE + limit;
                 // Vehicles are placed back to front: the one behind must keep IDM's safe gap.
@@ -575,6 +580,59 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// The on-ramp's acceleration lane (102-104, beside lane 1 from 100 m to 350 m of the
+    /// right edge) is the corridor's rightmost lane, existing only there; the route from it
+    /// into the motorway is not cut where the lane ends.
+    #[test]
+    fn an_on_ramp_is_a_lane_that_ends_on_the_motorways_corridor() {
+        let graph = motorway();
+        let start = graph.get(LaneletId(102)).expect("102").centre.at(5.0).0;
+        let goal = graph.get(LaneletId(208)).expect("208").centre.at(50.0).0;
+        let run = on_map(
+            &graph,
+            &MapTraffic {
+                route: RouteChoice::Between { start, goal },
+                ..spec(3)
+            },
+            &PlannerConfig::highway_safe(),
+        )
+        .expect("run");
+        assert_eq!(run.route.first(), Some(&LaneletId(102)));
+        assert_eq!(run.route.last(), Some(&LaneletId(208)));
+        let c = &run.corridor;
+        assert_eq!(c.lanes, 5);
+        assert!(c.fit_error < 0.05, "{}", c.fit_error);
+        assert_eq!(c.lane_extents.len(), 1, "{:?}", c.lane_extents);
+        let e = c.lane_extents[0];
+        let road = c.highway().expect("road");
+        let station = |id: i64, end: bool| {
+            let l = graph.get(LaneletId(id)).expect("lanelet");
+            let p = if end {
+                l.centre.last()
+            } else {
+                l.centre.first()
+            };
+            road.to_frenet(p.x, p.y).s
+        };
+        assert_eq!(e.lane, 0);
+        assert!((e.from - station(102, false)).abs() < 0.05, "{e:?}");
+        assert!((e.to - station(104, true)).abs() < 0.05, "{e:?}");
+        assert!((e.to - e.from - 250.0).abs() < 2.0, "{e:?}");
+        let RoadSpec::Highway(h) = &run.scenario.road else {
+            panic!("a map run is on a highway road")
+        };
+        assert_eq!(h.lane_extents, c.lane_extents);
+        // Traffic in the acceleration lane only where it has time to leave it.
+        for v in run
+            .scenario
+            .vehicles
+            .iter()
+            .filter(|v| v.lane == Some(1) && v.id != EGO_ID)
+        {
+            assert!(e.to - v.s >= v.speed * MIN_TIME_TO_LANE_END, "{v:?}");
         }
     }
 

@@ -14,7 +14,7 @@ use crate::error::GeometryError;
 use crate::game::{Action, AgentId, Environment, GameConfig, InverseDistance, TanhBox, Weights};
 use crate::planner::{ActionConfig, ActionKind, PlannerConfig};
 use crate::road::BoxDims;
-use crate::road::{Highway, Intersection, Segment};
+use crate::road::{Highway, Intersection, LaneExtent, Segment};
 use crate::solve::Solver;
 use crate::vehicle::{LaneDriver, VehicleState};
 use rand::SeedableRng;
@@ -120,6 +120,10 @@ pub struct HighwaySpec {
     /// corridor (which the file must then leave out).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub map: Option<MapRoadSpec>,
+    /// Lanes that exist only over some stations (a map's on-ramp or lane drop); every other
+    /// lane runs the whole road.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub lane_extents: Vec<LaneExtent>,
 }
 
 /// A highway taken from a map: the carriageway of the shortest route between two points.
@@ -162,6 +166,7 @@ impl HighwaySpec {
                 heading: corridor.origin.2,
             },
             map: None,
+            lane_extents: corridor.lane_extents.clone(),
         }
     }
 }
@@ -177,6 +182,7 @@ impl Default for HighwaySpec {
             }],
             origin: RoadOrigin::default(),
             map: None,
+            lane_extents: Vec::new(),
         }
     }
 }
@@ -499,12 +505,15 @@ impl Scenario {
     /// The road as a game environment.
     pub fn environment(&self) -> Result<Environment, ScenarioError> {
         Ok(match &self.road {
-            RoadSpec::Highway(h) => Environment::Highway(Arc::new(Highway::new(
-                h.lanes,
-                h.lane_width,
-                (h.origin.x, h.origin.y, h.origin.heading),
-                &h.segments,
-            )?)),
+            RoadSpec::Highway(h) => Environment::Highway(Arc::new(
+                Highway::new(
+                    h.lanes,
+                    h.lane_width,
+                    (h.origin.x, h.origin.y, h.origin.heading),
+                    &h.segments,
+                )?
+                .with_lane_extents(&h.lane_extents)?,
+            )),
             RoadSpec::Intersection(x) => Environment::Intersection(Arc::new(Intersection::new(
                 (0.0, 0.0),
                 x.lane_width,

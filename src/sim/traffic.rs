@@ -102,6 +102,31 @@ fn idm_behind(cars: &[Car], m: &IdmModel, rear: usize, front: Option<usize>) -> 
     m.accel(cars[rear].v, cars[rear].v0, leader)
 }
 
+/// IDM acceleration of `rear` in `lane`: behind `front`, and, where `lane` ends ahead (an
+/// on-ramp's acceleration lane, a lane drop), no faster than before a standing obstacle at
+/// the end (the usual model of a lane end in IDM/MOBIL simulations, Treiber and Kesting,
+/// *Traffic Flow Dynamics*, 2013, ch. 14: the end pushes MOBIL to leave the lane).
+fn idm_in_lane(
+    road: &Highway,
+    cars: &[Car],
+    m: &IdmModel,
+    rear: usize,
+    lane: i64,
+    front: Option<usize>,
+) -> f64 {
+    let a = idm_behind(cars, m, rear, front);
+    match road.lane_end(lane, cars[rear].s) {
+        Some(end) => {
+            let wall = Leader {
+                gap: (end - cars[rear].s - 0.5 * cars[rear].length).max(0.0),
+                speed: 0.0,
+            };
+            a.min(m.accel(cars[rear].v, cars[rear].v0, Some(wall)))
+        }
+        None => a,
+    }
+}
+
 /// The IDM/MOBIL decision of vehicle `me` of a highway `world`: acceleration and lane choice.
 /// Outside highways (or if `me` is not a highway vehicle) the vehicle keeps its lane on a free
 /// road's IDM acceleration.
@@ -124,7 +149,7 @@ pub fn idm_mobil_decide(world: &World, me: usize, p: &IdmMobilParams) -> Action 
     if driver.changing != 0 || current != driver.target_lane {
         let (lo, hi) = cars[me].lanes;
         let accel = (lo..=hi)
-            .map(|l| idm_behind(&cars, m, me, leader_in(&cars, me, l, me)))
+            .map(|l| idm_in_lane(road, &cars, m, me, l, leader_in(&cars, me, l, me)))
             .fold(f64::INFINITY, f64::min);
         let lane = match (driver.target_lane - current).signum() {
             1 => LaneChoice::Left,
@@ -139,7 +164,7 @@ pub fn idm_mobil_decide(world: &World, me: usize, p: &IdmMobilParams) -> Action 
     let (lo, hi) = cars[me].lanes;
     let leader_now = |l: i64| leader_in(&cars, me, l, me);
     let a_me = (lo..=hi)
-        .map(|l| idm_behind(&cars, m, me, leader_now(l)))
+        .map(|l| idm_in_lane(road, &cars, m, me, l, leader_now(l)))
         .fold(f64::INFINITY, f64::min);
     let old_follower = follower_in(&cars, me, current, me);
     // The old follower's gain once `me` leaves: it follows `me`'s leader instead of `me`.
@@ -150,7 +175,9 @@ pub fn idm_mobil_decide(world: &World, me: usize, p: &IdmMobilParams) -> Action 
     let mut best: Option<(f64, LaneChoice, f64)> = None;
     for choice in [LaneChoice::Left, LaneChoice::Right] {
         let target = current + choice.delta();
-        if target < 0 || target >= road.lanes() as i64 {
+        // A lane the road does not have here, or one that ends ahead, is not entered.
+        let s_me = cars[me].s;
+        if !road.lane_exists(target, s_me) || road.lane_end(target, s_me).is_some() {
             continue;
         }
         let new_leader = leader_in(&cars, me, target, me);
@@ -176,7 +203,7 @@ pub fn idm_mobil_decide(world: &World, me: usize, p: &IdmMobilParams) -> Action 
         if lanes_checked.into_iter().any(unsafe_in) {
             continue;
         }
-        let a_me_new = idm_behind(&cars, m, me, new_leader);
+        let a_me_new = idm_in_lane(road, &cars, m, me, target, new_leader);
         let a_new_after = new_follower.map(|f| idm_behind(&cars, m, f, Some(me)));
         let new_gain = match (new_follower, a_new_after) {
             (Some(f), Some(after)) => after - idm_behind(&cars, m, f, new_leader),

@@ -548,7 +548,8 @@ impl World {
     fn off_road(&self, v: &SimVehicle) -> bool {
         match (&self.env, &v.motion) {
             (Environment::Highway(road), Motion::Highway { state, .. }) => {
-                road.is_off_road(road.to_frenet(state.x, state.y).d)
+                let f = road.to_frenet(state.x, state.y);
+                road.is_off_road_at(f.s, f.d)
             }
             _ => false,
         }

@@ -15,6 +15,7 @@ pub mod junction;
 pub mod manifest;
 pub mod metrics;
 pub mod on_map;
+pub mod on_ramp;
 pub mod recorded;
 pub mod rl_env;
 pub mod runner;

@@ -94,6 +94,16 @@ pub fn simulate(graph: &LaneGraph, spec: &MapTraffic) -> Result<MapSimulation, S
         field: "map",
         reason: e.to_string(),
     })?;
+    simulate_run(graph, spec, run)
+}
+
+/// Runs a map run built from `spec` (by [`on_map`], then adjusted by a study: the ego's
+/// speeds, the traffic kept), judged as [`simulate`] judges.
+pub fn simulate_run(
+    graph: &LaneGraph,
+    spec: &MapTraffic,
+    run: MapRun,
+) -> Result<MapSimulation, StudyError> {
     let sc = &run.scenario;
     let road: Highway = run.corridor.highway().map_err(|e| StudyError::BadConfig {
         field: "map",

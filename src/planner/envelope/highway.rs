@@ -139,7 +139,17 @@ struct Other {
     /// Rule charged when it removes an action.
     rule: Rule,
     profile: Profile,
+    /// Binds only actions that keep the lane (the stop short of a lane's end, see
+    /// [`LANE_END_ROOM`]).
+    keep_only: bool,
 }
+
+/// Room kept before the end of a lane the ego may have to leave, m: a fallback that keeps the
+/// lane stops this far short of the end (plus the margin), so that a vehicle that had to
+/// stop there can still steer out of the lane from standstill (a car's footprint clears a
+/// lane within about its own length at full lock). A lane change may use that room; the end
+/// itself binds every action.
+pub const LANE_END_ROOM: f64 = 10.0;
 
 /// The deciding vehicle.
 struct Ego<'a> {
@@ -174,10 +184,13 @@ pub fn restrict(
         dims: me.dims,
         cap: game.saturate_at_desired.then_some(me.desired_speed),
     };
-    let scene: Vec<Other> = others
+    let mut scene: Vec<Other> = others
         .iter()
         .filter_map(|o| other(road, &ego, o, params))
         .collect();
+    if road.has_lane_extents() {
+        scene.extend(lane_ends(road, &ego, me.id, params));
+    }
     match space {
         ActionSpace::Finite(actions) => restrict_finite(&ego, &scene, actions, params),
         ActionSpace::Interval { lo, hi } => restrict_interval(&ego, &scene, *lo, *hi, params),
@@ -264,7 +277,46 @@ fn other(road: &Highway, ego: &Ego, o: &Observed, p: &EnvelopeParams) -> Option<
         ahead,
         rule,
         profile,
+        keep_only: false,
     })
+}
+
+/// The ends ahead of the lanes the ego occupies or may enter (its lane and the adjacent ones)
+/// within its reach, each as a standing wall across its lane just past the end: the fallback
+/// must not carry any part of the ego's footprint beyond a lane's end while it still overlaps
+/// that lane. A wall does not move, so the RSS distance to it is the ego's stopping distance.
+fn lane_ends(road: &Highway, ego: &Ego, me: AgentId, p: &EnvelopeParams) -> Vec<Other> {
+    let lane = road.lane_of(ego.d0);
+    let reach = travel(ego.state.v, p.ego_max_accel, p.response_time, p.ego_brake) + 10.0;
+    let w = road.lane_width();
+    let mut walls = Vec::new();
+    for l in lane - 1..=lane + 1 {
+        let Some(end) = road.lane_end(l, ego.s0) else {
+            continue;
+        };
+        if end - ego.s0 > reach + 0.5 * ego.dims.length + p.margin {
+            continue;
+        }
+        for (at, keep_only) in [(end, false), (end - LANE_END_ROOM, true)] {
+            walls.push(Other {
+                id: me,
+                // The wall's footprint starts at `at`: a zero-length body there.
+                s0: at,
+                lat: (l as f64 * w, (l + 1) as f64 * w),
+                half_len: 0.0,
+                ahead: true,
+                rule: Rule::LaneEnd,
+                profile: Profile {
+                    v0: 0.0,
+                    accel: 0.0,
+                    t1: 0.0,
+                    brake: p.others_max_brake,
+                },
+                keep_only,
+            });
+        }
+    }
+    walls
 }
 
 fn overlap(a: (f64, f64), b: (f64, f64)) -> bool {
@@ -293,7 +345,9 @@ fn restrict_finite(
     let mut safe = Vec::with_capacity(actions.len());
     let mut binding: Vec<(Binding, f64)> = Vec::new();
     let lane = ego.road.lane_of(ego.d0);
-    let on_road = |a: &Action| (0..ego.road.lanes() as i64).contains(&(lane + a.lane.delta()));
+    // The target lane must exist where the change starts (a lane that starts ahead, such as
+    // an acceleration lane seen from the motorway, is not entered before it begins).
+    let on_road = |a: &Action| ego.road.lane_exists(lane + a.lane.delta(), ego.s0);
     for a in actions {
         if !on_road(a) {
             continue;
@@ -426,6 +480,9 @@ fn first_violation<'a>(
         let (now, before) = (at(k), at(k - 1));
         let t = k as f64 * dt;
         for ((o, pr), last) in scene.iter().zip(&profiles).zip(prev.iter_mut()) {
+            if o.keep_only && action.lane != LaneChoice::Keep {
+                continue;
+            }
             let (g, r) = gap_and_rate(o, pr, t, now.station, now.v, half_l, p);
             if overlap(now.lat, o.lat) || overlap(before.lat, o.lat) {
                 let (g0, r0) = *last;

@@ -178,6 +178,10 @@ pub enum Rule {
     /// Entering a conflict zone that can neither be cleared before the other's earliest
     /// arrival nor stopped before.
     Crossing,
+    /// The end of the lane the ego is in or enters (an on-ramp's acceleration lane, a lane
+    /// drop): a wall across that lane that the fallback must stop before. The binding
+    /// names the deciding vehicle itself.
+    LaneEnd,
 }
 
 impl Rule {
@@ -188,6 +192,7 @@ impl Rule {
             Rule::LaneChange => "lane_change",
             Rule::Lateral => "lateral",
             Rule::Crossing => "crossing",
+            Rule::LaneEnd => "lane_end",
         }
     }
 }
@@ -253,6 +258,7 @@ mod tests {
             Rule::LaneChange,
             Rule::Lateral,
             Rule::Crossing,
+            Rule::LaneEnd,
         ] {
             let serialized = serde_json::to_value(rule).expect("serializes");
             assert_eq!(serialized, serde_json::Value::String(rule.name().into()));

@@ -45,6 +45,14 @@ pub struct StudyArgs {
     /// rules, driven by the planner and by the same IDM driver (see `pgame::study::junction`).
     #[arg(long, value_name = "MAP", conflicts_with_all = ["table", "highway"])]
     pub junction_map: Option<PathBuf>,
+    /// The on-ramp study instead of a table: the ego on an acceleration lane of this map
+    /// merging into motorway traffic before the lane ends, driven by the planner and by the
+    /// IDM/MOBIL driver (see `pgame::study::on_ramp`).
+    #[arg(long, value_name = "MAP", conflicts_with_all = ["table", "highway", "junction_map"])]
+    pub on_ramp_map: Option<PathBuf>,
+    /// On-ramp study: which acceleration lane of the map (0: the first by the id of its end).
+    #[arg(long, default_value_t = 0, requires = "on_ramp_map")]
+    pub on_ramp: usize,
     /// Junction study: which junction of the map (0: the one with the most lanelets).
     #[arg(long, default_value_t = 0, requires = "junction_map")]
     pub junction: usize,

@@ -1,5 +1,5 @@
 //! `pgame study`: the paper's Tables I–III (`tables.rs`), the highway study (`highway.rs`),
-//! the junction study on a map (`junction.rs`),
+//! the junction study on a map (`junction.rs`), the on-ramp study on a map (`on_ramp.rs`),
 //! the avoidability check of a table's collisions, and `pgame study merge` (`merge.rs`) of a
 //! table's shards. Both studies take the same arguments (`args.rs`) and import nothing of
 //! each other; a table's output directory (manifest, resumable `episodes.csv`, table files)
@@ -9,6 +9,7 @@ mod args;
 mod highway;
 mod junction;
 mod merge;
+mod on_ramp;
 mod outputs;
 mod tables;
 
@@ -28,6 +29,9 @@ pub fn run(args: StudyArgs) -> Result<()> {
     }
     if args.junction_map.is_some() {
         return junction::run(&args);
+    }
+    if args.on_ramp_map.is_some() {
+        return on_ramp::run(&args);
     }
     if args.highway {
         if args.shard.is_some() {
