@@ -39,6 +39,10 @@ impl Action {
     }
 }
 
+/// Cost of a trajectory point in a lane that ends ahead, as a fraction of one off the road
+/// (see [`Game::self_cost`]).
+pub const ENDING_LANE_BIAS: f64 = 0.01;
+
 /// The paper's seven accelerations, m/s^2.
 pub const PAPER_ACCELERATIONS: [f64; 7] = [-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0];
 
@@ -493,6 +497,20 @@ impl Game {
                     traj.iter().filter(|p| road.is_off_road(p.d)).count()
                 };
                 c += a.weights.off_road * self.config.off_road_penalty * off as f64;
+                if road.has_lane_extents() {
+                    // A point in a lane that ends ahead costs a hundredth of one off the
+                    // road: MOBIL's bias for a mandatory change, so that the agent leaves
+                    // the lane as soon as a change is as good otherwise (again its own
+                    // trajectory only).
+                    let ending = traj
+                        .iter()
+                        .filter(|p| road.lane_end(road.lane_of(p.d), p.s).is_some())
+                        .count();
+                    c += a.weights.off_road
+                        * self.config.off_road_penalty
+                        * ENDING_LANE_BIAS
+                        * ending as f64;
+                }
             }
         }
         c + self.tie_break(i, action)

@@ -84,12 +84,25 @@ pub fn build_game_holding(
         players = relevant_first(env, mine, &players);
         players.truncate(n.saturating_sub(1));
     }
+    // On a lane that ends ahead the ego aims at a gap it can merge into
+    // ([`super::merge`]); the game itself is unchanged.
+    let merge_speed = match (env, cfg.envelope.as_ref()) {
+        (Environment::Highway(road), Some(p)) if road.has_lane_extents() => {
+            let others: Vec<&Observed> = vehicles.iter().filter(|v| v.id != me).collect();
+            super::merge::merge_speed(road, mine, &others, p, mine.desired_speed)
+        }
+        _ => None,
+    };
     let mut agents: Vec<AgentSpec> = std::iter::once(mine)
         .chain(players)
         .map(|v| AgentSpec {
             id: v.id,
             kinematics: v.kinematics.clone(),
-            desired_speed: v.desired_speed,
+            desired_speed: if v.id == me {
+                merge_speed.unwrap_or(v.desired_speed)
+            } else {
+                v.desired_speed
+            },
             weights: v.weights,
             actions: if v.id == me {
                 restriction

@@ -45,6 +45,7 @@ pub mod envelope;
 pub mod input;
 pub mod intentions;
 pub mod manoeuvre;
+pub mod merge;
 pub mod predicted_path;
 pub mod scene;
 pub mod stitch;
