@@ -549,6 +549,12 @@ fn the_end_of_a_lane_is_a_wall_the_ego_stops_short_of() {
     let before = fast(car(1, 20.0, 1, 25.0));
     let r = restrict(&road, &before, &[]);
     assert!(finite(&r).iter().all(|a| a.lane != LaneChoice::Right));
+    // Where the map has no lane under the ego (before the acceleration lane begins), keeping
+    // the lane stays open: a restriction never empties without a cause.
+    let nowhere = fast(car(1, 20.0, 0, 25.0));
+    let r = restrict(&road, &nowhere, &[]);
+    assert!(!r.minimal_risk, "{r:?}");
+    assert!(finite(&r).iter().any(|a| a.lane == LaneChoice::Keep));
     // On the same road without lane ends a change right from lane 1 is open.
     let r = restrict(&self::road(3), &beside, &[]);
     assert!(finite(&r).iter().any(|a| a.lane == LaneChoice::Right));

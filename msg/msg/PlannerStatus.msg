@@ -41,7 +41,7 @@ float64 reference_speed      # [m/s] the speed the ego's game tracks (its desire
 bool envelope_bound          # true: the envelope removed some of the ego's actions
 uint32[] envelope_binding_ids   # the vehicles whose presence removed them, nearest cause first
 string[] envelope_rules      # the rule of each binding vehicle, same order: "longitudinal", "lane_change",
-                             # "lateral", "crossing"
+                             # "lateral", "crossing", "lane_end" (the end of a lane; its id is the ego's)
 
 # Beliefs about the other vehicles in the scene (tracks and intentions; empty when the
 # planner runs without them, parameter `intentions`)

@@ -473,8 +473,10 @@ mod tests {
         assert!((c.lane_width - 3.5).abs() < 1e-9);
         assert_eq!(c.segments.len(), 1, "{:?}", c.segments);
         assert!(c.fit_error < 1e-9);
-        // Backwards along predecessors: the spine starts at the first lanelet.
-        assert_eq!(c.spine.first(), Some(&LaneletId(1)));
+        // Backwards along the leftmost lane's predecessors: the spine starts at the first
+        // lanelet of lane 2; every lane runs the whole corridor.
+        assert_eq!(c.spine.first(), Some(&LaneletId(2)));
+        assert!(c.lane_extents.is_empty());
         let road = c.highway().unwrap();
         let f = road.to_frenet(250.0, 3.5 * 1.5);
         assert!((f.s - 250.0).abs() < 1e-9 && (f.d - 3.5 * 1.5).abs() < 1e-9);

@@ -42,7 +42,7 @@ const LANE_CHANGE_COST: f64 = 50.0;
 /// Random routes drawn; the one with the longest corridor ahead of the ego is kept.
 const ROUTE_DRAWS: usize = 24;
 /// Speed where the map posts none: 50 km/h, m/s.
-const FALLBACK_SPEED: f64 = 13.9;
+pub const FALLBACK_SPEED: f64 = 13.9;
 /// Empty road kept ahead of and behind the ego at the start, m (bumper to bumper).
 const EGO_CLEARANCE: f64 = 15.0;
 /// Traffic's desired speeds: the speed limit times a factor drawn in this range.

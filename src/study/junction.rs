@@ -38,7 +38,6 @@ use crate::sim::scenario::{BehaviourSpec, Scenario, SolverKind, VehicleSpec};
 use crate::sim::ActionKind;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -460,18 +459,9 @@ impl JunctionStudy {
         seed: u64,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<Vec<JunctionEpisode>>, StudyError> {
-        egos.iter()
-            .map(|&ego| {
-                (first..first + episodes as u64)
-                    .into_par_iter()
-                    .map(|k| {
-                        let r = self.episode(ego, seed, k);
-                        progress();
-                        r
-                    })
-                    .collect()
-            })
-            .collect()
+        super::columns::over_situations(egos, first, episodes, progress, |ego, k| {
+            self.episode(ego, seed, k)
+        })
     }
 }
 

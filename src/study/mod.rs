@@ -8,6 +8,7 @@
 
 pub mod avoidable;
 pub mod blame;
+pub mod columns;
 pub mod confidence;
 pub mod episodes;
 pub mod highway;

@@ -29,16 +29,12 @@ use super::on_map::{simulate_run, MapSimulation, MapSummary};
 use super::StudyError;
 use crate::map::{LaneGraph, LaneletId};
 use crate::road::geometry::Point2;
-use crate::sim::map_traffic::{on_map, MapTraffic, RouteChoice, EGO_ID};
+use crate::sim::map_traffic::{on_map, MapTraffic, RouteChoice, EGO_ID, FALLBACK_SPEED};
 use crate::sim::recorded::EgoDriver;
 use crate::sim::scenario::RoadSpec;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rayon::prelude::*;
 use serde::Serialize;
-
-/// Speed where the map posts none: 50 km/h, m/s.
-const FALLBACK_SPEED: f64 = 13.9;
 
 /// One acceleration lane of a map.
 #[derive(Debug, Clone, PartialEq)]
@@ -367,18 +363,9 @@ impl<'a> MergeStudy<'a> {
         seed: u64,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<Vec<MergeEpisode>>, StudyError> {
-        egos.iter()
-            .map(|&ego| {
-                (first..first + episodes as u64)
-                    .into_par_iter()
-                    .map(|k| {
-                        let r = self.episode(ego, seed, k);
-                        progress();
-                        r
-                    })
-                    .collect()
-            })
-            .collect()
+        super::columns::over_situations(egos, first, episodes, progress, |ego, k| {
+            self.episode(ego, seed, k)
+        })
     }
 }
 

@@ -345,9 +345,15 @@ fn restrict_finite(
     let mut safe = Vec::with_capacity(actions.len());
     let mut binding: Vec<(Binding, f64)> = Vec::new();
     let lane = ego.road.lane_of(ego.d0);
-    // The target lane must exist where the change starts (a lane that starts ahead, such as
-    // an acceleration lane seen from the motorway, is not entered before it begins).
-    let on_road = |a: &Action| ego.road.lane_exists(lane + a.lane.delta(), ego.s0);
+    // A change's target lane must exist where the change starts (a lane that starts ahead,
+    // such as an acceleration lane seen from the motorway, is not entered before it begins).
+    // Keeping the lane is never removed here, even where the map has no lane under the ego:
+    // the lane-end walls bind it, and the minimal-risk action always has a cause.
+    let on_road = |a: &Action| {
+        let target = lane + a.lane.delta();
+        (0..ego.road.lanes() as i64).contains(&target)
+            && (a.lane == LaneChoice::Keep || ego.road.lane_exists(target, ego.s0))
+    };
     for a in actions {
         if !on_road(a) {
             continue;

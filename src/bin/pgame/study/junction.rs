@@ -4,7 +4,6 @@
 
 use super::args::{prepare_out_dir, StudyArgs};
 use anyhow::{bail, Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
 use pgame::map::conflict::conflict_areas;
 use pgame::map::junction::{junction, JunctionParams};
 use pgame::sim::Scenario;
@@ -14,7 +13,6 @@ use pgame::study::junction::{
 };
 use serde::Serialize;
 use std::fmt::Write as _;
-use std::time::Instant;
 
 #[derive(Serialize)]
 struct Table<'a> {
@@ -77,22 +75,13 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     let routes: Vec<String> = j.intersection.routes().iter().map(|r| r.name()).collect();
     let study = JunctionStudy::new(j.intersection.clone(), &graph, &j.lanelets, base, cfg)?;
     prepare_out_dir(out)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .context("starting the worker threads")?;
     let egos = JunctionEgo::ALL;
-    let bar = ProgressBar::new((egos.len() * args.episodes) as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "junction [{elapsed_precise}] {wide_bar} {pos}/{len} episodes (eta {eta})",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let start = Instant::now();
-    let result =
-        pool.install(|| study.run(&egos, args.first, args.episodes, args.seed, &|| bar.inc(1)))?;
-    bar.finish();
+    let (result, timing) = super::columns::run_with_progress(
+        "junction",
+        args.jobs,
+        egos.len() * args.episodes,
+        |progress| study.run(&egos, args.first, args.episodes, args.seed, progress),
+    )?;
     let columns: Vec<JunctionColumn> = egos
         .iter()
         .zip(&result)
@@ -111,24 +100,14 @@ pub fn run(args: &StudyArgs) -> Result<()> {
         columns: &columns,
         paired: paired_times(&result[0], &result[1]),
     };
-    let md = markdown(&table);
-    let write = |name: &str, text: &str| -> Result<()> {
-        std::fs::write(out.join(name), text)
-            .with_context(|| format!("writing {}", out.join(name).display()))
-    };
-    write("table.md", &md)?;
-    write("table.json", &serde_json::to_string_pretty(&table)?)?;
-    write("episodes.csv", &episodes_csv(&result))?;
-    print!("{md}");
-    println!(
-        "\n{} egos x {} episodes in {:.1} s ({} threads); outputs in {}",
-        egos.len(),
-        args.episodes,
-        start.elapsed().as_secs_f64(),
-        pool.current_num_threads(),
-        out.display()
-    );
-    Ok(())
+    super::columns::write_outputs(
+        out,
+        &markdown(&table),
+        &table,
+        &episodes_csv(&result),
+        (egos.len(), args.episodes),
+        timing,
+    )
 }
 
 fn markdown(t: &Table<'_>) -> String {

@@ -6,6 +6,7 @@
 //! is `outputs.rs`.
 
 mod args;
+mod columns;
 mod highway;
 mod junction;
 mod merge;

@@ -4,13 +4,11 @@
 
 use super::args::{prepare_out_dir, StudyArgs};
 use anyhow::{bail, Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
 use pgame::study::on_ramp::{
     summarise, MergeColumn, MergeConfig, MergeEgo, MergeEpisode, MergeStudy,
 };
 use serde::Serialize;
 use std::fmt::Write as _;
-use std::time::Instant;
 
 #[derive(Serialize)]
 struct Table<'a> {
@@ -46,22 +44,13 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     let study = MergeStudy::new(&graph, args.on_ramp, cfg)
         .with_context(|| format!("{}: on-ramp {}", map.display(), args.on_ramp))?;
     prepare_out_dir(out)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .context("starting the worker threads")?;
     let egos = MergeEgo::ALL;
-    let bar = ProgressBar::new((egos.len() * args.episodes) as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "on-ramp [{elapsed_precise}] {wide_bar} {pos}/{len} episodes (eta {eta})",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let start = Instant::now();
-    let result =
-        pool.install(|| study.run(&egos, args.first, args.episodes, args.seed, &|| bar.inc(1)))?;
-    bar.finish();
+    let (result, timing) = super::columns::run_with_progress(
+        "on-ramp",
+        args.jobs,
+        egos.len() * args.episodes,
+        |progress| study.run(&egos, args.first, args.episodes, args.seed, progress),
+    )?;
     let columns: Vec<MergeColumn> = egos
         .iter()
         .zip(&result)
@@ -80,24 +69,14 @@ pub fn run(args: &StudyArgs) -> Result<()> {
         episodes: args.episodes,
         columns: &columns,
     };
-    let md = markdown(&table);
-    let write = |name: &str, text: &str| -> Result<()> {
-        std::fs::write(out.join(name), text)
-            .with_context(|| format!("writing {}", out.join(name).display()))
-    };
-    write("table.md", &md)?;
-    write("table.json", &serde_json::to_string_pretty(&table)?)?;
-    write("episodes.csv", &episodes_csv(&result))?;
-    print!("{md}");
-    println!(
-        "\n{} egos x {} episodes in {:.1} s ({} threads); outputs in {}",
-        egos.len(),
-        args.episodes,
-        start.elapsed().as_secs_f64(),
-        pool.current_num_threads(),
-        out.display()
-    );
-    Ok(())
+    super::columns::write_outputs(
+        out,
+        &markdown(&table),
+        &table,
+        &episodes_csv(&result),
+        (egos.len(), args.episodes),
+        timing,
+    )
 }
 
 fn markdown(t: &Table<'_>) -> String {
