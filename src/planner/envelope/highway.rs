@@ -56,9 +56,17 @@
 //! gap); it is [`rss_longitudinal_distance`].
 //!
 //! A lane change towards a lane the road does not have (left of the leftmost, right of the
-//! rightmost lane) is never safe: the drivable area ends there. (The game's off-road cost
-//! makes it expensive, but when the envelope has removed everything else it would be the
-//! game's only choice; the minimal-risk action must win then.)
+//! rightmost lane, or one that does not exist where the change starts, such as an
+//! acceleration lane that begins ahead) is never safe: the drivable area ends there. (The
+//! game's off-road cost makes it expensive, but when the envelope has removed everything else
+//! it would be the game's only choice; the minimal-risk action must win then.) Keeping the
+//! lane is never removed on those grounds, even when the ego's centre is beside the road's
+//! edge: only other vehicles and lane ends bind it, so every minimal-risk brake has a cause.
+//!
+//! Where a lane ends ahead (a map's on-ramp, [`Highway::lane_end`]), its end is a standing
+//! wall across the lane ([`Rule::LaneEnd`], bound by the ego itself): a fallback that keeps
+//! the lane stops [`LANE_END_ROOM`] plus the margin short of it, and no fallback carries the
+//! footprint past the end while it overlaps the lane.
 //!
 //! If no action is safe, the restriction is the minimal-risk action alone: the strongest
 //! braking available (the set's, or `ego_brake` if stronger), keeping the lane.
@@ -345,14 +353,13 @@ fn restrict_finite(
     let mut safe = Vec::with_capacity(actions.len());
     let mut binding: Vec<(Binding, f64)> = Vec::new();
     let lane = ego.road.lane_of(ego.d0);
-    // A change's target lane must exist where the change starts (a lane that starts ahead,
-    // such as an acceleration lane seen from the motorway, is not entered before it begins).
-    // Keeping the lane is never removed here, even where the map has no lane under the ego:
-    // the lane-end walls bind it, and the minimal-risk action always has a cause.
+    // A change's target lane must be on the road and exist where the change starts (a lane
+    // that starts ahead, such as an acceleration lane seen from the motorway, is not entered
+    // before it begins). Keeping the lane is never removed here, even with the ego's centre
+    // beside the road's edge or where the map has no lane under it: the other vehicles and the
+    // lane-end walls bind it, so a minimal-risk brake always has a cause.
     let on_road = |a: &Action| {
-        let target = lane + a.lane.delta();
-        (0..ego.road.lanes() as i64).contains(&target)
-            && (a.lane == LaneChoice::Keep || ego.road.lane_exists(target, ego.s0))
+        a.lane == LaneChoice::Keep || ego.road.lane_exists(lane + a.lane.delta(), ego.s0)
     };
     for a in actions {
         if !on_road(a) {

@@ -302,6 +302,13 @@ road:
       x: -301.42151510045545
       "y": -5873.510543771488
       heading: -0.01471563052666977
+    lane_extents:
+    - lane: 0
+      from: 866.5189000203762
+      to: 890.3052206763355
+    - lane: 1
+      from: 667.9261217400375
+      to: 890.3052206763355
 vehicles:
 - id: 0
   lane: 6
@@ -325,6 +332,7 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 3536
   lane: 5

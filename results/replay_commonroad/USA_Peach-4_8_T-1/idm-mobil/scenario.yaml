@@ -126,6 +126,10 @@ road:
       x: 5.918505614098497
       "y": -71.04046497713885
       heading: 1.5359914501856569
+    lane_extents:
+    - lane: 0
+      from: 17.62068206270346
+      to: .inf
 vehicles:
 - id: 0
   lane: 3

@@ -129,6 +129,10 @@ road:
       x: 5.918505614098497
       "y": -71.04046497713885
       heading: 1.5359914501856569
+    lane_extents:
+    - lane: 0
+      from: 17.62068206270346
+      to: .inf
 vehicles:
 - id: 0
   lane: 3
@@ -152,6 +156,7 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 601
   lane: 1

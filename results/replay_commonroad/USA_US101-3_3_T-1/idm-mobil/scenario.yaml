@@ -108,6 +108,10 @@ road:
       x: -58.61682321303019
       "y": 26.701842389152553
       heading: -0.733969161547375
+    lane_extents:
+    - lane: 0
+      from: -.inf
+      to: 175.93557822702581
 vehicles:
 - id: 0
   lane: 6

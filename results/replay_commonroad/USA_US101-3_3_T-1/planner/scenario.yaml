@@ -121,6 +121,10 @@ road:
       x: -58.61682321303019
       "y": 26.701842389152553
       heading: -0.733969161547375
+    lane_extents:
+    - lane: 0
+      from: -.inf
+      to: 175.93557822702581
 vehicles:
 - id: 0
   lane: 6
@@ -144,6 +148,7 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 363
   lane: 6

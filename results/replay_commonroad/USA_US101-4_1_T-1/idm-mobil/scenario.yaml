@@ -114,6 +114,10 @@ road:
       x: -55.11065841113886
       "y": 25.930793926924004
       heading: -0.7939140024066722
+    lane_extents:
+    - lane: 0
+      from: 92.88893755563876
+      to: .inf
 vehicles:
 - id: 0
   lane: 6

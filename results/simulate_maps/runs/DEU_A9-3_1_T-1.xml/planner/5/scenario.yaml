@@ -306,6 +306,10 @@ road:
       x: 589.1265621775564
       "y": -5874.9908128156585
       heading: 0.04056065457300058
+    lane_extents:
+    - lane: 0
+      from: 202.9758613426516
+      to: .inf
 vehicles:
 - id: 0
   lane: 5
@@ -329,6 +333,7 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 1
   lane: 1

@@ -126,6 +126,10 @@ road:
       x: 613.6197672920634
       "y": 646.2381044028631
       heading: -3.1033920904548897
+    lane_extents:
+    - lane: 0
+      from: -.inf
+      to: 190.08043311402278
 vehicles:
 - id: 0
   lane: 2
@@ -152,18 +156,6 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 1
-  route: null
-  s: 149.99133831535954
-  speed: 16.343398347611814
-  desired_speed: 18.15933149734646
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 3
   lane: 2
   route: null
   s: 48.15175351682605
@@ -175,7 +167,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 4
+- id: 3
   lane: 2
   route: null
   s: 117.32233162340488
@@ -187,7 +179,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 5
+- id: 4
   lane: 2
   route: null
   s: 281.9224819704906
@@ -199,7 +191,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 6
+- id: 5
   lane: 2
   route: null
   s: 364.67426378613345
@@ -211,7 +203,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 7
+- id: 6
   lane: 2
   route: null
   s: 445.65015471503295
@@ -223,7 +215,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 8
+- id: 7
   lane: 3
   route: null
   s: 26.74869752927186
@@ -235,7 +227,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 9
+- id: 8
   lane: 3
   route: null
   s: 61.93748286467643
@@ -247,7 +239,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 10
+- id: 9
   lane: 3
   route: null
   s: 160.36473991222013
@@ -259,7 +251,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 11
+- id: 10
   lane: 3
   route: null
   s: 188.48901624126623
@@ -271,7 +263,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 12
+- id: 11
   lane: 3
   route: null
   s: 228.72359904374326
@@ -283,7 +275,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 13
+- id: 12
   lane: 3
   route: null
   s: 456.98688631927746
@@ -295,7 +287,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 14
+- id: 13
   lane: 3
   route: null
   s: 483.71082665027893

@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 1 lanelets, seed 2
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 4 lanelets, seed 2
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -81,20 +81,62 @@ vehicle_size:
 planning_range: 100.0
 road:
   highway:
-    lanes: 1
-    lane_width: 3.999848532757309
+    lanes: 5
+    lane_width: 3.000351814787695
     segments:
-    - length: 336.51885270035035
+    - length: 158.64076579454317
       curvature: 0.0
+    - length: 19.820743954394015
+      curvature: -0.00003144864029969754
+    - length: 19.8300991491117
+      curvature: 1.1512439316690669e-8
+    - length: 19.965634291505193
+      curvature: 0.00045261042853791164
+    - length: 19.73626656475122
+      curvature: -0.0003169322804715732
+    - length: 19.802609785177474
+      curvature: -0.00009252852092496716
+    - length: 19.85615392470735
+      curvature: 0.00008747952500556414
+    - length: 19.8574285293932
+      curvature: 0.00009198728403188624
+    - length: 19.79579094854123
+      curvature: -0.0001155298601531392
+    - length: 19.86440914335994
+      curvature: 0.00011513078206359169
+    - length: 19.795790948541196
+      curvature: -0.0001155298601528702
+    - length: 19.86440914335977
+      curvature: 0.00011513078206301143
+    - length: 19.79579094854134
+      curvature: -0.00011552986015257773
+    - length: 19.864409143359854
+      curvature: 0.00011513078206330157
+    - length: 19.795790948541107
+      curvature: -0.00011552986015316234
+    - length: 19.864409143360078
+      curvature: 0.00011513078206385918
+    - length: 19.795790948540947
+      curvature: -0.00011552986015370168
+    - length: 19.864409143360156
+      curvature: 0.00011513078206412699
+    - length: 19.79579094854109
+      curvature: -0.00011552986015343169
+    - length: 19.864409143359886
+      curvature: 0.00011513078206359202
     origin:
-      x: 563.3096593895218
-      "y": 688.8541411632026
-      heading: 0.0210922099028633
+      x: 368.1619920224653
+      "y": 896.9447694655902
+      heading: -1.566308135768233
+    lane_extents:
+    - lane: 0
+      from: 204.55523266095574
+      to: 234.90111444397854
 vehicles:
 - id: 0
-  lane: 1
+  lane: 2
   route: null
-  s: 5.00022193122104
+  s: 173.4368647488908
   speed: 13.333333333333336
   desired_speed: 16.666666666666668
   weights: null
@@ -106,9 +148,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 46.89706052888906
-  speed: 15.762696650798219
-  desired_speed: 17.5141073897758
+  s: 199.32437679968493
+  speed: 15.623020543707643
+  desired_speed: 17.358911715230715
   weights: null
   behaviour: idm_mobil
   size: null
@@ -116,11 +158,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 1
+  lane: 2
   route: null
-  s: 77.27405579900388
-  speed: 15.913488150517036
-  desired_speed: 17.681653500574484
+  s: 18.43297780743869
+  speed: 14.712660964242447
+  desired_speed: 16.347401071380496
   weights: null
   behaviour: idm_mobil
   size: null
@@ -128,11 +170,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 1
+  lane: 2
   route: null
-  s: 110.54940480623398
-  speed: 14.51183232363778
-  desired_speed: 16.12425813737531
+  s: 71.56609560451105
+  speed: 14.292527575582602
+  desired_speed: 15.88058619509178
   weights: null
   behaviour: idm_mobil
   size: null
@@ -140,11 +182,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 4
-  lane: 1
+  lane: 2
   route: null
-  s: 183.2007823985765
-  speed: 14.260393604984397
-  desired_speed: 15.844881783315996
+  s: 225.7420549336067
+  speed: 14.117348753137781
+  desired_speed: 15.685943059041978
   weights: null
   behaviour: idm_mobil
   size: null
@@ -152,11 +194,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 5
-  lane: 1
+  lane: 2
   route: null
-  s: 270.5196519138769
-  speed: 15.065474994731188
-  desired_speed: 16.73941666081243
+  s: 272.36737527134073
+  speed: 16.092770037193493
+  desired_speed: 17.88085559688166
   weights: null
   behaviour: idm_mobil
   size: null
@@ -164,11 +206,287 @@ vehicles:
   envelope: null
   intentions: false
 - id: 6
-  lane: 1
+  lane: 2
   route: null
-  s: 312.82341900366424
-  speed: 16.328258243582308
-  desired_speed: 18.142509159535898
+  s: 332.3302257925338
+  speed: 12.797465271719712
+  desired_speed: 14.219405857466347
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 2
+  route: null
+  s: 376.2652679281652
+  speed: 15.596395432364446
+  desired_speed: 17.329328258182716
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 2
+  route: null
+  s: 441.8693082482545
+  speed: 14.352721587631645
+  desired_speed: 15.947468430701829
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 9
+  lane: 2
+  route: null
+  s: 532.8824929481025
+  speed: 13.711855477408838
+  desired_speed: 15.235394974898709
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 10
+  lane: 3
+  route: null
+  s: 42.301784960254984
+  speed: 14.505916189618912
+  desired_speed: 16.117684655132123
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 11
+  lane: 3
+  route: null
+  s: 127.16229574585091
+  speed: 15.83696082277518
+  desired_speed: 17.596623136416866
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 12
+  lane: 3
+  route: null
+  s: 234.66837289317482
+  speed: 14.552035219064134
+  desired_speed: 16.16892802118237
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 13
+  lane: 3
+  route: null
+  s: 321.7940613885095
+  speed: 13.06291091777809
+  desired_speed: 14.514345464197877
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 14
+  lane: 3
+  route: null
+  s: 350.4083685943587
+  speed: 16.336508560426896
+  desired_speed: 18.151676178252107
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 15
+  lane: 3
+  route: null
+  s: 397.6229948670271
+  speed: 13.96074631417639
+  desired_speed: 15.511940349084878
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 16
+  lane: 3
+  route: null
+  s: 520.7286108237994
+  speed: 14.826906258929865
+  desired_speed: 16.47434028769985
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 17
+  lane: 4
+  route: null
+  s: 48.51884405199607
+  speed: 14.04899349150504
+  desired_speed: 15.609992768338934
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 18
+  lane: 4
+  route: null
+  s: 102.11222048299769
+  speed: 14.342770537779353
+  desired_speed: 15.936411708643725
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 19
+  lane: 4
+  route: null
+  s: 173.49273371348096
+  speed: 14.772456900135026
+  desired_speed: 16.41384100015003
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 20
+  lane: 4
+  route: null
+  s: 210.57723369509804
+  speed: 13.277573463832367
+  desired_speed: 14.752859404258185
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 21
+  lane: 4
+  route: null
+  s: 261.84554715725056
+  speed: 15.926682762937002
+  desired_speed: 17.696314181041114
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 22
+  lane: 4
+  route: null
+  s: 320.3099646800595
+  speed: 14.824622349526575
+  desired_speed: 16.471802610585083
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 23
+  lane: 4
+  route: null
+  s: 395.11409177764017
+  speed: 14.059150271977979
+  desired_speed: 15.621278079975532
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 24
+  lane: 4
+  route: null
+  s: 494.8745819138252
+  speed: 15.514329537517906
+  desired_speed: 17.23814393057545
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 25
+  lane: 5
+  route: null
+  s: 33.90748192865307
+  speed: 13.365848774815726
+  desired_speed: 14.850943083128584
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 26
+  lane: 5
+  route: null
+  s: 66.33604444732137
+  speed: 13.528225951931152
+  desired_speed: 15.03136216881239
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 27
+  lane: 5
+  route: null
+  s: 152.71867400145211
+  speed: 16.3821155747507
+  desired_speed: 18.202350638611886
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 28
+  lane: 5
+  route: null
+  s: 329.1069831366923
+  speed: 13.61207693476664
+  desired_speed: 15.124529927518488
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 29
+  lane: 5
+  route: null
+  s: 449.60185230207065
+  speed: 13.58870092424403
+  desired_speed: 15.098556582493366
   weights: null
   behaviour: idm_mobil
   size: null

@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 1 lanelets, seed 4
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 4 lanelets, seed 4
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -81,58 +81,62 @@ vehicle_size:
 planning_range: 100.0
 road:
   highway:
-    lanes: 1
-    lane_width: 3.9999569847686702
+    lanes: 5
+    lane_width: 3.000351814787695
     segments:
-    - length: 154.0779176441791
+    - length: 158.64076579454317
       curvature: 0.0
-    - length: 19.203273617970993
-      curvature: -0.0007368726984412921
-    - length: 19.330379173961077
-      curvature: 0.0009109960860103958
-    - length: 19.208423543310545
-      curvature: -0.0006696213288008892
-    - length: 19.311321397532943
-      curvature: 0.0006660533389954453
-    - length: 19.208423543310555
-      curvature: -0.0006696213288007965
-    - length: 19.311321397532932
-      curvature: 0.0006660533389953536
-    - length: 19.20842354331056
-      curvature: -0.0006696213288007038
-    - length: 19.311321397532925
-      curvature: 0.0006660533389952619
-    - length: 19.208423543310676
-      curvature: -0.0006696213288006535
-    - length: 19.311321397532815
-      curvature: 0.0006660533389953116
-    - length: 19.20842354331056
-      curvature: -0.0006696213288007038
-    - length: 19.311321397532925
-      curvature: 0.0006660533389952619
-    - length: 19.208423543310566
-      curvature: -0.000669621328800611
-    - length: 19.31132139753292
-      curvature: 0.0006660533389951702
-    - length: 19.208423543310577
-      curvature: -0.0006696213288005183
-    - length: 19.31132139753291
-      curvature: 0.0006660533389950783
-    - length: 19.20842354331069
-      curvature: -0.000669621328800468
-    - length: 19.31132139753291
-      curvature: 0.0006660533389950783
-    - length: 19.20842354331058
-      curvature: -0.0006696213288004257
+    - length: 19.820743954394015
+      curvature: -0.00003144864029969754
+    - length: 19.8300991491117
+      curvature: 1.1512439316690669e-8
+    - length: 19.965634291505193
+      curvature: 0.00045261042853791164
+    - length: 19.73626656475122
+      curvature: -0.0003169322804715732
+    - length: 19.802609785177474
+      curvature: -0.00009252852092496716
+    - length: 19.85615392470735
+      curvature: 0.00008747952500556414
+    - length: 19.8574285293932
+      curvature: 0.00009198728403188624
+    - length: 19.79579094854123
+      curvature: -0.0001155298601531392
+    - length: 19.86440914335994
+      curvature: 0.00011513078206359169
+    - length: 19.795790948541196
+      curvature: -0.0001155298601528702
+    - length: 19.86440914335977
+      curvature: 0.00011513078206301143
+    - length: 19.79579094854134
+      curvature: -0.00011552986015257773
+    - length: 19.864409143359854
+      curvature: 0.00011513078206330157
+    - length: 19.795790948541107
+      curvature: -0.00011552986015316234
+    - length: 19.864409143360078
+      curvature: 0.00011513078206385918
+    - length: 19.795790948540947
+      curvature: -0.00011552986015370168
+    - length: 19.864409143360156
+      curvature: 0.00011513078206412699
+    - length: 19.79579094854109
+      curvature: -0.00011552986015343169
+    - length: 19.864409143359886
+      curvature: 0.00011513078206359202
     origin:
-      x: 1083.1874520248139
-      "y": 700.1544988455626
-      heading: -3.1175280784519317
+      x: 368.1619920224653
+      "y": 896.9447694655902
+      heading: -1.566308135768233
+    lane_extents:
+    - lane: 0
+      from: 204.55523266095574
+      to: 234.90111444397854
 vehicles:
 - id: 0
-  lane: 1
+  lane: 4
   route: null
-  s: 188.51789888187585
+  s: 173.34247116949095
   speed: 13.333333333333336
   desired_speed: 16.666666666666668
   weights: null
@@ -142,11 +146,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 1
-  lane: 1
+  lane: 2
   route: null
-  s: 42.13168487335626
-  speed: 12.984675642831359
-  desired_speed: 14.427417380923732
+  s: 37.308727506923
+  speed: 15.308868781061413
+  desired_speed: 17.009854201179348
   weights: null
   behaviour: idm_mobil
   size: null
@@ -154,11 +158,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 1
+  lane: 2
   route: null
-  s: 102.64619769054062
-  speed: 13.362558212975811
-  desired_speed: 14.847286903306456
+  s: 145.1131776721314
+  speed: 13.952630395702776
+  desired_speed: 15.502922661891974
   weights: null
   behaviour: idm_mobil
   size: null
@@ -166,11 +170,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 1
+  lane: 2
   route: null
-  s: 232.5219764566409
-  speed: 16.0658360986619
-  desired_speed: 17.850928998513222
+  s: 184.3851213706741
+  speed: 13.878063153517674
+  desired_speed: 15.420070170575194
   weights: null
   behaviour: idm_mobil
   size: null
@@ -178,11 +182,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 4
-  lane: 1
+  lane: 2
   route: null
-  s: 301.0773991299861
-  speed: 14.790301625095514
-  desired_speed: 16.43366847232835
+  s: 235.49510190831708
+  speed: 13.106645501940635
+  desired_speed: 14.562939446600705
   weights: null
   behaviour: idm_mobil
   size: null
@@ -190,11 +194,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 5
-  lane: 1
+  lane: 2
   route: null
-  s: 358.42001814232594
-  speed: 15.150740087411284
-  desired_speed: 16.834155652679204
+  s: 350.04344669643245
+  speed: 15.069518581517084
+  desired_speed: 16.743909535018982
   weights: null
   behaviour: idm_mobil
   size: null
@@ -202,11 +206,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 6
-  lane: 1
+  lane: 2
   route: null
-  s: 395.6468722358316
-  speed: 15.899998610603241
-  desired_speed: 17.66666512289249
+  s: 387.22791461338835
+  speed: 15.97364138001618
+  desired_speed: 17.7484904222402
   weights: null
   behaviour: idm_mobil
   size: null
@@ -214,11 +218,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 7
-  lane: 1
+  lane: 2
   route: null
-  s: 429.3773209836577
-  speed: 14.469937701207382
-  desired_speed: 16.07770855689709
+  s: 481.95443449138975
+  speed: 15.952667496670536
+  desired_speed: 17.725186107411705
   weights: null
   behaviour: idm_mobil
   size: null
@@ -226,11 +230,263 @@ vehicles:
   envelope: null
   intentions: false
 - id: 8
-  lane: 1
+  lane: 3
   route: null
-  s: 477.5645607878954
-  speed: 13.486929181897633
-  desired_speed: 14.985476868775148
+  s: 36.72318562353819
+  speed: 15.837193051922506
+  desired_speed: 17.596881168802785
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 9
+  lane: 3
+  route: null
+  s: 70.94204296764826
+  speed: 14.36731545099879
+  desired_speed: 15.9636838344431
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 10
+  lane: 3
+  route: null
+  s: 197.90700551025316
+  speed: 15.982061487873358
+  desired_speed: 17.757846097637064
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 11
+  lane: 3
+  route: null
+  s: 258.2108864409169
+  speed: 14.28081436009701
+  desired_speed: 15.8675715112189
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 12
+  lane: 3
+  route: null
+  s: 295.76977321531507
+  speed: 12.823788092658868
+  desired_speed: 14.248653436287631
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 13
+  lane: 3
+  route: null
+  s: 363.5812443076498
+  speed: 13.283273981536604
+  desired_speed: 14.759193312818448
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 14
+  lane: 3
+  route: null
+  s: 445.12910933318426
+  speed: 15.709350823434377
+  desired_speed: 17.45483424826042
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 15
+  lane: 4
+  route: null
+  s: 9.179083752351136
+  speed: 12.94596274217788
+  desired_speed: 14.38440304686431
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 16
+  lane: 4
+  route: null
+  s: 44.78156425228981
+  speed: 15.45558358794323
+  desired_speed: 17.172870653270255
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 17
+  lane: 4
+  route: null
+  s: 85.16729855702455
+  speed: 14.09907144364984
+  desired_speed: 15.665634937388711
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 18
+  lane: 4
+  route: null
+  s: 135.41239033151837
+  speed: 15.388123766786949
+  desired_speed: 17.097915296429942
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 19
+  lane: 4
+  route: null
+  s: 317.2526346299859
+  speed: 12.822021594525891
+  desired_speed: 14.246690660584322
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 20
+  lane: 4
+  route: null
+  s: 350.0387703001735
+  speed: 13.247693429927798
+  desired_speed: 14.719659366586443
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 21
+  lane: 4
+  route: null
+  s: 399.67322792226486
+  speed: 13.745765806989935
+  desired_speed: 15.273073118877704
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 22
+  lane: 4
+  route: null
+  s: 469.5037811059527
+  speed: 14.114811757611358
+  desired_speed: 15.68312417512373
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 23
+  lane: 5
+  route: null
+  s: 46.3747927720815
+  speed: 14.764923350795502
+  desired_speed: 16.40547038977278
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 24
+  lane: 5
+  route: null
+  s: 91.28337595570514
+  speed: 13.215410974088087
+  desired_speed: 14.683789971208984
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 25
+  lane: 5
+  route: null
+  s: 215.95825254753944
+  speed: 15.67645179736764
+  desired_speed: 17.418279774852934
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 26
+  lane: 5
+  route: null
+  s: 296.2103165662917
+  speed: 14.220790958348124
+  desired_speed: 15.800878842609025
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 27
+  lane: 5
+  route: null
+  s: 389.0035325094966
+  speed: 13.861263840420898
+  desired_speed: 15.401404267134332
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 28
+  lane: 5
+  route: null
+  s: 451.9287683811596
+  speed: 15.155885795915392
+  desired_speed: 16.839873106572657
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 29
+  lane: 5
+  route: null
+  s: 504.630296541101
+  speed: 16.134138270710892
+  desired_speed: 17.926820300789878
   weights: null
   behaviour: idm_mobil
   size: null

@@ -142,6 +142,13 @@ road:
       x: 932.3159633310676
       "y": 750.5247353742809
       heading: 1.5985130308673823
+    lane_extents:
+    - lane: 0
+      from: 323.5056203384921
+      to: .inf
+    - lane: 1
+      from: 323.5056203384921
+      to: .inf
 vehicles:
 - id: 0
   lane: 3
@@ -165,6 +172,7 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 1
   lane: 1

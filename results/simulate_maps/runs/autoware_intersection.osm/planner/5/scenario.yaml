@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 2 lanelets, seed 5
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 4 lanelets, seed 5
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -85,308 +85,166 @@ non_strategic:
 - 3
 - 4
 - 5
-- 6
-- 7
 road:
   highway:
     lanes: 1
-    lane_width: 4.0000429028949664
+    lane_width: 3.0118306625992113
     segments:
-    - length: 284.34611565297087
+    - length: 14.90074170659973
       curvature: 0.0
-    - length: 2.5355626498694686
-      curvature: 0.0040708951120951905
-    - length: 3.522188874831054
-      curvature: 0.07332553055039209
-    - length: 2.748514078112341
-      curvature: 0.02337244867122714
-    - length: 5.290720370674239
-      curvature: 0.1321331715988286
-    - length: 3.981921147504401
-      curvature: 0.09393955805493856
-    - length: 2.9556008572991352
-      curvature: 0.0392554940117861
-    - length: 2.8783339059301154
-      curvature: 0.03330505006210118
-    - length: 2.1188112035175153
-      curvature: -0.044407539479298125
-    - length: 2.866502483407216
-      curvature: 0.032386019979406676
-    - length: 2.123817664070925
-      curvature: -0.04371119435968544
-    - length: 2.8665024834075847
-      curvature: 0.03238601997943474
-    - length: 2.1238176640712956
-      curvature: -0.043711194359634324
-    - length: 2.8665024834067427
-      curvature: 0.032386019979381044
-    - length: 2.1238176640720026
-      curvature: -0.043711194359536125
-    - length: 2.866502483406128
-      curvature: 0.032386019979324776
-    - length: 2.123817664072738
-      curvature: -0.04371119435943401
-    - length: 2.866502483405286
-      curvature: 0.03238601997927108
-    - length: 2.1238176640734454
-      curvature: -0.04371119435933581
-    - length: 2.866502483404672
-      curvature: 0.032386019979214815
-    - length: 2.123817664074181
-      curvature: -0.04371119435923369
-    - length: 2.86650248340383
-      curvature: 0.032386019979161115
-    - length: 2.123817664074888
-      curvature: -0.0437111943591355
-    - length: 2.866502483403215
-      curvature: 0.03238601997910485
-    - length: 2.123817664075623
-      curvature: -0.04371119435903339
-    - length: 2.8665024834024724
-      curvature: 0.03238601997904879
-    - length: 2.1238176640763586
-      curvature: -0.04371119435893126
-    - length: 2.8665024834016304
-      curvature: 0.032386019978995095
-    - length: 2.1238176640770656
-      curvature: -0.04371119435883307
-    - length: 2.866502483401016
-      curvature: 0.032386019978938835
-    - length: 2.123817664077801
-      curvature: -0.04371119435873094
-    - length: 2.8665024834002732
-      curvature: 0.032386019978882775
-    - length: 2.12381766407843
-      curvature: -0.04371119435863018
-    - length: 2.866502483399517
-      curvature: 0.032386019978825634
-    - length: 2.1238176640789157
-      curvature: -0.04371119435857586
-    - length: 2.866502483399891
-      curvature: 0.03238601997885364
-    - length: 2.1238176640780804
-      curvature: -0.04371119435867836
-    - length: 2.866502483400604
-      curvature: 0.03238601997890754
-    - length: 2.123817664077473
-      curvature: -0.04371119435877617
-    - length: 2.8665024834013475
-      curvature: 0.03238601997896359
-    - length: 2.123817664076738
-      curvature: -0.04371119435887828
-    - length: 2.86650248340209
-      curvature: 0.03238601997901965
-    - length: 2.1238176640760025
-      curvature: -0.04371119435898041
-    - length: 2.8665024834027255
-      curvature: 0.03238601997907754
-    - length: 2.123817664075253
-      curvature: -0.04371119435908449
-    - length: 2.8665024834035893
-      curvature: 0.03238601997913285
-    - length: 2.123817664074418
-      curvature: -0.04371119435918699
-    - length: 2.8665024834043034
-      curvature: 0.03238601997918675
-    - length: 2.1238176640738105
-      curvature: -0.04371119435928481
-    - length: 2.866502483405046
-      curvature: 0.03238601997924281
-    - length: 2.123817664073075
-      curvature: -0.04371119435938693
-    - length: 2.8665024834056814
-      curvature: 0.0323860199793007
-    - length: 2.1238176640723254
-      curvature: -0.043711194359491015
-    - length: 2.866502483406545
-      curvature: 0.03238601997935601
-    - length: 2.12381766407159
-      curvature: -0.04371119435959314
-    - length: 2.8665024834069137
-      curvature: 0.03238601997938407
-    - length: 2.1238176640719604
-      curvature: -0.043711194359542016
-    - length: 2.866502483406171
-      curvature: 0.03238601997932801
-    - length: 2.1238176640725888
-      curvature: -0.04371119435944126
-    - length: 2.8665024834054145
-      curvature: 0.03238601997927087
-    - length: 2.1238176640734454
-      curvature: -0.04371119435933581
-    - length: 2.8665024834045725
-      curvature: 0.032386019979217175
-    - length: 2.1238176640741524
-      curvature: -0.04371119435923762
-    - length: 2.866502483403958
-      curvature: 0.032386019979160914
-    - length: 2.123817664074888
-      curvature: -0.0437111943591355
-    - length: 2.866502483403215
-      curvature: 0.03238601997910485
-    - length: 2.123817664075516
-      curvature: -0.04371119435903474
-    - length: 2.8665024834024586
-      curvature: 0.03238601997904771
-    - length: 2.123817664076373
-      curvature: -0.0437111943589293
-    - length: 2.866502483401616
-      curvature: 0.03238601997899402
-    - length: 2.1238176640771793
-      curvature: -0.043711194358830724
-    - length: 2.8665024834010304
-      curvature: 0.03238601997893991
-    - length: 2.123817664077787
-      curvature: -0.04371119435873291
-    - length: 2.8665024834001884
-      curvature: 0.03238601997888622
-    - length: 2.123817664078494
-      curvature: -0.04371119435863472
-    - length: 2.8665024833995734
-      curvature: 0.03238601997882995
-    - length: 2.1238176640791226
-      curvature: -0.043711194358533954
-    - length: 2.866502483398817
-      curvature: 0.03238601997877281
-    - length: 2.1238176640796085
-      curvature: -0.04371119435847962
-    - length: 2.866502483399191
-      curvature: 0.032386019978800806
-    - length: 2.123817664078873
-      curvature: -0.04371119435858175
-    - length: 2.866502483399827
-      curvature: 0.0323860199788587
-    - length: 2.123817664078124
-      curvature: -0.043711194358685826
-    - length: 2.8665024834006907
-      curvature: 0.03238601997891401
-    - length: 2.1238176640772886
-      curvature: -0.04371119435878833
-    - length: 2.866502483401404
-      curvature: 0.03238601997896791
-    - length: 2.123817664076681
-      curvature: -0.04371119435888614
-    - length: 2.8665024834022463
-      curvature: 0.0323860199790216
-    - length: 2.1238176640758746
-      curvature: -0.04371119435898472
-    - length: 2.8665024834028325
-      curvature: 0.03238601997907572
-    - length: 2.123817664075267
-      curvature: -0.043711194359082536
-    - length: 2.8665024834034685
-      curvature: 0.032386019979133596
-    - length: 2.1238176640745174
-      curvature: -0.04371119435918662
-    - length: 2.866502483404332
-      curvature: 0.03238601997918891
-    - length: 2.1238176640736826
-      curvature: -0.043711194359289114
-    - length: 2.866502483405145
-      curvature: 0.032386019979240455
-    - length: 2.123817664073103
-      curvature: -0.043711194359383004
-    - length: 2.866502483405654
-      curvature: 0.03238601997929854
-    - length: 2.1238176640723534
-      curvature: -0.04371119435948709
-    - length: 2.8665024834061423
-      curvature: 0.03238601997932585
-    - length: 2.1238176640727238
-      curvature: -0.043711194359435976
-    - length: 2.866502483405301
-      curvature: 0.03238601997927216
-    - length: 2.1238176640734308
-      curvature: -0.04371119435933779
-    - length: 2.8665024834046857
-      curvature: 0.03238601997921589
-    - length: 2.1238176640741666
-      curvature: -0.043711194359235664
-    - length: 2.866502483403844
-      curvature: 0.0323860199791622
-    - length: 2.1238176640748736
-      curvature: -0.043711194359137465
-    - length: 2.8665024834032296
-      curvature: 0.03238601997910593
-    - length: 2.123817664075609
-      curvature: -0.04371119435903534
-    - length: 2.866502483402387
-      curvature: 0.03238601997905223
-    - length: 2.1238176640764155
-      curvature: -0.04371119435893678
-    - length: 2.8665024834017023
-      curvature: 0.03238601997900049
-    - length: 2.123817664076995
-      curvature: -0.04371119435884289
-    - length: 2.8665024834010873
-      curvature: 0.03238601997894422
-    - length: 2.1238176640776234
-      curvature: -0.04371119435874212
-    - length: 2.8665024834004442
-      curvature: 0.0323860199788858
-    - length: 2.123817664078373
-      curvature: -0.04371119435863804
-    - length: 2.8665024833996875
-      curvature: 0.032386019978828666
-    - length: 2.1238176640791226
-      curvature: -0.043711194358533954
-    - length: 2.866502483398817
-      curvature: 0.03238601997877281
-    - length: 2.123817664079509
-      curvature: -0.043711194358480004
-    - length: 2.8665024833991617
-      curvature: 0.032386019978798655
-    - length: 2.123817664078802
-      curvature: -0.0437111943585782
-    - length: 2.866502483399976
-      curvature: 0.03238601997885019
-    - length: 2.123817664078123
-      curvature: -0.04371119435867247
-    - length: 2.8665024834006614
-      curvature: 0.03238601997890194
-    - length: 2.123817664077544
-      curvature: -0.04371119435876635
-    - length: 2.8665024834011685
-      curvature: 0.03238601997896003
-    - length: 2.1238176640767943
-      curvature: -0.04371119435887043
-    - length: 2.866502483401926
-      curvature: 0.03238601997901717
-    - length: 2.1238176640761584
-      curvature: -0.04371119435897218
-    - length: 2.866502483402683
-      curvature: 0.03238601997907431
-    - length: 2.1238176640754087
-      curvature: -0.043711194359076264
-    - length: 2.8665024834034396
-      curvature: 0.03238601997913144
-    - length: 2.1238176640745454
-      curvature: -0.043711194359182685
-    - length: 2.8665024834041963
-      curvature: 0.03238601997918857
-    - length: 2.123817664073796
-      curvature: -0.043711194359286776
-    - length: 2.8665024834050596
-      curvature: 0.032386019979243896
-    - length: 2.1238176640730604
-      curvature: -0.0437111943593889
-    - length: 2.8665024834056956
-      curvature: 0.03238601997930178
-    - length: 2.123817664072425
-      curvature: -0.04371119435949065
-    - length: 2.8665024834064523
-      curvature: 0.032386019979358915
-    - length: 2.1238176640715616
-      curvature: -0.043711194359597055
+    - length: 4.89823484148916
+      curvature: -0.004655920380486996
+    - length: 5.014484487098666
+      curvature: 0.0031463792391523246
+    - length: 4.919446351941414
+      curvature: -0.003207163724635304
+    - length: 5.014484487098593
+      curvature: 0.003146379239147854
+    - length: 5.390939330221483
+      curvature: 0.026301476028653615
+    - length: 4.690013180849942
+      curvature: -0.019715352098568055
+    - length: 5.210791248617036
+      curvature: 0.015453978976648597
+    - length: 4.725362404798437
+      curvature: -0.017067027454177545
+    - length: 5.210885604725476
+      curvature: 0.015459644853999997
+    - length: 4.721692477329625
+      curvature: -0.017341223214027632
+    - length: 5.215301336579025
+      curvature: 0.01572459474794158
+    - length: 4.72635772930366
+      curvature: -0.01699272447415463
+    - length: 5.208135132224408
+      curvature: 0.015294769657149153
+    - length: 4.620414538300019
+      curvature: -0.02494185810809915
+    - length: 3.223758215603237
+      curvature: -0.1814302187098304
+    - length: 4.895846704792024
+      curvature: -0.004340155297600884
+    - length: 3.237792584827558
+      curvature: -0.18036257813839315
+    - length: 3.8756980036546604
+      curvature: -0.09297608898980128
+    - length: 5.29217792435439
+      curvature: 0.020275838718670527
+    - length: 4.758284795089722
+      curvature: -0.014627679229270558
+    - length: 5.086492214795378
+      curvature: 0.0077870910829991435
+    - length: 4.70066153731684
+      curvature: -0.01803347036904724
+    - length: 5.399094823774754
+      curvature: 0.026320336827124927
+    - length: 4.543096441690256
+      curvature: -0.031279546042503555
+    - length: 5.3990948237748935
+      curvature: 0.026320336827132806
+    - length: 4.543096441690256
+      curvature: -0.031279546042503555
+    - length: 5.3990948237748935
+      curvature: 0.026320336827132806
+    - length: 4.543096441690256
+      curvature: -0.031279546042503555
+    - length: 5.399094823775038
+      curvature: 0.026320336827140654
+    - length: 4.5430964416899835
+      curvature: -0.03127954604252576
+    - length: 5.399094823775179
+      curvature: 0.026320336827148526
+    - length: 4.5430964416899835
+      curvature: -0.03127954604252576
+    - length: 5.399094823775179
+      curvature: 0.026320336827148526
+    - length: 4.5430964416899835
+      curvature: -0.03127954604252576
+    - length: 5.399094823775322
+      curvature: 0.02632033682715638
+    - length: 4.543096441689711
+      curvature: -0.03127954604254798
+    - length: 5.399094823775461
+      curvature: 0.02632033682716426
+    - length: 4.543096441689711
+      curvature: -0.03127954604254798
+    - length: 5.3990948237754335
+      curvature: 0.026320336827164392
+    - length: 4.543096441689739
+      curvature: -0.031279546042547776
+    - length: 5.399094823775606
+      curvature: 0.02632033682717211
+    - length: 4.543096441689438
+      curvature: -0.03127954604257019
+    - length: 5.399094823775745
+      curvature: 0.026320336827179984
+    - length: 4.543096441689409
+      curvature: -0.03127954604257038
+    - length: 5.399094823775745
+      curvature: 0.026320336827179984
+    - length: 4.543096441689467
+      curvature: -0.031279546042569994
+    - length: 5.3990948237758625
+      curvature: 0.026320336827187967
+    - length: 4.543096441689194
+      curvature: -0.0312795460425922
+    - length: 5.399094823776001
+      curvature: 0.026320336827195846
+    - length: 4.5430964416891655
+      curvature: -0.03127954604259239
+    - length: 5.399094823776029
+      curvature: 0.026320336827195704
+    - length: 4.543096441689305
+      curvature: -0.03127954604258127
+    - length: 5.399094823775745
+      curvature: 0.026320336827179984
+    - length: 4.543096441689409
+      curvature: -0.03127954604257038
+    - length: 5.399094823775745
+      curvature: 0.026320336827179984
+    - length: 4.543096441689409
+      curvature: -0.03127954604257038
+    - length: 5.399094823775828
+      curvature: 0.026320336827179415
+    - length: 4.543096441689582
+      curvature: -0.031279546042558636
+    - length: 5.399094823775428
+      curvature: 0.02632033682716409
+    - length: 4.543096441689717
+      curvature: -0.03127954604254755
+    - length: 5.399094823775428
+      curvature: 0.02632033682716409
+    - length: 4.543096441689717
+      curvature: -0.03127954604254755
+    - length: 5.399094823775484
+      curvature: 0.026320336827163816
+    - length: 4.543096441689827
+      curvature: -0.03127954604253662
+    - length: 5.399094823775172
+      curvature: 0.026320336827148225
+    - length: 4.543096441690019
+      curvature: -0.031279546042525135
+    - length: 5.399094823775172
+      curvature: 0.026320336827148225
+    - length: 4.54309644168999
+      curvature: -0.031279546042525336
+    - length: 5.399094823775172
+      curvature: 0.026320336827148225
+    - length: 4.543096441690127
+      curvature: -0.03127954604251421
+    - length: 5.399094823774861
+      curvature: 0.02632033682713264
+    - length: 4.543096441690262
+      curvature: -0.031279546042503124
     origin:
-      x: 920.365500363782
-      "y": 397.63643032534424
-      heading: 1.5925053804484424
+      x: 371.8989966398775
+      "y": 728.7397033376844
+      heading: -1.6415110586361488
 vehicles:
 - id: 0
   lane: 1
   route: null
-  s: 289.8939504226151
+  s: 5.108538008746669
   speed: 13.333333333333336
   desired_speed: 16.666666666666668
   weights: null
@@ -405,20 +263,9 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 1
-  lane: 1
-  route: null
-  s: 15.565716567312581
-  speed: 14.433369762726226
-  desired_speed: 16.03707751414025
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 2
   lane: 1
   route: null
   s: 94.33906323869655
@@ -430,7 +277,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 3
+- id: 2
   lane: 1
   route: null
   s: 182.28598843924152
@@ -442,12 +289,24 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 263.3342867376267
+  speed: 14.34654892608027
+  desired_speed: 15.940609917866967
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
 - id: 4
   lane: 1
   route: null
-  s: 338.3637234354864
-  speed: 16.444820960356342
-  desired_speed: 18.272023289284824
+  s: 319.88898662937316
+  speed: 16.332715086453376
+  desired_speed: 18.14746120717042
   weights: null
   behaviour: idm_mobil
   size: null
@@ -457,33 +316,9 @@ vehicles:
 - id: 5
   lane: 1
   route: null
-  s: 414.96756143334824
-  speed: 13.193453632703573
-  desired_speed: 14.659392925226191
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 6
-  lane: 1
-  route: null
-  s: 586.2386944186919
-  speed: 13.226875497911696
-  desired_speed: 14.696528331012995
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 7
-  lane: 1
-  route: null
-  s: 633.5971854297437
-  speed: 13.757063262311995
-  desired_speed: 15.285625847013327
+  s: 354.10075236017695
+  speed: 14.322863623841904
+  desired_speed: 15.914292915379894
   weights: null
   behaviour: idm_mobil
   size: null

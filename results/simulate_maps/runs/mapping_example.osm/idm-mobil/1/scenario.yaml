@@ -81,152 +81,152 @@ vehicle_size:
 planning_range: 100.0
 road:
   highway:
-    lanes: 3
+    lanes: 2
     lane_width: 3.0232198862277944
     segments:
     - length: 9.864367758182308
       curvature: 0.0
-    - length: 4.393127179404206
-      curvature: -0.01328021517544756
-    - length: 3.5542110689439435
-      curvature: -0.04278253098890964
-    - length: 6.982317092239287
-      curvature: 0.032211509677621805
-    - length: 3.192877465340489
-      curvature: -0.06032508679201967
-    - length: 5.797041150004766
-      curvature: 0.016425448916762404
-    - length: 4.670093266141283
-      curvature: -0.0061815325270099435
-    - length: 5.619696827003567
-      curvature: 0.013466054045097254
-    - length: 4.741519510550692
-      curvature: -0.004427628946162986
-    - length: 5.589557548116524
-      curvature: 0.012972784324962792
-    - length: 4.116603516275089
-      curvature: -0.021888925850979332
-    - length: 5.865320232379364
-      curvature: 0.017507874358727873
-    - length: 3.887568551179118
-      curvature: -0.029679319072624256
-    - length: 6.190776258620764
-      curvature: 0.022349311876808914
-    - length: 3.90989389503783
-      curvature: -0.028899366713813032
-    - length: 6.2128343427736
-      curvature: 0.022666056381869373
-    - length: 3.1200304886744323
-      curvature: -0.06433201431014958
-    - length: 6.835737225119302
-      curvature: 0.03056366982699143
-    - length: 2.6286915277677245
-      curvature: -0.0971540089120674
-    - length: 6.852206890453348
-      curvature: 0.030748121030393396
-    - length: 3.021814453287454
-      curvature: -0.0700404741274004
-    - length: 6.860988998256533
-      curvature: 0.030848222768911374
-    - length: 3.0218144532874986
-      curvature: -0.07004047412739378
-    - length: 6.860988998256794
-      curvature: 0.03084822276891266
-    - length: 3.021814453287196
-      curvature: -0.07004047412741198
-    - length: 6.799465897136189
-      curvature: 0.030140667670514307
-    - length: 3.190191751371877
-      curvature: -0.060425739474830244
-    - length: 7.29530215968978
-      curvature: 0.03550842290381152
-    - length: 2.8288225018248117
-      curvature: -0.08241784220842054
-    - length: 7.057922204929621
-      curvature: 0.0330331561926536
-    - length: 2.828822501824698
-      curvature: -0.08241784220842793
-    - length: 7.057922204929525
-      curvature: 0.033033156192652416
-    - length: 2.8288225018249054
-      curvature: -0.08241784220841374
-    - length: 7.05792220492941
-      curvature: 0.033033156192651326
-    - length: 2.8288225018248117
-      curvature: -0.08241784220842054
-    - length: 7.057922204929621
-      curvature: 0.0330331561926536
-    - length: 2.8288225018246047
-      curvature: -0.08241784220843473
-    - length: 7.057922204929834
-      curvature: 0.033033156192655885
-    - length: 2.8288225018244915
-      curvature: -0.08241784220844212
-    - length: 7.057922204929738
-      curvature: 0.0330331561926547
-    - length: 2.828822501824698
-      curvature: -0.08241784220842793
-    - length: 7.057922204929621
-      curvature: 0.0330331561926536
-    - length: 2.8288225018246047
-      curvature: -0.08241784220843473
-    - length: 7.057922204929834
-      curvature: 0.033033156192655885
-    - length: 2.8288225018244915
-      curvature: -0.08241784220844212
-    - length: 7.057922204929738
-      curvature: 0.0330331561926547
-    - length: 2.828822501824698
-      curvature: -0.08241784220842793
-    - length: 7.0579222049298584
-      curvature: 0.033033156192654504
-    - length: 2.82882250182435
-      curvature: -0.0824178422084522
-    - length: 7.057922204930095
-      curvature: 0.03303315619265869
-    - length: 2.8288225018239928
-      curvature: -0.08241784220847202
-    - length: 7.057922204930274
-      curvature: 0.03303315619266049
-    - length: 2.8288225018243214
-      curvature: -0.08241784220845838
-    - length: 7.057922204930095
-      curvature: 0.03303315619265869
-    - length: 2.828822501824236
-      curvature: -0.0824178422084596
-    - length: 7.057922204929997
-      curvature: 0.03303315619265751
-    - length: 2.82882250182453
-      curvature: -0.0824178422084391
-    - length: 7.057922204929589
-      curvature: 0.03303315619265312
-    - length: 2.828822501824748
-      curvature: -0.0824178422084249
-    - length: 7.057922204929775
-      curvature: 0.03303315619265541
-    - length: 2.82882250182435
-      curvature: -0.0824178422084522
-    - length: 7.057922204929997
-      curvature: 0.03303315619265751
-    - length: 2.82882250182453
-      curvature: -0.0824178422084391
-    - length: 7.057922204929589
-      curvature: 0.03303315619265312
-    - length: 2.828822501824748
-      curvature: -0.0824178422084249
-    - length: 7.057922204929775
-      curvature: 0.03303315619265541
-    - length: 2.82882250182435
-      curvature: -0.0824178422084522
+    - length: 4.56950688914908
+      curvature: -0.012767608332998724
+    - length: 4.013916277370115
+      curvature: -0.03788273962152672
+    - length: 6.302361761231281
+      curvature: 0.035686776340326985
+    - length: 3.7751816924347463
+      curvature: -0.05102022257602322
+    - length: 5.509173165748614
+      curvature: 0.017283719428128386
+    - length: 4.757368585845554
+      curvature: -0.006068130502798012
+    - length: 5.390914235266401
+      curvature: 0.014037533874020533
+    - length: 4.804988048722688
+      curvature: -0.004369144901263918
+    - length: 5.370337451203433
+      curvature: 0.013502340439972602
+    - length: 4.389019901836475
+      curvature: -0.020530330493129634
+    - length: 5.554867929649059
+      curvature: 0.0184863602524372
+    - length: 4.236388832989993
+      curvature: -0.027235551786144837
+    - length: 5.772484796606841
+      curvature: 0.023968809661445913
+    - length: 4.251497962719503
+      curvature: -0.02657732838533925
+    - length: 5.787103147351116
+      curvature: 0.02433349638306989
+    - length: 3.726844672360017
+      curvature: -0.05385731461633533
+    - length: 6.2041103586657265
+      curvature: 0.03367529000846996
+    - length: 3.4007853665642314
+      curvature: -0.07509674754153527
+    - length: 6.2152371745021
+      curvature: 0.03389934782494179
+    - length: 3.6616768774490107
+      curvature: -0.057801199864673684
+    - length: 6.2211265740950275
+      curvature: 0.03402105945160837
+    - length: 3.6616768774490045
+      curvature: -0.057801199864669174
+    - length: 6.221126574095238
+      curvature: 0.03402105945160993
+    - length: 3.6616768774488038
+      curvature: -0.05780119986468155
+    - length: 6.179885877563077
+      curvature: 0.033162496201854096
+    - length: 3.7729769287023265
+      curvature: -0.05109220100888623
+    - length: 6.512153148932617
+      curvature: 0.03977865206376685
+    - length: 3.5336724523422642
+      curvature: -0.06597822795841994
+    - length: 6.353072254412133
+      curvature: 0.036698063118851126
+    - length: 3.533672452342185
+      curvature: -0.06597822795842469
+    - length: 6.353072254412073
+      curvature: 0.03669806311884966
+    - length: 3.533672452342323
+      curvature: -0.0659782279584156
+    - length: 6.353072254411993
+      curvature: 0.03669806311884831
+    - length: 3.5336724523422642
+      curvature: -0.06597822795841994
+    - length: 6.353072254412133
+      curvature: 0.036698063118851126
+    - length: 3.533672452342127
+      curvature: -0.06597822795842904
+    - length: 6.353072254412276
+      curvature: 0.036698063118853944
+    - length: 3.5336724523420484
+      curvature: -0.06597822795843379
+    - length: 6.353072254412215
+      curvature: 0.03669806311885247
+    - length: 3.533672452342185
+      curvature: -0.06597822795842469
+    - length: 6.353072254412133
+      curvature: 0.036698063118851126
+    - length: 3.533672452342127
+      curvature: -0.06597822795842904
+    - length: 6.353072254412276
+      curvature: 0.036698063118853944
+    - length: 3.5336724523420484
+      curvature: -0.06597822795843379
+    - length: 6.353072254412215
+      curvature: 0.03669806311885247
+    - length: 3.533672452342185
+      curvature: -0.06597822795842469
+    - length: 6.353072254412329
+      curvature: 0.03669806311885223
+    - length: 3.533672452341958
+      curvature: -0.06597822795844024
+    - length: 6.353072254412451
+      curvature: 0.036698063118857406
+    - length: 3.533672452341681
+      curvature: -0.06597822795845296
+    - length: 6.3530722544125755
+      curvature: 0.03669806311885962
+    - length: 3.533672452341975
+      curvature: -0.0659782279584442
+    - length: 6.353072254412451
+      curvature: 0.036698063118857406
+    - length: 3.533672452341879
+      curvature: -0.06597822795844499
+    - length: 6.35307225441239
+      curvature: 0.03669806311885594
+    - length: 3.533672452342071
+      curvature: -0.06597822795843185
+    - length: 6.353072254412116
+      curvature: 0.03669806311885052
+    - length: 3.533672452342221
+      curvature: -0.06597822795842274
+    - length: 6.353072254412234
+      curvature: 0.03669806311885335
+    - length: 3.533672452341958
+      curvature: -0.06597822795844024
+    - length: 6.35307225441239
+      curvature: 0.03669806311885594
+    - length: 3.533672452342071
+      curvature: -0.06597822795843185
+    - length: 6.353072254412116
+      curvature: 0.03669806311885052
+    - length: 3.533672452342221
+      curvature: -0.06597822795842274
+    - length: 6.353072254412234
+      curvature: 0.03669806311885335
+    - length: 3.533672452341958
+      curvature: -0.06597822795844024
     origin:
-      x: -517.8898647462547
-      "y": 170.58534161200413
+      x: -518.8170587741454
+      "y": 167.7078132081257
       heading: 2.8298782199470063
 vehicles:
 - id: 0
-  lane: 2
+  lane: 1
   route: null
-  s: 138.46860150281415
+  s: 138.7646957888828
   speed: 11.120000000000001
   desired_speed: 13.9
   weights: null
@@ -236,11 +236,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 1
-  lane: 2
+  lane: 1
   route: null
-  s: 47.38508556221287
-  speed: 11.102413510599499
-  desired_speed: 12.33601501177722
+  s: 15.908066900461904
+  speed: 13.367592701917307
+  desired_speed: 14.852880779908118
   weights: null
   behaviour: idm_mobil
   size: null
@@ -248,9 +248,45 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 2
+  lane: 1
   route: null
-  s: 190.42648940400218
+  s: 60.03973230250759
+  speed: 11.794952800554368
+  desired_speed: 13.105503111727074
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 96.60492482730268
+  speed: 11.43060103244312
+  desired_speed: 12.700667813825689
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 1
+  route: null
+  s: 233.16272942096487
+  speed: 11.266072118130632
+  desired_speed: 12.517857909034035
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
+  lane: 1
+  route: null
+  s: 285.6117655318096
   speed: 10.965816999406194
   desired_speed: 12.184241110451326
   weights: null
@@ -259,10 +295,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 3
-  lane: 2
+- id: 6
+  lane: 1
   route: null
-  s: 215.37026045412642
+  s: 310.55553658193384
   speed: 12.986864357093959
   desired_speed: 14.429849285659953
   weights: null
@@ -271,8 +307,8 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 4
-  lane: 3
+- id: 7
+  lane: 2
   route: null
   s: 18.996537863879492
   speed: 13.291852645229245
@@ -283,8 +319,8 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 5
-  lane: 3
+- id: 8
+  lane: 2
   route: null
   s: 80.77069424920812
   speed: 13.391272802596502
@@ -295,8 +331,8 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 6
-  lane: 3
+- id: 9
+  lane: 2
   route: null
   s: 196.12684849827548
   speed: 11.105033340372325

@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 6 lanelets, seed 5
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 9 lanelets, seed 5
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,23 +82,151 @@ planning_range: 100.0
 road:
   highway:
     lanes: 2
-    lane_width: 3.5061252775247205
+    lane_width: 3.0232198862277944
     segments:
-    - length: 16.075429977368994
-      curvature: -0.0025939286806449927
-    - length: 16.06678383010024
-      curvature: -0.0025953245722941725
-    - length: 11.993631918334508
-      curvature: -0.05274040485000481
+    - length: 9.864367758182308
+      curvature: 0.0
+    - length: 4.56950688914908
+      curvature: -0.012767608332998724
+    - length: 4.013916277370115
+      curvature: -0.03788273962152672
+    - length: 6.302361761231281
+      curvature: 0.035686776340326985
+    - length: 3.7751816924347463
+      curvature: -0.05102022257602322
+    - length: 5.509173165748614
+      curvature: 0.017283719428128386
+    - length: 4.757368585845554
+      curvature: -0.006068130502798012
+    - length: 5.390914235266401
+      curvature: 0.014037533874020533
+    - length: 4.804988048722688
+      curvature: -0.004369144901263918
+    - length: 5.370337451203433
+      curvature: 0.013502340439972602
+    - length: 4.389019901836475
+      curvature: -0.020530330493129634
+    - length: 5.554867929649059
+      curvature: 0.0184863602524372
+    - length: 4.236388832989993
+      curvature: -0.027235551786144837
+    - length: 5.772484796606841
+      curvature: 0.023968809661445913
+    - length: 4.251497962719503
+      curvature: -0.02657732838533925
+    - length: 5.787103147351116
+      curvature: 0.02433349638306989
+    - length: 3.726844672360017
+      curvature: -0.05385731461633533
+    - length: 6.2041103586657265
+      curvature: 0.03367529000846996
+    - length: 3.4007853665642314
+      curvature: -0.07509674754153527
+    - length: 6.2152371745021
+      curvature: 0.03389934782494179
+    - length: 3.6616768774490107
+      curvature: -0.057801199864673684
+    - length: 6.2211265740950275
+      curvature: 0.03402105945160837
+    - length: 3.6616768774490045
+      curvature: -0.057801199864669174
+    - length: 6.221126574095238
+      curvature: 0.03402105945160993
+    - length: 3.6616768774488038
+      curvature: -0.05780119986468155
+    - length: 6.179885877563077
+      curvature: 0.033162496201854096
+    - length: 3.7729769287023265
+      curvature: -0.05109220100888623
+    - length: 6.512153148932617
+      curvature: 0.03977865206376685
+    - length: 3.5336724523422642
+      curvature: -0.06597822795841994
+    - length: 6.353072254412133
+      curvature: 0.036698063118851126
+    - length: 3.533672452342185
+      curvature: -0.06597822795842469
+    - length: 6.353072254412073
+      curvature: 0.03669806311884966
+    - length: 3.533672452342323
+      curvature: -0.0659782279584156
+    - length: 6.353072254411993
+      curvature: 0.03669806311884831
+    - length: 3.5336724523422642
+      curvature: -0.06597822795841994
+    - length: 6.353072254412133
+      curvature: 0.036698063118851126
+    - length: 3.533672452342127
+      curvature: -0.06597822795842904
+    - length: 6.353072254412276
+      curvature: 0.036698063118853944
+    - length: 3.5336724523420484
+      curvature: -0.06597822795843379
+    - length: 6.353072254412215
+      curvature: 0.03669806311885247
+    - length: 3.533672452342185
+      curvature: -0.06597822795842469
+    - length: 6.353072254412133
+      curvature: 0.036698063118851126
+    - length: 3.533672452342127
+      curvature: -0.06597822795842904
+    - length: 6.353072254412276
+      curvature: 0.036698063118853944
+    - length: 3.5336724523420484
+      curvature: -0.06597822795843379
+    - length: 6.353072254412215
+      curvature: 0.03669806311885247
+    - length: 3.533672452342185
+      curvature: -0.06597822795842469
+    - length: 6.353072254412329
+      curvature: 0.03669806311885223
+    - length: 3.533672452341958
+      curvature: -0.06597822795844024
+    - length: 6.353072254412451
+      curvature: 0.036698063118857406
+    - length: 3.533672452341681
+      curvature: -0.06597822795845296
+    - length: 6.3530722544125755
+      curvature: 0.03669806311885962
+    - length: 3.533672452341975
+      curvature: -0.0659782279584442
+    - length: 6.353072254412451
+      curvature: 0.036698063118857406
+    - length: 3.533672452341879
+      curvature: -0.06597822795844499
+    - length: 6.35307225441239
+      curvature: 0.03669806311885594
+    - length: 3.533672452342071
+      curvature: -0.06597822795843185
+    - length: 6.353072254412116
+      curvature: 0.03669806311885052
+    - length: 3.533672452342221
+      curvature: -0.06597822795842274
+    - length: 6.353072254412234
+      curvature: 0.03669806311885335
+    - length: 3.533672452341958
+      curvature: -0.06597822795844024
+    - length: 6.35307225441239
+      curvature: 0.03669806311885594
+    - length: 3.533672452342071
+      curvature: -0.06597822795843185
+    - length: 6.353072254412116
+      curvature: 0.03669806311885052
+    - length: 3.533672452342221
+      curvature: -0.06597822795842274
+    - length: 6.353072254412234
+      curvature: 0.03669806311885335
+    - length: 3.533672452341958
+      curvature: -0.06597822795844024
     origin:
-      x: -68.47764449018139
-      "y": -16.18822657887199
-      heading: -0.3077912125807295
+      x: -518.8170587741454
+      "y": 167.7078132081257
+      heading: 2.8298782199470063
 vehicles:
 - id: 0
-  lane: 1
+  lane: 2
   route: null
-  s: 4.611110116756623
+  s: 4.920998487656574
   speed: 11.120000000000001
   desired_speed: 13.9
   weights: null
@@ -120,11 +248,95 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
+  lane: 1
+  route: null
+  s: 185.9399489631011
+  speed: 11.62214927476035
+  desired_speed: 12.913499194178167
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 1
+  route: null
+  s: 210.65060115532077
+  speed: 13.54058099752475
+  desired_speed: 15.045089997249722
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 1
+  route: null
+  s: 267.9515437905419
+  speed: 12.591691465218362
+  desired_speed: 13.990768294687069
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
   lane: 2
   route: null
-  s: 19.497459916138162
-  speed: 12.766768189091682
-  desired_speed: 14.185297987879647
+  s: 39.434337433812956
+  speed: 13.503722886391955
+  desired_speed: 15.004136540435505
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 6
+  lane: 2
+  route: null
+  s: 91.2834483274699
+  speed: 11.65943357473266
+  desired_speed: 12.954926194147399
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 2
+  route: null
+  s: 145.35672999903596
+  speed: 10.953353070372378
+  desired_speed: 12.170392300413752
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 2
+  route: null
+  s: 232.55339902971707
+  speed: 13.062800884482257
+  desired_speed: 14.514223204980286
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 9
+  lane: 2
+  route: null
+  s: 304.33879669210864
+  speed: 11.538277027938744
+  desired_speed: 12.820307808820825
   weights: null
   behaviour: idm_mobil
   size: null

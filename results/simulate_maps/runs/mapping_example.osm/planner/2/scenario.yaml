@@ -81,32 +81,100 @@ vehicle_size:
 planning_range: 100.0
 non_strategic:
 - 1
+- 2
+- 3
+- 4
+- 5
 road:
   highway:
-    lanes: 2
-    lane_width: 2.923314904543369
+    lanes: 3
+    lane_width: 3.252263150334756
     segments:
-    - length: 8.909197272027429
-      curvature: 0.0008689116873585053
-    - length: 8.90804843331799
-      curvature: 0.0008690237477484489
-    - length: 8.880629288068603
-      curvature: 0.0004350803094591803
-    - length: 9.221097411653473
-      curvature: 0.006499993164679781
-    - length: 8.157931967445665
-      curvature: -0.014951977296779677
-    - length: 5.373850456892674
-      curvature: -0.11143024725323566
+    - length: 5.238623483184644
+      curvature: 0.006065040210659343
+    - length: 5.237120827042293
+      curvature: 0.0060667804168199465
+    - length: 4.922882396708768
+      curvature: -0.00008838195050858747
+    - length: 6.267220227455952
+      curvature: 0.021842034854968665
+    - length: 4.796073931268218
+      curvature: -0.00281665502710153
+    - length: 5.303213625326422
+      curvature: 0.007272738065062778
+    - length: 6.444527129241817
+      curvature: 0.024147851954154552
+    - length: 6.795934301411846
+      curvature: 0.028240115161920785
+    - length: 8.443566692817317
+      curvature: 0.04281332235896225
+    - length: 4.712256839596175
+      curvature: -0.0040726022180187955
+    - length: 8.72106915840045
+      curvature: 0.044478447761951756
+    - length: 4.113849579800037
+      curvature: -0.02033977715132488
+    - length: 7.972680414468335
+      curvature: 0.03901257774948089
+    - length: 6.488632425053738
+      curvature: 0.02513423575387024
+    - length: 10.205127592520071
+      curvature: 0.05283019122340087
+    - length: 1.7979274377247614
+      curvature: -0.17970412065507535
+    - length: 8.105259905490824
+      curvature: 0.03989453973268816
+    - length: 1.7954346311076483
+      curvature: -0.1800987948772503
+    - length: 8.105259905490568
+      curvature: 0.03989453973268757
+    - length: 1.795434631107937
+      curvature: -0.18009879487720462
+    - length: 8.105259905490527
+      curvature: 0.03989453973268592
+    - length: 1.795434631108033
+      curvature: -0.180098794877189
+    - length: 8.105259905490055
+      curvature: 0.039894539732683705
+    - length: 1.7954346311084348
+      curvature: -0.18009879487712593
+    - length: 8.105259905490016
+      curvature: 0.03989453973268206
+    - length: 1.7954346311084348
+      curvature: -0.18009879487712593
+    - length: 8.10525990548976
+      curvature: 0.03989453973268147
+    - length: 1.7954346311088198
+      curvature: -0.1800987948770645
+    - length: 8.105259905489504
+      curvature: 0.03989453973267819
+    - length: 1.7954346311086808
+      curvature: -0.18009879487708078
+    - length: 8.105259905489799
+      curvature: 0.03989453973268043
+    - length: 1.7954346311086442
+      curvature: -0.1800987948770928
+    - length: 8.105259905489799
+      curvature: 0.03989453973268043
     origin:
-      x: -4.02690973269139
-      "y": 50.666940623895016
-      heading: -1.693377573639494
+      x: -611.242808142587
+      "y": 246.17288700536264
+      heading: -2.4018177283359607
+    lane_extents:
+    - lane: 0
+      from: -.inf
+      to: 17.95846121011226
+    - lane: 1
+      from: -.inf
+      to: 36.628900742471565
+    - lane: 1
+      from: 95.18392808933645
+      to: .inf
 vehicles:
 - id: 0
-  lane: 1
+  lane: 3
   route: null
-  s: 8.037894472871669
+  s: 30.58665211188223
   speed: 11.120000000000001
   desired_speed: 13.9
   weights: null
@@ -125,13 +193,62 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 1
   lane: 2
   route: null
-  s: 25.840180915730826
-  speed: 12.876853364866612
-  desired_speed: 14.307614849851792
+  s: 71.36275004814945
+  speed: 12.174845540917183
+  desired_speed: 13.527606156574647
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 2
+  lane: 2
+  route: null
+  s: 99.92788111282131
+  speed: 11.891558986701707
+  desired_speed: 13.212843318557452
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 3
+  lane: 2
+  route: null
+  s: 127.27588134083959
+  speed: 12.83916754478185
+  desired_speed: 14.265741716424277
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 4
+  lane: 2
+  route: null
+  s: 167.87400414422117
+  speed: 13.481457216148264
+  desired_speed: 14.979396906831404
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 5
+  lane: 3
+  route: null
+  s: 137.97190190315143
+  speed: 13.415086981668274
+  desired_speed: 14.905652201853638
   weights: null
   behaviour: idm_mobil
   size: null

@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 1 lanelets, seed 3
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 4 lanelets, seed 3
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -87,8 +87,6 @@ non_strategic:
 - 5
 - 6
 - 7
-- 8
-- 9
 road:
   highway:
     lanes: 2
@@ -204,11 +202,18 @@ road:
       x: -645.2383031300321
       "y": 133.5511638245217
       heading: 1.2401898948936236
+    lane_extents:
+    - lane: 0
+      from: -.inf
+      to: 34.44113708323559
+    - lane: 0
+      from: 94.37912543708563
+      to: .inf
 vehicles:
 - id: 0
   lane: 2
   route: null
-  s: 101.38692072743973
+  s: 80.93078692007403
   speed: 11.120000000000001
   desired_speed: 13.9
   weights: null
@@ -227,13 +232,14 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 1
   lane: 1
   route: null
-  s: 32.28186854470664
-  speed: 13.462689240604432
-  desired_speed: 14.958543600671591
+  s: 173.08046140128317
+  speed: 12.702545424730145
+  desired_speed: 14.113939360811273
   weights: null
   behaviour: idm_mobil
   size: null
@@ -243,9 +249,9 @@ vehicles:
 - id: 2
   lane: 1
   route: null
-  s: 84.53980785935971
-  speed: 11.827620665209983
-  desired_speed: 13.141800739122203
+  s: 202.0324819807446
+  speed: 12.641997280640792
+  desired_speed: 14.046663645156436
   weights: null
   behaviour: idm_mobil
   size: null
@@ -253,11 +259,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 1
+  lane: 2
   route: null
-  s: 127.83818810795063
-  speed: 13.04467373999912
-  desired_speed: 14.494081933332355
+  s: 21.61822207734755
+  speed: 11.826369182524461
+  desired_speed: 13.140410202804956
   weights: null
   behaviour: idm_mobil
   size: null
@@ -265,11 +271,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 4
-  lane: 1
+  lane: 2
   route: null
-  s: 179.22799330110092
-  speed: 11.98571979093809
-  desired_speed: 13.317466434375655
+  s: 135.05634829167292
+  speed: 10.897859903697944
+  desired_speed: 12.108733226331047
   weights: null
   behaviour: idm_mobil
   size: null
@@ -277,11 +283,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 5
-  lane: 1
+  lane: 2
   route: null
-  s: 235.68923678421638
-  speed: 10.749015945112593
-  desired_speed: 11.943351050125102
+  s: 199.40030841164247
+  speed: 10.64481366863705
+  desired_speed: 11.827570742930057
   weights: null
   behaviour: idm_mobil
   size: null
@@ -291,9 +297,9 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 12.302306504535665
-  speed: 12.615571441019966
-  desired_speed: 14.017301601133296
+  s: 224.56808405531206
+  speed: 11.920351668899537
+  desired_speed: 13.244835187666151
   weights: null
   behaviour: idm_mobil
   size: null
@@ -303,33 +309,9 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 195.56741956191263
-  speed: 12.970498479139755
-  desired_speed: 14.41166497682195
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 8
-  lane: 2
-  route: null
-  s: 222.0732245589691
-  speed: 12.30769530571602
-  desired_speed: 13.675217006351133
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 9
-  lane: 2
-  route: null
-  s: 289.49677719019803
-  speed: 12.10874036165784
-  desired_speed: 13.4541559573976
+  s: 286.8797175977801
+  speed: 12.948985506032141
+  desired_speed: 14.387761673369045
   weights: null
   behaviour: idm_mobil
   size: null

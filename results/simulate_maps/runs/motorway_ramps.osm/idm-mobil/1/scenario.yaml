@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 5 lanelets, seed 1
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 1
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,85 +82,109 @@ planning_range: 100.0
 road:
   highway:
     lanes: 5
-    lane_width: 3.749988462932999
+    lane_width: 3.7499878560869884
     segments:
-    - length: 40.10007515469365
-      curvature: 0.0006651081816401553
-    - length: 20.049896301856684
-      curvature: 0.0006647369861116501
-    - length: 20.0501998747689
-      curvature: 0.0006655345007654234
-    - length: 20.049591854883904
-      curvature: 0.0006639377906535807
-    - length: 20.050547894414606
-      curvature: 0.0006664454147289766
-    - length: 20.049432271410897
-      curvature: 0.0006635178668147616
-    - length: 20.05065802927915
-      curvature: 0.0006667347129974955
-    - length: 20.049306646481746
-      curvature: 0.0006631898475297289
-    - length: 20.050713231987725
-      curvature: 0.0006668809755433424
-    - length: 20.049179362865168
-      curvature: 0.0006628571141451985
-    - length: 20.05075892623357
-      curvature: 0.0006670004749780591
-    - length: 20.049419305886122
-      curvature: 0.0006634857219359069
-    - length: 20.050436436437824
-      curvature: 0.0006661555550485353
-    - length: 20.049543362846105
-      curvature: 0.0006638112250184028
-    - length: 20.05052933700312
-      curvature: 0.0006663973020131528
-    - length: 20.049485632961574
-      curvature: 0.0006636588466147769
-    - length: 20.050559171274415
-      curvature: 0.0006664760594702557
-    - length: 20.0491805555088
-      curvature: 0.0006628592259524462
-    - length: 20.05108670727989
-      curvature: 0.0006678598263507322
-    - length: 20.04890742236489
-      curvature: 0.0006621431224451924
-    - length: 20.051023282710535
-      curvature: 0.000667695162771882
-    - length: 20.048881880776747
-      curvature: 0.0006620758807817189
-    - length: 20.05124169470972
-      curvature: 0.0006682673575259028
-    - length: 20.04868539851229
-      curvature: 0.0006615605677760077
-    - length: 20.051131497377067
-      curvature: 0.0006679772005458383
-    - length: 20.04917537531469
-      curvature: 0.0006628442777577327
-    - length: 20.050609815297985
-      curvature: 0.0006666082145297319
-    - length: 20.049496876609837
-      curvature: 0.0006636884203912345
-    - length: 20.050522295407667
-      curvature: 0.0006663798022128617
-    - length: 20.049406274903916
-      curvature: 0.0006634512032147937
-    - length: 20.050679443033943
-      curvature: 0.0006667915491413161
-    - length: 20.04927017037034
-      curvature: 0.0006630946988305658
-    - length: 20.05064972689332
-      curvature: 0.0006667131710723493
-    - length: 20.049319007668082
-      curvature: 0.0006632224245536663
+    - length: 40.10004984436268
+      curvature: 0.0006650717431721647
+    - length: 20.0497767494326
+      curvature: 0.0006644199883252521
+    - length: 20.05044243019456
+      curvature: 0.0006661655974604862
+    - length: 20.04952078300993
+      curvature: 0.0006637479113162487
+    - length: 20.05046312384231
+      curvature: 0.0006662210712146233
+    - length: 20.049422764600045
+      curvature: 0.0006634907841006698
+    - length: 20.050692376007284
+      curvature: 0.0006668224008599945
+    - length: 20.049315156573172
+      curvature: 0.0006632086860421868
+    - length: 20.05066332149238
+      curvature: 0.0006667465881150824
+    - length: 20.04926106528232
+      curvature: 0.0006630668345518979
+    - length: 20.050816922384218
+      curvature: 0.0006671497822718323
+    - length: 20.049119561831592
+      curvature: 0.0006626954083313987
+    - length: 20.050979376427577
+      curvature: 0.000667576076993232
+    - length: 20.048815065540868
+      curvature: 0.000661896021223638
+    - length: 20.051327118592315
+      curvature: 0.0006684861908723465
+    - length: 20.048655784134375
+      curvature: 0.0006614768540754778
+    - length: 20.051437273013143
+      curvature: 0.0006687755145946089
+    - length: 20.048530084079193
+      curvature: 0.0006611486103994604
+    - length: 20.051492478381142
+      curvature: 0.0006689217724702506
+    - length: 20.048402798561316
+      curvature: 0.0006608158450518869
+    - length: 20.051538174755542
+      curvature: 0.0006690412679110046
+    - length: 20.04864274180643
+      curvature: 0.0006614445047970955
+    - length: 20.051215680315323
+      curvature: 0.0006681964046143926
+    - length: 20.04876679999791
+      curvature: 0.0006617700377584112
+    - length: 20.051308580995105
+      curvature: 0.000668438132324272
+    - length: 20.04870907083045
+      curvature: 0.0006616176490224191
+    - length: 20.051338415676767
+      curvature: 0.0006685168846515908
+    - length: 20.048404007556815
+      curvature: 0.0006608180007617961
+    - length: 20.05186590957837
+      curvature: 0.0006699004290417186
+    - length: 20.04813095457394
+      curvature: 0.0006601020496552095
+    - length: 20.051802366451792
+      curvature: 0.0006697354682251943
+    - length: 20.04810551689474
+      curvature: 0.000660035075048035
+    - length: 20.052020743885638
+      curvature: 0.0006703075256801629
+    - length: 20.047909035850267
+      curvature: 0.0006595197234635707
+    - length: 20.051910545633664
+      curvature: 0.0006700173899455709
+    - length: 20.04839901190228
+      curvature: 0.0006608035361636081
+    - length: 20.05138886062485
+      curvature: 0.0006686485075004057
+    - length: 20.048720512363072
+      curvature: 0.0006616477454348532
+    - length: 20.05130134017243
+      curvature: 0.0006684201124583854
+    - length: 20.048629910713228
+      curvature: 0.0006614105092447067
+    - length: 20.051458513821036
+      curvature: 0.0006688318946067608
+    - length: 20.04849373090649
+      curvature: 0.0006610537786945921
+    - length: 20.051428881605577
+      curvature: 0.0006687537430546693
+    - length: 20.04854251706429
+      curvature: 0.0006611813806361964
     origin:
-      x: 199.90644542920748
-      "y": 9.596970892572585
-      heading: 0.13333085391409366
+      x: -0.000010818619916618646
+      "y": -3.7499392804318212
+      heading: -5.769949307466923e-7
+    lane_extents:
+    - lane: 0
+      from: 100.24982087178566
+      to: 350.87505021188343
 vehicles:
 - id: 0
   lane: 4
   route: null
-  s: 205.54412919389003
+  s: 5.044035053364467
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -172,9 +196,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 507.33355531854806
-  speed: 19.846848626834145
-  desired_speed: 22.052054029815718
+  s: 63.26076052788905
+  speed: 18.842535314219592
+  desired_speed: 20.93615034913288
   weights: null
   behaviour: idm_mobil
   size: null
@@ -182,11 +206,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 2
+  lane: 1
   route: null
-  s: 42.215045588714766
-  speed: 27.45277796205823
-  desired_speed: 30.503086624509145
+  s: 111.031784344497
+  speed: 20.330478538908586
+  desired_speed: 22.589420598787317
   weights: null
   behaviour: idm_mobil
   size: null
@@ -194,11 +218,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 2
+  lane: 1
   route: null
-  s: 96.96689135334512
-  speed: 27.79266659595906
-  desired_speed: 30.88074066217673
+  s: 161.72408134659267
+  speed: 18.761050496158465
+  desired_speed: 20.845611662398294
   weights: null
   behaviour: idm_mobil
   size: null
@@ -206,11 +230,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 4
-  lane: 2
+  lane: 1
   route: null
-  s: 487.0120811422878
-  speed: 26.08824221444604
-  desired_speed: 28.986935793828934
+  s: 703.4420324682934
+  speed: 18.640976160535857
+  desired_speed: 20.71219573392873
   weights: null
   behaviour: idm_mobil
   size: null
@@ -220,9 +244,9 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 584.4795477881202
-  speed: 31.90053658203198
-  desired_speed: 35.445040646702196
+  s: 40.18750765264767
+  speed: 28.086991261117873
+  desired_speed: 31.20776806790875
   weights: null
   behaviour: idm_mobil
   size: null
@@ -232,7 +256,31 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 651.1530254475949
+  s: 382.88159003177657
+  speed: 26.08824221444604
+  desired_speed: 28.986935793828934
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 7
+  lane: 2
+  route: null
+  s: 480.3490566776089
+  speed: 31.90053658203198
+  desired_speed: 35.445040646702196
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 8
+  lane: 2
+  route: null
+  s: 547.0225343370836
   speed: 29.914859445101662
   desired_speed: 33.23873271677962
   weights: null
@@ -241,36 +289,12 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 7
-  lane: 3
-  route: null
-  s: 12.752642380129267
-  speed: 32.26846855815251
-  desired_speed: 35.85385395350279
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 8
-  lane: 3
-  route: null
-  s: 218.8753212446914
-  speed: 26.944098022912332
-  desired_speed: 29.937886692124813
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
 - id: 9
-  lane: 3
+  lane: 2
   route: null
-  s: 358.6298915154878
-  speed: 31.576077905081156
-  desired_speed: 35.08453100564573
+  s: 678.6963733767619
+  speed: 29.929425818039512
+  desired_speed: 33.25491757559946
   weights: null
   behaviour: idm_mobil
   size: null
@@ -278,11 +302,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 10
-  lane: 3
+  lane: 2
   route: null
-  s: 437.9928438438739
-  speed: 31.007183906481355
-  desired_speed: 34.45242656275706
+  s: 809.7943782158916
+  speed: 27.713499289080648
+  desired_speed: 30.792776987867388
   weights: null
   behaviour: idm_mobil
   size: null
@@ -290,11 +314,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 11
-  lane: 3
+  lane: 2
   route: null
-  s: 496.37226246441344
-  speed: 28.54000134360899
-  desired_speed: 31.711112604009987
+  s: 879.5585666342557
+  speed: 29.14017712297252
+  desired_speed: 32.37797458108058
   weights: null
   behaviour: idm_mobil
   size: null
@@ -304,9 +328,9 @@ vehicles:
 - id: 12
   lane: 3
   route: null
-  s: 619.177562483199
-  speed: 27.85375472768603
-  desired_speed: 30.94861636409559
+  s: 37.374055721882215
+  speed: 31.9183734611039
+  desired_speed: 35.464859401226555
   weights: null
   behaviour: idm_mobil
   size: null
@@ -316,7 +340,43 @@ vehicles:
 - id: 13
   lane: 3
   route: null
-  s: 689.9540909092893
+  s: 102.92619454388085
+  speed: 27.43241491904701
+  desired_speed: 30.480461021163343
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 14
+  lane: 3
+  route: null
+  s: 152.22464866334386
+  speed: 27.78246917335322
+  desired_speed: 30.869410192614687
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 15
+  lane: 3
+  route: null
+  s: 255.88183792609075
+  speed: 27.85375472768603
+  desired_speed: 30.94861636409559
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 16
+  lane: 3
+  route: null
+  s: 326.65836635218096
   speed: 25.978414562432327
   desired_speed: 28.864905069369254
   weights: null
@@ -325,48 +385,12 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 14
-  lane: 4
-  route: null
-  s: 12.743421781664711
-  speed: 32.607762834331936
-  desired_speed: 36.23084759370215
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 15
-  lane: 4
-  route: null
-  s: 142.80122637532688
-  speed: 27.016959515900794
-  desired_speed: 30.018843906556437
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 16
-  lane: 4
-  route: null
-  s: 339.8301638340717
-  speed: 30.819792855203488
-  desired_speed: 34.24421428355943
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
 - id: 17
-  lane: 4
+  lane: 3
   route: null
-  s: 458.57998680076406
-  speed: 31.885904899043197
-  desired_speed: 35.42878322115911
+  s: 373.17305269798777
+  speed: 27.43415885911904
+  desired_speed: 30.48239873235449
   weights: null
   behaviour: idm_mobil
   size: null
@@ -374,11 +398,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 18
-  lane: 4
+  lane: 3
   route: null
-  s: 565.3411774487726
-  speed: 32.99100470983862
-  desired_speed: 36.65667189982069
+  s: 520.7126341090898
+  speed: 31.349116556789895
+  desired_speed: 34.83235172976655
   weights: null
   behaviour: idm_mobil
   size: null
@@ -386,9 +410,57 @@ vehicles:
   envelope: null
   intentions: false
 - id: 19
+  lane: 3
+  route: null
+  s: 576.7485823431941
+  speed: 28.445901487269946
+  desired_speed: 31.606557208077717
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 20
+  lane: 3
+  route: null
+  s: 664.3593960686272
+  speed: 31.87494639143704
+  desired_speed: 35.41660710159671
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 21
+  lane: 3
+  route: null
+  s: 726.1335524539559
+  speed: 32.113364035003606
+  desired_speed: 35.68151559444845
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 22
+  lane: 3
+  route: null
+  s: 841.4897067030232
+  speed: 26.63077539657632
+  desired_speed: 29.589750440640355
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 23
   lane: 4
   route: null
-  s: 693.1615577695613
+  s: 147.88473438774633
   speed: 26.09778750476919
   desired_speed: 28.997541671965767
   weights: null
@@ -397,60 +469,12 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 20
-  lane: 5
-  route: null
-  s: 14.71474802899624
-  speed: 27.7728580596422
-  desired_speed: 30.85873117738022
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 21
-  lane: 5
-  route: null
-  s: 136.3122823418321
-  speed: 25.867519162387687
-  desired_speed: 28.74168795820854
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 22
-  lane: 5
-  route: null
-  s: 186.14754669619603
-  speed: 30.472011986112935
-  desired_speed: 33.85779109568104
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 23
-  lane: 5
-  route: null
-  s: 336.6076121020696
-  speed: 28.23466027516175
-  desired_speed: 31.371844750179722
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
 - id: 24
-  lane: 5
+  lane: 4
   route: null
-  s: 521.0034816851928
-  speed: 28.679287303621265
-  desired_speed: 31.865874781801406
+  s: 204.26291581283584
+  speed: 26.663799904738898
+  desired_speed: 29.626444338598773
   weights: null
   behaviour: idm_mobil
   size: null
@@ -458,11 +482,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 25
-  lane: 5
+  lane: 4
   route: null
-  s: 605.9697618953529
-  speed: 27.27905496521256
-  desired_speed: 30.3100610724584
+  s: 265.1368800933875
+  speed: 25.74766252861977
+  desired_speed: 28.608513920688633
   weights: null
   behaviour: idm_mobil
   size: null
@@ -470,11 +494,191 @@ vehicles:
   envelope: null
   intentions: false
 - id: 26
+  lane: 4
+  route: null
+  s: 319.6618022657356
+  speed: 31.017862854753904
+  desired_speed: 34.46429206083767
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 27
+  lane: 4
+  route: null
+  s: 399.0643081262232
+  speed: 29.1832764871482
+  desired_speed: 32.425862763497996
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 28
+  lane: 4
+  route: null
+  s: 487.1172553616785
+  speed: 26.770734652890265
+  desired_speed: 29.745260725433628
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 29
+  lane: 4
+  route: null
+  s: 567.9782760226257
+  speed: 30.48913299915577
+  desired_speed: 33.87681444350641
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 30
+  lane: 4
+  route: null
+  s: 621.9240879384257
+  speed: 31.40964238874692
+  desired_speed: 34.899602654163246
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 31
+  lane: 4
+  route: null
+  s: 700.4778732741552
+  speed: 32.531069675897776
+  desired_speed: 36.14563297321975
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 32
   lane: 5
   route: null
-  s: 679.4157110904139
-  speed: 27.41879183903592
-  desired_speed: 30.465324265595466
+  s: 27.07884960765259
+  speed: 32.9383287121751
+  desired_speed: 36.59814301352789
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 33
+  lane: 5
+  route: null
+  s: 98.2231210597742
+  speed: 27.539765248131282
+  desired_speed: 30.59973916459031
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 34
+  lane: 5
+  route: null
+  s: 173.51785592348432
+  speed: 32.64563980279139
+  desired_speed: 36.272933114212655
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 35
+  lane: 5
+  route: null
+  s: 232.96468955447335
+  speed: 31.97479433215257
+  desired_speed: 35.5275492579473
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 36
+  lane: 5
+  route: null
+  s: 364.94294669330134
+  speed: 26.585589281783246
+  desired_speed: 29.53954364642583
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 37
+  lane: 5
+  route: null
+  s: 456.58426227335417
+  speed: 26.733448457846208
+  desired_speed: 29.70383161982912
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 38
+  lane: 5
+  route: null
+  s: 524.6811359769908
+  speed: 25.881918084164017
+  desired_speed: 28.75768676018224
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 39
+  lane: 5
+  route: null
+  s: 606.1234409380621
+  speed: 26.82641869270322
+  desired_speed: 29.807131880781355
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 40
+  lane: 5
+  route: null
+  s: 674.7138859103061
+  speed: 28.78445406859951
+  desired_speed: 31.982726742888342
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 41
+  lane: 5
+  route: null
+  s: 787.4436328119523
+  speed: 29.380350356414436
+  desired_speed: 32.64483372934937
   weights: null
   behaviour: idm_mobil
   size: null

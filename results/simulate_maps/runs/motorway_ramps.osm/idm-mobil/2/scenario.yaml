@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 6 lanelets, seed 2
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 2
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,95 +82,109 @@ planning_range: 100.0
 road:
   highway:
     lanes: 5
-    lane_width: 3.749988462932999
+    lane_width: 3.7499878560869884
     segments:
-    - length: 40.099884878544685
-      curvature: 0.0006648556848075147
-    - length: 20.050171986242958
-      curvature: 0.0006654581395955153
-    - length: 20.04983465342297
-      curvature: 0.000664572817303176
-    - length: 20.050142923910037
-      curvature: 0.0006653823022999122
-    - length: 20.04978078142799
-      curvature: 0.0006644315473604432
-    - length: 20.0502964572445
-      curvature: 0.0006657853412169541
-    - length: 20.04963915251628
-      curvature: 0.000664059813712653
-    - length: 20.05045890173304
-      curvature: 0.0006662116338223405
-    - length: 20.04933482325972
-      curvature: 0.0006632609068326273
-    - length: 20.050806568123562
-      curvature: 0.0006671215975760502
-    - length: 20.049175594596132
-      curvature: 0.0006628419017143144
-    - length: 20.050916586247567
-      curvature: 0.0006674105807914828
-    - length: 20.04904996754186
-      curvature: 0.0006625138681433947
-    - length: 20.050971790702587
-      curvature: 0.0006675568441101195
-    - length: 20.048922682454833
-      curvature: 0.0006621811220485074
-    - length: 20.05101748634491
-      curvature: 0.0006676763440756764
-    - length: 20.049162625960257
-      curvature: 0.0006628097481292237
-    - length: 20.050694993761
-      curvature: 0.0006668314397520347
-    - length: 20.049286683930674
-      curvature: 0.0006631352627159563
-    - length: 20.05078789429708
-      curvature: 0.0006670731801963267
-    - length: 20.049228954454033
-      curvature: 0.000662982881403272
-    - length: 20.050817728812884
-      curvature: 0.0006671519362925849
-    - length: 20.048923875693326
-      curvature: 0.0006621832359193814
-    - length: 20.051345267306452
-      curvature: 0.0006685356724911775
-    - length: 20.04865074187011
-      curvature: 0.0006614671114938929
-    - length: 20.05128184229291
-      curvature: 0.0006683710123177213
-    - length: 20.048625201331962
-      curvature: 0.0006613998708862063
-    - length: 20.05150025361599
-      curvature: 0.0006689431899701613
-    - length: 20.048428719626944
-      curvature: 0.0006608845456062166
-    - length: 20.051390055785536
-      curvature: 0.0006686530395961516
-    - length: 20.04891869659567
-      curvature: 0.0006621682906541792
-    - length: 20.05086837231828
-      curvature: 0.000667284086958707
-    - length: 20.04924019776807
-      curvature: 0.0006630124557543195
-    - length: 20.050780852146136
-      curvature: 0.0006670556801894429
-    - length: 20.049149595975443
-      curvature: 0.0006627752320779575
-    - length: 20.050938017102578
-      curvature: 0.000667467461739824
-    - length: 20.049013440620588
-      curvature: 0.0006624185850165765
-    - length: 20.050908357522708
-      curvature: 0.0006673892341717023
-    - length: 20.049062243364798
-      curvature: 0.000662546223516806
+    - length: 40.10004984436268
+      curvature: 0.0006650717431721647
+    - length: 20.0497767494326
+      curvature: 0.0006644199883252521
+    - length: 20.05044243019456
+      curvature: 0.0006661655974604862
+    - length: 20.04952078300993
+      curvature: 0.0006637479113162487
+    - length: 20.05046312384231
+      curvature: 0.0006662210712146233
+    - length: 20.049422764600045
+      curvature: 0.0006634907841006698
+    - length: 20.050692376007284
+      curvature: 0.0006668224008599945
+    - length: 20.049315156573172
+      curvature: 0.0006632086860421868
+    - length: 20.05066332149238
+      curvature: 0.0006667465881150824
+    - length: 20.04926106528232
+      curvature: 0.0006630668345518979
+    - length: 20.050816922384218
+      curvature: 0.0006671497822718323
+    - length: 20.049119561831592
+      curvature: 0.0006626954083313987
+    - length: 20.050979376427577
+      curvature: 0.000667576076993232
+    - length: 20.048815065540868
+      curvature: 0.000661896021223638
+    - length: 20.051327118592315
+      curvature: 0.0006684861908723465
+    - length: 20.048655784134375
+      curvature: 0.0006614768540754778
+    - length: 20.051437273013143
+      curvature: 0.0006687755145946089
+    - length: 20.048530084079193
+      curvature: 0.0006611486103994604
+    - length: 20.051492478381142
+      curvature: 0.0006689217724702506
+    - length: 20.048402798561316
+      curvature: 0.0006608158450518869
+    - length: 20.051538174755542
+      curvature: 0.0006690412679110046
+    - length: 20.04864274180643
+      curvature: 0.0006614445047970955
+    - length: 20.051215680315323
+      curvature: 0.0006681964046143926
+    - length: 20.04876679999791
+      curvature: 0.0006617700377584112
+    - length: 20.051308580995105
+      curvature: 0.000668438132324272
+    - length: 20.04870907083045
+      curvature: 0.0006616176490224191
+    - length: 20.051338415676767
+      curvature: 0.0006685168846515908
+    - length: 20.048404007556815
+      curvature: 0.0006608180007617961
+    - length: 20.05186590957837
+      curvature: 0.0006699004290417186
+    - length: 20.04813095457394
+      curvature: 0.0006601020496552095
+    - length: 20.051802366451792
+      curvature: 0.0006697354682251943
+    - length: 20.04810551689474
+      curvature: 0.000660035075048035
+    - length: 20.052020743885638
+      curvature: 0.0006703075256801629
+    - length: 20.047909035850267
+      curvature: 0.0006595197234635707
+    - length: 20.051910545633664
+      curvature: 0.0006700173899455709
+    - length: 20.04839901190228
+      curvature: 0.0006608035361636081
+    - length: 20.05138886062485
+      curvature: 0.0006686485075004057
+    - length: 20.048720512363072
+      curvature: 0.0006616477454348532
+    - length: 20.05130134017243
+      curvature: 0.0006684201124583854
+    - length: 20.048629910713228
+      curvature: 0.0006614105092447067
+    - length: 20.051458513821036
+      curvature: 0.0006688318946067608
+    - length: 20.04849373090649
+      curvature: 0.0006610537786945921
+    - length: 20.051428881605577
+      curvature: 0.0006687537430546693
+    - length: 20.04854251706429
+      curvature: 0.0006611813806361964
     origin:
-      x: 100.17581266596264
-      "y": -0.4094883864611383
-      heading: 0.0666689239007836
+      x: -0.000010818619916618646
+      "y": -3.7499392804318212
+      heading: -5.769949307466923e-7
+    lane_extents:
+    - lane: 0
+      from: 100.24982087178566
+      to: 350.87505021188343
 vehicles:
 - id: 0
-  lane: 3
+  lane: 2
   route: null
-  s: 255.6564032487321
+  s: 5.0187850573908195
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -180,11 +194,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 1
-  lane: 2
+  lane: 1
   route: null
-  s: 39.027895625808846
-  speed: 30.920169791834155
-  desired_speed: 34.35574421314906
+  s: 101.26695771183739
+  speed: 18.459693232398614
+  desired_speed: 20.51077025822068
   weights: null
   behaviour: idm_mobil
   size: null
@@ -192,11 +206,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 2
+  lane: 1
   route: null
-  s: 172.45815901127304
-  speed: 28.678080055803502
-  desired_speed: 31.864533395337222
+  s: 188.50180195471313
+  speed: 17.96898902911135
+  desired_speed: 19.965543365679274
   weights: null
   behaviour: idm_mobil
   size: null
@@ -204,11 +218,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 2
+  lane: 1
   route: null
-  s: 266.91269899652724
-  speed: 31.824996005669327
-  desired_speed: 35.36110667296592
+  s: 763.0774161446626
+  speed: 21.24395387085081
+  desired_speed: 23.604393189834234
   weights: null
   behaviour: idm_mobil
   size: null
@@ -218,9 +232,9 @@ vehicles:
 - id: 4
   lane: 2
   route: null
-  s: 428.82688971465393
-  speed: 30.232629824678344
-  desired_speed: 33.59181091630927
+  s: 175.578643223207
+  speed: 32.20669002950247
+  desired_speed: 35.78521114389163
   weights: null
   behaviour: idm_mobil
   size: null
@@ -230,9 +244,9 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 557.2771549265299
-  speed: 32.20669002950247
-  desired_speed: 35.78521114389163
+  s: 299.403598527114
+  speed: 31.296373370325373
+  desired_speed: 34.77374818925041
   weights: null
   behaviour: idm_mobil
   size: null
@@ -242,9 +256,9 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 681.1021102304369
-  speed: 31.296373370325373
-  desired_speed: 34.77374818925041
+  s: 359.35084197938534
+  speed: 28.34551199396038
+  desired_speed: 31.495013326622644
   weights: null
   behaviour: idm_mobil
   size: null
@@ -254,9 +268,9 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 741.0493536827082
-  speed: 28.34551199396038
-  desired_speed: 31.495013326622644
+  s: 412.7273774156539
+  speed: 32.423532512349
+  desired_speed: 36.026147235943334
   weights: null
   behaviour: idm_mobil
   size: null
@@ -266,9 +280,9 @@ vehicles:
 - id: 8
   lane: 2
   route: null
-  s: 794.4258891189768
-  speed: 32.423532512349
-  desired_speed: 36.026147235943334
+  s: 542.735350620856
+  speed: 26.855009775266947
+  desired_speed: 29.838899750296605
   weights: null
   behaviour: idm_mobil
   size: null
@@ -276,11 +290,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 9
-  lane: 3
+  lane: 2
   route: null
-  s: 22.679794473731917
-  speed: 31.659335261582736
-  desired_speed: 35.17703917953637
+  s: 634.4625582434417
+  speed: 32.81867907114965
+  desired_speed: 36.465198967944055
   weights: null
   behaviour: idm_mobil
   size: null
@@ -288,11 +302,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 10
-  lane: 3
+  lane: 2
   route: null
-  s: 328.8118109402893
-  speed: 32.499613174977945
-  desired_speed: 36.11068130553105
+  s: 864.3116098895111
+  speed: 31.34364841403131
+  desired_speed: 34.826276015590345
   weights: null
   behaviour: idm_mobil
   size: null
@@ -302,9 +316,9 @@ vehicles:
 - id: 11
   lane: 3
   route: null
-  s: 408.24138161966414
-  speed: 27.619978808349988
-  desired_speed: 30.6888653426111
+  s: 46.66408783318629
+  speed: 31.872131826814062
+  desired_speed: 35.41347980757118
   weights: null
   behaviour: idm_mobil
   size: null
@@ -314,9 +328,9 @@ vehicles:
 - id: 12
   lane: 3
   route: null
-  s: 517.3441051592044
-  speed: 26.748154510709806
-  desired_speed: 29.72017167856645
+  s: 118.62682571201714
+  speed: 27.619978808349988
+  desired_speed: 30.6888653426111
   weights: null
   behaviour: idm_mobil
   size: null
@@ -326,7 +340,19 @@ vehicles:
 - id: 13
   lane: 3
   route: null
-  s: 564.2697724605127
+  s: 227.72954925155744
+  speed: 26.748154510709806
+  desired_speed: 29.72017167856645
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 14
+  lane: 3
+  route: null
+  s: 274.6552165528657
   speed: 27.03453756066063
   desired_speed: 30.0383750674007
   weights: null
@@ -335,24 +361,12 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 14
-  lane: 4
-  route: null
-  s: 44.643777998318285
-  speed: 27.40461419279336
-  desired_speed: 30.449571325325955
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
 - id: 15
-  lane: 4
+  lane: 3
   route: null
-  s: 107.12958992655044
-  speed: 27.160966648360642
-  desired_speed: 30.178851831511825
+  s: 529.217465496704
+  speed: 26.23760239731906
+  desired_speed: 29.15289155257673
   weights: null
   behaviour: idm_mobil
   size: null
@@ -360,11 +374,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 16
-  lane: 4
+  lane: 3
   route: null
-  s: 291.1866111057054
-  speed: 32.0722064584074
-  desired_speed: 35.635784953786
+  s: 640.9056719617926
+  speed: 30.552207049625654
+  desired_speed: 33.94689672180628
   weights: null
   behaviour: idm_mobil
   size: null
@@ -372,11 +386,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 17
-  lane: 4
+  lane: 3
   route: null
-  s: 394.28248474473173
-  speed: 31.832493755000286
-  desired_speed: 35.36943750555587
+  s: 700.0106667629034
+  speed: 27.055450874908427
+  desired_speed: 30.061612083231584
   weights: null
   behaviour: idm_mobil
   size: null
@@ -384,11 +398,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 18
-  lane: 4
+  lane: 3
   route: null
-  s: 467.2257080853361
-  speed: 28.878900137286948
-  desired_speed: 32.08766681920772
+  s: 817.0200081430979
+  speed: 26.644597807167745
+  desired_speed: 29.605108674630827
   weights: null
   behaviour: idm_mobil
   size: null
@@ -396,11 +410,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 19
-  lane: 4
+  lane: 3
   route: null
-  s: 568.0653134570325
-  speed: 32.50154819636045
-  desired_speed: 36.11283132928939
+  s: 878.2355410529645
+  speed: 31.25624897616973
+  desired_speed: 34.72916552907748
   weights: null
   behaviour: idm_mobil
   size: null
@@ -410,9 +424,9 @@ vehicles:
 - id: 20
   lane: 4
   route: null
-  s: 632.2947602033744
-  speed: 31.25690840601927
-  desired_speed: 34.7298982289103
+  s: 22.526000915246303
+  speed: 29.307474506488532
+  desired_speed: 32.563860562765036
   weights: null
   behaviour: idm_mobil
   size: null
@@ -422,7 +436,31 @@ vehicles:
 - id: 21
   lane: 4
   route: null
-  s: 751.3313296979433
+  s: 89.59459069875368
+  speed: 32.50154819636045
+  desired_speed: 36.11283132928939
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 22
+  lane: 4
+  route: null
+  s: 153.82403744509548
+  speed: 31.25690840601927
+  desired_speed: 34.7298982289103
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 23
+  lane: 4
+  route: null
+  s: 272.8606069396644
   speed: 28.979880095345454
   desired_speed: 32.19986677260606
   weights: null
@@ -431,36 +469,12 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 22
-  lane: 5
-  route: null
-  s: 1.7885017095955793
-  speed: 28.926697753718848
-  desired_speed: 32.14077528190983
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 23
-  lane: 5
-  route: null
-  s: 315.04579844243807
-  speed: 32.611031411735155
-  desired_speed: 36.234479346372396
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
 - id: 24
-  lane: 5
+  lane: 4
   route: null
-  s: 409.1043307824124
-  speed: 29.847784748628552
-  desired_speed: 33.164205276253945
+  s: 330.00993856501503
+  speed: 32.98573923065394
+  desired_speed: 36.65082136739327
   weights: null
   behaviour: idm_mobil
   size: null
@@ -468,11 +482,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 25
-  lane: 5
+  lane: 4
   route: null
-  s: 480.12089911102817
-  speed: 26.211268366493417
-  desired_speed: 29.123631518326018
+  s: 514.9903733885228
+  speed: 27.95851136639789
+  desired_speed: 31.065012629330987
   weights: null
   behaviour: idm_mobil
   size: null
@@ -480,11 +494,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 26
-  lane: 5
+  lane: 4
   route: null
-  s: 530.8845425915925
-  speed: 29.44470346064235
-  desired_speed: 32.7163371784915
+  s: 575.5545987725294
+  speed: 29.929706154300398
+  desired_speed: 33.255229060333775
   weights: null
   behaviour: idm_mobil
   size: null
@@ -492,11 +506,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 27
-  lane: 5
+  lane: 4
   route: null
-  s: 581.8958096645584
-  speed: 31.2557577182524
-  desired_speed: 34.72861968694711
+  s: 630.8589879445043
+  speed: 29.322364424751957
+  desired_speed: 32.58040491639106
   weights: null
   behaviour: idm_mobil
   size: null
@@ -504,11 +518,155 @@ vehicles:
   envelope: null
   intentions: false
 - id: 28
+  lane: 4
+  route: null
+  s: 741.111354330602
+  speed: 25.616837544353988
+  desired_speed: 28.463152827059986
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 29
+  lane: 4
+  route: null
+  s: 814.2487306771485
+  speed: 28.038700226054154
+  desired_speed: 31.154111362282393
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 30
   lane: 5
   route: null
-  s: 792.8867844336771
-  speed: 26.178630290178425
-  desired_speed: 29.087366989087137
+  s: 21.872073505976232
+  speed: 32.2883623417518
+  desired_speed: 35.875958157502
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 31
+  lane: 5
+  route: null
+  s: 121.40699536773633
+  speed: 26.886837186631556
+  desired_speed: 29.87426354070173
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 32
+  lane: 5
+  route: null
+  s: 211.4501190080028
+  speed: 27.08164146980015
+  desired_speed: 30.090712744222387
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 33
+  lane: 5
+  route: null
+  s: 271.1108311232874
+  speed: 31.856028285886484
+  desired_speed: 35.395586984318314
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 34
+  lane: 5
+  route: null
+  s: 326.34231482975554
+  speed: 30.106680351742547
+  desired_speed: 33.45186705749172
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 35
+  lane: 5
+  route: null
+  s: 418.0800508524712
+  speed: 25.908599622817135
+  desired_speed: 28.78733291424126
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 36
+  lane: 5
+  route: null
+  s: 484.5896108554702
+  speed: 30.98199640910494
+  desired_speed: 34.424440454561044
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 37
+  lane: 5
+  route: null
+  s: 594.6797054050936
+  speed: 27.811840899651333
+  desired_speed: 30.902045444057038
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 38
+  lane: 5
+  route: null
+  s: 741.281512693051
+  speed: 32.19493080789837
+  desired_speed: 35.772145342109305
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 39
+  lane: 5
+  route: null
+  s: 797.4171333706067
+  speed: 32.57573485517977
+  desired_speed: 36.19526095019974
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 40
+  lane: 5
+  route: null
+  s: 879.1062156688708
+  speed: 26.7018541448076
+  desired_speed: 29.668726827564
   weights: null
   behaviour: idm_mobil
   size: null

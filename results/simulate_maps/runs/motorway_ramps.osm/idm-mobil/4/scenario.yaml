@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 6 lanelets, seed 4
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 4
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,95 +82,109 @@ planning_range: 100.0
 road:
   highway:
     lanes: 5
-    lane_width: 3.749988462932999
+    lane_width: 3.7499878560869884
     segments:
-    - length: 40.099884878544685
-      curvature: 0.0006648556848075147
-    - length: 20.050171986242958
-      curvature: 0.0006654581395955153
-    - length: 20.04983465342297
-      curvature: 0.000664572817303176
-    - length: 20.050142923910037
-      curvature: 0.0006653823022999122
-    - length: 20.04978078142799
-      curvature: 0.0006644315473604432
-    - length: 20.0502964572445
-      curvature: 0.0006657853412169541
-    - length: 20.04963915251628
-      curvature: 0.000664059813712653
-    - length: 20.05045890173304
-      curvature: 0.0006662116338223405
-    - length: 20.04933482325972
-      curvature: 0.0006632609068326273
-    - length: 20.050806568123562
-      curvature: 0.0006671215975760502
-    - length: 20.049175594596132
-      curvature: 0.0006628419017143144
-    - length: 20.050916586247567
-      curvature: 0.0006674105807914828
-    - length: 20.04904996754186
-      curvature: 0.0006625138681433947
-    - length: 20.050971790702587
-      curvature: 0.0006675568441101195
-    - length: 20.048922682454833
-      curvature: 0.0006621811220485074
-    - length: 20.05101748634491
-      curvature: 0.0006676763440756764
-    - length: 20.049162625960257
-      curvature: 0.0006628097481292237
-    - length: 20.050694993761
-      curvature: 0.0006668314397520347
-    - length: 20.049286683930674
-      curvature: 0.0006631352627159563
-    - length: 20.05078789429708
-      curvature: 0.0006670731801963267
-    - length: 20.049228954454033
-      curvature: 0.000662982881403272
-    - length: 20.050817728812884
-      curvature: 0.0006671519362925849
-    - length: 20.048923875693326
-      curvature: 0.0006621832359193814
-    - length: 20.051345267306452
-      curvature: 0.0006685356724911775
-    - length: 20.04865074187011
-      curvature: 0.0006614671114938929
-    - length: 20.05128184229291
-      curvature: 0.0006683710123177213
-    - length: 20.048625201331962
-      curvature: 0.0006613998708862063
-    - length: 20.05150025361599
-      curvature: 0.0006689431899701613
-    - length: 20.048428719626944
-      curvature: 0.0006608845456062166
-    - length: 20.051390055785536
-      curvature: 0.0006686530395961516
-    - length: 20.04891869659567
-      curvature: 0.0006621682906541792
-    - length: 20.05086837231828
-      curvature: 0.000667284086958707
-    - length: 20.04924019776807
-      curvature: 0.0006630124557543195
-    - length: 20.050780852146136
-      curvature: 0.0006670556801894429
-    - length: 20.049149595975443
-      curvature: 0.0006627752320779575
-    - length: 20.050938017102578
-      curvature: 0.000667467461739824
-    - length: 20.049013440620588
-      curvature: 0.0006624185850165765
-    - length: 20.050908357522708
-      curvature: 0.0006673892341717023
-    - length: 20.049062243364798
-      curvature: 0.000662546223516806
+    - length: 40.10004984436268
+      curvature: 0.0006650717431721647
+    - length: 20.0497767494326
+      curvature: 0.0006644199883252521
+    - length: 20.05044243019456
+      curvature: 0.0006661655974604862
+    - length: 20.04952078300993
+      curvature: 0.0006637479113162487
+    - length: 20.05046312384231
+      curvature: 0.0006662210712146233
+    - length: 20.049422764600045
+      curvature: 0.0006634907841006698
+    - length: 20.050692376007284
+      curvature: 0.0006668224008599945
+    - length: 20.049315156573172
+      curvature: 0.0006632086860421868
+    - length: 20.05066332149238
+      curvature: 0.0006667465881150824
+    - length: 20.04926106528232
+      curvature: 0.0006630668345518979
+    - length: 20.050816922384218
+      curvature: 0.0006671497822718323
+    - length: 20.049119561831592
+      curvature: 0.0006626954083313987
+    - length: 20.050979376427577
+      curvature: 0.000667576076993232
+    - length: 20.048815065540868
+      curvature: 0.000661896021223638
+    - length: 20.051327118592315
+      curvature: 0.0006684861908723465
+    - length: 20.048655784134375
+      curvature: 0.0006614768540754778
+    - length: 20.051437273013143
+      curvature: 0.0006687755145946089
+    - length: 20.048530084079193
+      curvature: 0.0006611486103994604
+    - length: 20.051492478381142
+      curvature: 0.0006689217724702506
+    - length: 20.048402798561316
+      curvature: 0.0006608158450518869
+    - length: 20.051538174755542
+      curvature: 0.0006690412679110046
+    - length: 20.04864274180643
+      curvature: 0.0006614445047970955
+    - length: 20.051215680315323
+      curvature: 0.0006681964046143926
+    - length: 20.04876679999791
+      curvature: 0.0006617700377584112
+    - length: 20.051308580995105
+      curvature: 0.000668438132324272
+    - length: 20.04870907083045
+      curvature: 0.0006616176490224191
+    - length: 20.051338415676767
+      curvature: 0.0006685168846515908
+    - length: 20.048404007556815
+      curvature: 0.0006608180007617961
+    - length: 20.05186590957837
+      curvature: 0.0006699004290417186
+    - length: 20.04813095457394
+      curvature: 0.0006601020496552095
+    - length: 20.051802366451792
+      curvature: 0.0006697354682251943
+    - length: 20.04810551689474
+      curvature: 0.000660035075048035
+    - length: 20.052020743885638
+      curvature: 0.0006703075256801629
+    - length: 20.047909035850267
+      curvature: 0.0006595197234635707
+    - length: 20.051910545633664
+      curvature: 0.0006700173899455709
+    - length: 20.04839901190228
+      curvature: 0.0006608035361636081
+    - length: 20.05138886062485
+      curvature: 0.0006686485075004057
+    - length: 20.048720512363072
+      curvature: 0.0006616477454348532
+    - length: 20.05130134017243
+      curvature: 0.0006684201124583854
+    - length: 20.048629910713228
+      curvature: 0.0006614105092447067
+    - length: 20.051458513821036
+      curvature: 0.0006688318946067608
+    - length: 20.04849373090649
+      curvature: 0.0006610537786945921
+    - length: 20.051428881605577
+      curvature: 0.0006687537430546693
+    - length: 20.04854251706429
+      curvature: 0.0006611813806361964
     origin:
-      x: 100.17581266596264
-      "y": -0.4094883864611383
-      heading: 0.0666689239007836
+      x: -0.000010818619916618646
+      "y": -3.7499392804318212
+      heading: -5.769949307466923e-7
+    lane_extents:
+    - lane: 0
+      from: 100.24982087178566
+      to: 350.87505021188343
 vehicles:
 - id: 0
-  lane: 2
+  lane: 3
   route: null
-  s: 255.6437682769416
+  s: 5.031378370583652
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -180,11 +194,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 1
-  lane: 2
+  lane: 1
   route: null
-  s: 4.268876196489179
-  speed: 27.20262212190355
-  desired_speed: 30.225135691003942
+  s: 87.58824557035007
+  speed: 17.009578815184934
+  desired_speed: 18.899532016872147
   weights: null
   behaviour: idm_mobil
   size: null
@@ -192,11 +206,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 2
+  lane: 1
   route: null
-  s: 52.83256455391173
-  speed: 30.370863323640215
-  desired_speed: 33.74540369293357
+  s: 184.43355202280026
+  speed: 20.16472678447885
+  desired_speed: 22.40525198275428
   weights: null
   behaviour: idm_mobil
   size: null
@@ -204,11 +218,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 2
+  lane: 1
   route: null
-  s: 119.69269257875959
-  speed: 30.418172139426506
-  desired_speed: 33.79796904380723
+  s: 762.8631114603711
+  speed: 19.684618364606877
+  desired_speed: 21.87179818289653
   weights: null
   behaviour: idm_mobil
   size: null
@@ -218,7 +232,7 @@ vehicles:
 - id: 4
   lane: 2
   route: null
-  s: 343.8063313642487
+  s: 16.4251364891558
   speed: 25.587692061256977
   desired_speed: 28.430768956952196
   weights: null
@@ -230,7 +244,7 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 393.61400927393345
+  s: 66.23281439884052
   speed: 27.441606515944006
   desired_speed: 30.49067390660445
   weights: null
@@ -242,7 +256,7 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 456.6405171835013
+  s: 129.25932230840837
   speed: 31.614744651553927
   desired_speed: 35.12749405728214
   weights: null
@@ -254,7 +268,7 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 523.6032620684654
+  s: 196.2220671933724
   speed: 32.4189825490607
   desired_speed: 36.02109172117856
   weights: null
@@ -266,7 +280,7 @@ vehicles:
 - id: 8
   lane: 2
   route: null
-  s: 746.4921533637332
+  s: 419.11095848864034
   speed: 29.28594369782564
   desired_speed: 32.53993744202849
   weights: null
@@ -276,11 +290,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 9
-  lane: 3
+  lane: 2
   route: null
-  s: 34.24647025749779
-  speed: 26.33790529649204
-  desired_speed: 29.264339218324487
+  s: 538.5374358281001
+  speed: 26.99124772104015
+  desired_speed: 29.990275245600166
   weights: null
   behaviour: idm_mobil
   size: null
@@ -288,11 +302,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 10
-  lane: 3
+  lane: 2
   route: null
-  s: 123.1552061825674
-  speed: 30.225936359975723
-  desired_speed: 33.58437373330636
+  s: 596.2853635596235
+  speed: 26.75276504691225
+  desired_speed: 29.725294496569166
   weights: null
   behaviour: idm_mobil
   size: null
@@ -300,11 +314,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 11
-  lane: 3
+  lane: 2
   route: null
-  s: 225.64337988669854
-  speed: 29.443684938238693
-  desired_speed: 32.71520548693188
+  s: 658.0856396942557
+  speed: 30.400191317387662
+  desired_speed: 33.77799035265296
   weights: null
   behaviour: idm_mobil
   size: null
@@ -312,11 +326,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 12
-  lane: 3
+  lane: 2
   route: null
-  s: 345.7740041971638
-  speed: 29.42462222054661
-  desired_speed: 32.69402468949623
+  s: 736.8204939214287
+  speed: 32.22718026984205
+  desired_speed: 35.80797807760228
   weights: null
   behaviour: idm_mobil
   size: null
@@ -324,11 +338,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 13
-  lane: 3
+  lane: 2
   route: null
-  s: 454.34449087166195
-  speed: 32.51108157375098
-  desired_speed: 36.123423970834416
+  s: 795.2632737418974
+  speed: 26.644061589549434
+  desired_speed: 29.60451287727715
   weights: null
   behaviour: idm_mobil
   size: null
@@ -338,7 +352,7 @@ vehicles:
 - id: 14
   lane: 3
   route: null
-  s: 538.2003913621938
+  s: 78.42115842074352
   speed: 27.175470490109625
   desired_speed: 30.194967211232917
   weights: null
@@ -350,7 +364,7 @@ vehicles:
 - id: 15
   lane: 3
   route: null
-  s: 689.6400019433679
+  s: 229.86076900191762
   speed: 27.41218946063799
   desired_speed: 30.457988289597765
   weights: null
@@ -360,11 +374,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 16
-  lane: 4
+  lane: 3
   route: null
-  s: 2.562480424834023
-  speed: 30.190096076539103
-  desired_speed: 33.54455119615456
+  s: 379.0257615246867
+  speed: 31.16026272761508
+  desired_speed: 34.62251414179453
   weights: null
   behaviour: idm_mobil
   size: null
@@ -372,11 +386,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 17
-  lane: 4
+  lane: 3
   route: null
-  s: 72.82649271801851
-  speed: 30.5207174137566
-  desired_speed: 33.91190823750733
+  s: 434.61339796070234
+  speed: 30.886554267288417
+  desired_speed: 34.318393630320465
   weights: null
   behaviour: idm_mobil
   size: null
@@ -384,11 +398,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 18
-  lane: 4
+  lane: 3
   route: null
-  s: 179.6890902615323
-  speed: 27.428275265689535
-  desired_speed: 30.475861406321705
+  s: 489.9600870584719
+  speed: 28.21310285370018
+  desired_speed: 31.347892059666865
   weights: null
   behaviour: idm_mobil
   size: null
@@ -396,11 +410,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 19
-  lane: 4
+  lane: 3
   route: null
-  s: 236.94909281647148
-  speed: 29.869956271314464
-  desired_speed: 33.188840301460516
+  s: 610.9537495803264
+  speed: 29.26135380536483
+  desired_speed: 32.51261533929426
   weights: null
   behaviour: idm_mobil
   size: null
@@ -408,11 +422,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 20
-  lane: 4
+  lane: 3
   route: null
-  s: 420.09927453644457
-  speed: 27.018435421911054
-  desired_speed: 30.020483802123394
+  s: 677.163767671216
+  speed: 31.90141255889664
+  desired_speed: 35.4460139543296
   weights: null
   behaviour: idm_mobil
   size: null
@@ -420,11 +434,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 21
-  lane: 4
+  lane: 3
   route: null
-  s: 516.1431650569174
-  speed: 26.90971348501039
-  desired_speed: 29.899681650011544
+  s: 742.4332153351913
+  speed: 28.22260623692137
+  desired_speed: 31.358451374357074
   weights: null
   behaviour: idm_mobil
   size: null
@@ -432,11 +446,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 22
-  lane: 4
+  lane: 3
   route: null
-  s: 565.8901980351571
-  speed: 29.15787813055436
-  desired_speed: 32.39764236728262
+  s: 800.3729868437313
+  speed: 31.65400745025336
+  desired_speed: 35.1711193891704
   weights: null
   behaviour: idm_mobil
   size: null
@@ -446,9 +460,9 @@ vehicles:
 - id: 23
   lane: 4
   route: null
-  s: 643.056902077674
-  speed: 31.911826071252374
-  desired_speed: 35.45758452361375
+  s: 41.33774214705518
+  speed: 26.75556716081757
+  desired_speed: 29.728407956463965
   weights: null
   behaviour: idm_mobil
   size: null
@@ -458,9 +472,9 @@ vehicles:
 - id: 24
   lane: 4
   route: null
-  s: 728.9454682997516
-  speed: 31.700661322058288
-  desired_speed: 35.222957024509206
+  s: 119.55202598079796
+  speed: 26.986209696865785
+  desired_speed: 29.984677440961985
   weights: null
   behaviour: idm_mobil
   size: null
@@ -470,9 +484,9 @@ vehicles:
 - id: 25
   lane: 4
   route: null
-  s: 786.1514496674439
-  speed: 30.711690347301055
-  desired_speed: 34.12410038589006
+  s: 229.9776804455651
+  speed: 30.483464819970198
+  desired_speed: 33.87051646663355
   weights: null
   behaviour: idm_mobil
   size: null
@@ -480,11 +494,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 26
-  lane: 5
+  lane: 4
   route: null
-  s: 29.30910768431747
-  speed: 31.008836148108205
-  desired_speed: 34.454262386786894
+  s: 284.7225926788718
+  speed: 28.61159893264029
+  desired_speed: 31.790665480711432
   weights: null
   behaviour: idm_mobil
   size: null
@@ -492,11 +506,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 27
-  lane: 5
+  lane: 4
   route: null
-  s: 117.77524316833495
-  speed: 27.467437176093046
-  desired_speed: 30.519374640103383
+  s: 343.2874888539087
+  speed: 27.5792204489453
+  desired_speed: 30.643578276605886
   weights: null
   behaviour: idm_mobil
   size: null
@@ -504,11 +518,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 28
-  lane: 5
+  lane: 4
   route: null
-  s: 228.32148415768967
-  speed: 31.64582778811334
-  desired_speed: 35.16203087568149
+  s: 450.33959477094317
+  speed: 30.407467436606964
+  desired_speed: 33.78607492956329
   weights: null
   behaviour: idm_mobil
   size: null
@@ -516,11 +530,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 29
-  lane: 5
+  lane: 4
   route: null
-  s: 304.1680434432045
-  speed: 27.471352330087676
-  desired_speed: 30.523724811208528
+  s: 515.3928653775412
+  speed: 25.897488745042555
+  desired_speed: 28.77498749449173
   weights: null
   behaviour: idm_mobil
   size: null
@@ -528,11 +542,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 30
-  lane: 5
+  lane: 4
   route: null
-  s: 486.91994301467565
-  speed: 25.578170967137474
-  desired_speed: 28.42018996348608
+  s: 593.5180970366324
+  speed: 27.43745305295447
+  desired_speed: 30.486058947727187
   weights: null
   behaviour: idm_mobil
   size: null
@@ -540,11 +554,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 31
-  lane: 5
+  lane: 4
   route: null
-  s: 621.568213723227
-  speed: 30.182962497613463
-  desired_speed: 33.53662499734829
+  s: 642.478957979401
+  speed: 31.414218016306865
+  desired_speed: 34.9046866847854
   weights: null
   behaviour: idm_mobil
   size: null
@@ -552,11 +566,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 32
-  lane: 5
+  lane: 4
   route: null
-  s: 679.7821325431712
-  speed: 25.91939536478445
-  desired_speed: 28.79932818309383
+  s: 698.4319674920517
+  speed: 31.91887266816555
+  desired_speed: 35.4654140757395
   weights: null
   behaviour: idm_mobil
   size: null
@@ -564,11 +578,155 @@ vehicles:
   envelope: null
   intentions: false
 - id: 33
+  lane: 4
+  route: null
+  s: 795.2246192374638
+  speed: 26.498201587497704
+  desired_speed: 29.442446208330782
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 34
+  lane: 4
+  route: null
+  s: 877.4457550166667
+  speed: 31.407507007715736
+  desired_speed: 34.89723000857304
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 35
   lane: 5
   route: null
-  s: 757.4734010317454
-  speed: 31.91774158190851
-  desired_speed: 35.464157313231674
+  s: 40.17705498919906
+  speed: 26.43030279622411
+  desired_speed: 29.36700310691568
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 36
+  lane: 5
+  route: null
+  s: 154.78946688281007
+  speed: 25.99664519894851
+  desired_speed: 28.885161332165012
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 37
+  lane: 5
+  route: null
+  s: 208.08752250904203
+  speed: 29.43157043460361
+  desired_speed: 32.701744927337344
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 38
+  lane: 5
+  route: null
+  s: 264.28297493770543
+  speed: 31.448093523349346
+  desired_speed: 34.94232613705483
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 39
+  lane: 5
+  route: null
+  s: 327.4707897613457
+  speed: 32.52023556044988
+  desired_speed: 36.13359506716654
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 40
+  lane: 5
+  route: null
+  s: 399.12532533569805
+  speed: 27.47156702113854
+  desired_speed: 30.523963356820598
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 41
+  lane: 5
+  route: null
+  s: 496.1195413580663
+  speed: 32.97285830982377
+  desired_speed: 36.636509233137524
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 42
+  lane: 5
+  route: null
+  s: 553.6614953792523
+  speed: 26.537976050610098
+  desired_speed: 29.48664005623344
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 43
+  lane: 5
+  route: null
+  s: 636.3882192811478
+  speed: 27.116348608074894
+  desired_speed: 30.129276231194325
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 44
+  lane: 5
+  route: null
+  s: 779.9455616900094
+  speed: 27.360914664287684
+  desired_speed: 30.401016293652983
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 45
+  lane: 5
+  route: null
+  s: 847.1223207659564
+  speed: 32.200030978111805
+  desired_speed: 35.777812197902
   weights: null
   behaviour: idm_mobil
   size: null

@@ -228,6 +228,10 @@ road:
       x: 301.00000000000745
       "y": -7.499999999929479
       heading: 5.1182544441229444e-12
+    lane_extents:
+    - lane: 0
+      from: -.inf
+      to: 109.00000000000003
 vehicles:
 - id: 0
   lane: 2

@@ -236,6 +236,10 @@ road:
       x: 301.00000000000745
       "y": -7.499999999929479
       heading: 5.1182544441229444e-12
+    lane_extents:
+    - lane: 0
+      from: -.inf
+      to: 109.00000000000003
 vehicles:
 - id: 0
   lane: 2
@@ -259,6 +263,7 @@ vehicles:
     margin: 1.0
     lateral_margin: 0.5
     lateral_motion: 0.5
+    route_hypotheses: false
   intentions: false
 - id: 1
   lane: 2
