@@ -300,18 +300,25 @@ impl<'a> MergeStudy<'a> {
             reason: e,
         };
         let mut run = on_map(self.graph, &spec, &planner).map_err(|e| bad(e.to_string()))?;
-        let extents = run.corridor.lane_extents.clone();
-        let ramp_lane = extents
-            .iter()
-            .find(|e| e.to.is_finite())
-            .ok_or_else(|| bad("the route's corridor has no lane that ends".into()))?;
-        let (lane, end) = (ramp_lane.lane, ramp_lane.to);
         let sc = &mut run.scenario;
+        // The acceleration lane: the extent the ego starts in.
+        let (ego_lane, ego_s) = sc
+            .vehicles
+            .iter()
+            .find(|v| v.id == EGO_ID)
+            .map(|v| (v.lane.unwrap_or(0) - 1, v.s))
+            .ok_or_else(|| bad("the run has no ego".into()))?;
+        let ramp_lane = run
+            .corridor
+            .lane_extents
+            .iter()
+            .find(|e| e.lane as i64 == ego_lane && e.from <= ego_s && ego_s <= e.to)
+            .filter(|e| e.to.is_finite())
+            .ok_or_else(|| bad("the ego's lane on the route's corridor does not end".into()))?;
+        let (lane, end) = (ramp_lane.lane, ramp_lane.to);
         // The acceleration lane holds the ego alone.
         let in_ramp_lane = |v: &crate::sim::scenario::VehicleSpec| {
-            v.id != EGO_ID
-                && v.lane
-                    .is_some_and(|l| extents.iter().any(|e| e.lane as i64 == l - 1))
+            v.id != EGO_ID && v.lane == Some(lane as i64 + 1)
         };
         let dropped: Vec<u32> = sc
             .vehicles
