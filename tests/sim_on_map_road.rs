@@ -101,3 +101,26 @@ fn a_map_road_with_drawn_fields_or_a_bad_route_is_refused() {
         .to_string();
     assert!(err.contains("nowhere.osm"), "{err}");
 }
+
+/// A scenario written from a map run (`scenario.yaml`) keeps its lanes' extents, open ends
+/// (`-inf` / `+inf`, where a lane runs past the corridor's ends) included, and reads back as
+/// the same road.
+#[test]
+fn lane_extents_round_trip_through_a_scenario_file() {
+    let text = "name: t\nduration: 10.0\nroad:\n  highway:\n    lanes: 3\n    lane_width: 3.5\n    \
+                segments:\n      - {length: 1000.0, curvature: 0.0}\n    lane_extents:\n      \
+                - {lane: 0, from: 100.0, to: 350.0}\n      - {lane: 2, from: -.inf, to: 900.0}\n      \
+                - {lane: 1, from: 20.0, to: .inf}\nvehicles:\n  \
+                - {id: 1, lane: 2, s: 50.0, speed: 20.0, desired_speed: 25.0, behaviour: idm_mobil}\n";
+    let sc = Scenario::parse(text).expect("valid scenario");
+    let written = serde_saphyr::to_string(&sc).expect("yaml");
+    let again = Scenario::parse(&written).expect("reads back");
+    assert_eq!(sc, again, "{written}");
+    let pgame::game::Environment::Highway(road) = again.environment().expect("road") else {
+        panic!("a highway")
+    };
+    assert_eq!(road.lane_end(0, 200.0), Some(350.0));
+    assert_eq!(road.lane_end(2, -1e9), Some(900.0));
+    assert!(road.lane_exists(1, 1e9) && !road.lane_exists(1, 10.0));
+    assert_eq!(road.lane_end(1, 500.0), None);
+}
