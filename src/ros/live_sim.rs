@@ -23,9 +23,9 @@ use crate::vehicle::{LaneChoice, VehicleState as ModelState};
 use super::markers::{marker_array, Scene};
 use super::msgs::{
     AckermannDrive, AckermannDriveStamped, Header, MarkerArray, Path, PlannerStatus, Point, Pose,
-    PoseStamped, PredictedTrajectory, Quaternion, Time, VehicleBelief, VehicleState,
+    PoseStamped, PredictedTrajectory, Quaternion, Time, VehicleState,
 };
-use super::planner::{manoeuvre_name, status_name};
+use super::planner::{manoeuvre_name, status_name, vehicle_belief};
 
 /// The frame of every message (the simulator's road frame, as the traffic node's).
 pub const FRAME: &str = "road";
@@ -287,21 +287,7 @@ fn status(
         beliefs: plan
             .beliefs
             .iter()
-            .map(|(b, held)| {
-                let [p, f, c] = b.belief.probabilities;
-                VehicleBelief {
-                    id: b.id.0,
-                    p_player: p,
-                    p_follower: f,
-                    p_constant_speed: c,
-                    p_predicted_path: b.belief.p_predicted_path,
-                    most_likely: b.most_likely.name().to_string(),
-                    desired_speed: b.belief.desired_speed,
-                    updates: b.belief.updates,
-                    predicted: *held,
-                    trusted: b.trusted,
-                }
-            })
+            .map(|(b, held)| vehicle_belief(b, *held))
             .collect(),
         predictions,
         inputs: "pgame simulate (no DDS)".into(),

@@ -54,7 +54,7 @@ pub use params::{
     apply_scenario_defaults, map_route, solver_kind, solver_names, PlannerConfig,
     MIN_FALLBACK_DECELERATION, MIN_PLAUSIBLE_SPEED_BOUND, PLANNER_PARAMS,
 };
-pub use status::{manoeuvre_name, status_name};
+pub use status::{manoeuvre_name, status_name, vehicle_belief};
 
 /// A message's vehicle as the library's input rules read it.
 pub fn report(v: &msgs::VehicleState) -> Report<'_> {

@@ -6,6 +6,7 @@ use crate::game::{Action, Game};
 use crate::planner::command::{EgoCommand, Target};
 use crate::planner::decider::Decided;
 use crate::planner::envelope::Restriction;
+use crate::planner::intentions::BeliefReport;
 use crate::planner::Plan;
 use crate::ros::msgs::{PlannerStatus, PredictedTrajectory, VehicleBelief};
 use crate::solve::Status;
@@ -130,22 +131,26 @@ pub(super) fn belief_messages(d: &Decided) -> Vec<VehicleBelief> {
     d.beliefs
         .iter()
         .filter(|b| d.vehicles.iter().any(|v| v.id == b.id))
-        .map(|b| {
-            let [p, f, c] = b.belief.probabilities;
-            VehicleBelief {
-                id: b.id.0,
-                p_player: p,
-                p_follower: f,
-                p_constant_speed: c,
-                p_predicted_path: b.belief.p_predicted_path,
-                most_likely: b.most_likely.name().to_string(),
-                desired_speed: b.belief.desired_speed,
-                updates: b.belief.updates,
-                predicted: d.is_predicted(b.id),
-                trusted: b.trusted,
-            }
-        })
+        .map(|b| vehicle_belief(b, d.is_predicted(b.id)))
         .collect()
+}
+
+/// One belief as its message; `predicted`: whether the decision held the vehicle to its
+/// predicted action.
+pub fn vehicle_belief(b: &BeliefReport, predicted: bool) -> VehicleBelief {
+    let [p, f, c] = b.belief.probabilities;
+    VehicleBelief {
+        id: b.id.0,
+        p_player: p,
+        p_follower: f,
+        p_constant_speed: c,
+        p_predicted_path: b.belief.p_predicted_path,
+        most_likely: b.most_likely.name().to_string(),
+        desired_speed: b.belief.desired_speed,
+        updates: b.belief.updates,
+        predicted,
+        trusted: b.trusted,
+    }
 }
 
 /// The envelope's rule names ([`crate::planner::envelope::Rule::name`]), one per binding vehicle.
