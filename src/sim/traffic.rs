@@ -26,6 +26,10 @@ struct Car {
     length: f64,
     /// Lowest and highest lane occupied (footprint, plus the target lane while changing).
     lanes: (i64, i64),
+    /// The lane of the centre of the footprint.
+    centre_lane: i64,
+    /// The lane a change under way started from (None when no change is under way).
+    origin_lane: Option<i64>,
 }
 
 impl Car {
@@ -63,6 +67,9 @@ fn scene(world: &World, road: &Highway) -> Option<Vec<Car>> {
                     v0: v.desired_speed,
                     length: v.dims.length,
                     lanes: (lo, hi),
+                    centre_lane: road.lane_of(f.d),
+                    origin_lane: (driver.changing != 0)
+                        .then(|| driver.target_lane - i64::from(driver.changing)),
                 })
             }
             Motion::Route { .. } => None,
@@ -103,9 +110,13 @@ fn idm_behind(cars: &[Car], m: &IdmModel, rear: usize, front: Option<usize>) -> 
 }
 
 /// IDM acceleration of `rear` in `lane`: behind `front`, and, where `lane` ends ahead (an
-/// on-ramp's acceleration lane, a lane drop), no faster than before a standing obstacle at
-/// the end (the usual model of a lane end in IDM/MOBIL simulations, Treiber and Kesting,
-/// *Traffic Flow Dynamics*, 2013, ch. 14: the end pushes MOBIL to leave the lane).
+/// on-ramp's acceleration lane, a lane drop) and `rear` is in it, no faster than before a
+/// standing obstacle at the end (the usual model of a lane end in IDM/MOBIL simulations,
+/// Treiber and Kesting, *Traffic Flow Dynamics*, 2013, ch. 14: the end pushes MOBIL to leave
+/// the lane). `rear` is in the lane when its centre is, or while it changes out of it; a
+/// footprint that only reaches over the line into a lane it neither drives in nor leaves (the
+/// lane driver's overshoot as it settles into a change's target lane, or turns back from it)
+/// is steering away from that lane, and its end does not make it brake.
 fn idm_in_lane(
     road: &Highway,
     cars: &[Car],
@@ -115,6 +126,10 @@ fn idm_in_lane(
     front: Option<usize>,
 ) -> f64 {
     let a = idm_behind(cars, m, rear, front);
+    let car = &cars[rear];
+    if lane != car.centre_lane && car.origin_lane != Some(lane) {
+        return a;
+    }
     match road.lane_end(lane, cars[rear].s) {
         Some(end) => {
             let wall = Leader {
@@ -221,5 +236,51 @@ pub fn idm_mobil_decide(world: &World, me: usize, p: &IdmMobilParams) -> Action 
             lane,
         },
         None => Action::keep(clamp(a_me)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::road::LaneExtent;
+
+    /// A car 40 m before the end of lane 0 at 25 m/s, its footprint over lanes 0 and 1.
+    fn beside_the_end(centre_lane: i64, origin_lane: Option<i64>) -> Vec<Car> {
+        vec![Car {
+            s: 260.0,
+            v: 25.0,
+            v0: 30.0,
+            length: 5.0,
+            lanes: (0, 1),
+            centre_lane,
+            origin_lane,
+        }]
+    }
+
+    #[test]
+    fn a_lane_end_binds_the_cars_in_the_lane_and_those_leaving_it() {
+        let road = Highway::straight(3, 3.5, 2000.0)
+            .unwrap()
+            .with_lane_extents(&[LaneExtent {
+                lane: 0,
+                from: 0.0,
+                to: 300.0,
+            }])
+            .unwrap();
+        let m = IdmModel::default();
+        let free = m.accel(25.0, 30.0, None);
+        let in_lane_0 = |cars: &[Car]| idm_in_lane(&road, cars, &m, 0, 0, None);
+        // Centred in lane 0, or changing out of lane 0 (centre in lane 0 or already in lane 1):
+        // the end is a standing obstacle 37.5 m ahead.
+        for (centre, origin) in [(0, None), (0, Some(0)), (1, Some(0))] {
+            let a = in_lane_0(&beside_the_end(centre, origin));
+            assert!(a < -5.0, "centre {centre}, origin {origin:?}: {a}");
+        }
+        // Settling into lane 1 from lane 2, turning back from lane 1 to lane 2, or driving on
+        // the line with its centre in lane 1: lane 0's end is not the car's to brake for.
+        for (centre, origin) in [(1, Some(2)), (1, Some(1)), (1, None)] {
+            let a = in_lane_0(&beside_the_end(centre, origin));
+            assert_eq!(a, free, "centre {centre}, origin {origin:?}");
+        }
     }
 }
