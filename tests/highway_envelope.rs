@@ -493,15 +493,29 @@ fn stop_distance(v: f64, a: f64, rho: f64, b: f64) -> f64 {
 fn the_end_of_a_lane_is_a_wall_the_ego_stops_short_of() {
     let road = road_with_ramp();
     let p = EnvelopeParams::highway();
-    let room = envelope::highway::LANE_END_ROOM;
-    // In the acceleration lane at 25 m/s (wanting 40), front at 222.5 m, 77.5 m short of the
+    let ego_state = VehicleState {
+        x: 200.0,
+        y: 2.5,
+        v: 25.0,
+        phi: 0.0,
+        beta: 0.0,
+    };
+    let room = envelope::highway::lane_end_room(
+        &road,
+        &GameConfig::default(),
+        ego_state,
+        BoxDims::default(),
+        &p,
+    );
+    assert!(room > envelope::highway::LANE_END_ROOM, "{room}");
+    // In the acceleration lane at 25 m/s (wanting 40), front at 202.5 m, 97.5 m short of the
     // lane's end: keeping the lane is safe only for accelerations whose fallback stops
     // `room + margin` short of the end; changing left may use the room.
     let fast = |mut o: Observed| {
         o.desired_speed = 40.0;
         o
     };
-    let ego = fast(car(1, 220.0, 0, 25.0));
+    let ego = fast(car(1, 200.0, 0, 25.0));
     let r = restrict(&road, &ego, &[]);
     let acts = finite(&r);
     assert!(r.bound && !r.minimal_risk, "{r:?}");
@@ -513,7 +527,7 @@ fn the_end_of_a_lane_is_a_wall_the_ego_stops_short_of() {
         let slack = 300.0
             - room
             - p.margin
-            - (222.5 + stop_distance(25.0, a.accel, p.response_time, p.ego_brake));
+            - (202.5 + stop_distance(25.0, a.accel, p.response_time, p.ego_brake));
         if a.lane == LaneChoice::Keep && slack.abs() > 0.2 {
             assert_eq!(acts.contains(&a), slack > 0.0, "{a:?}: slack {slack}");
             checked += 1;

@@ -89,7 +89,7 @@ pub fn build_game_holding(
     let merge_speed = match (env, cfg.envelope.as_ref()) {
         (Environment::Highway(road), Some(p)) if road.has_lane_extents() => {
             let others: Vec<&Observed> = vehicles.iter().filter(|v| v.id != me).collect();
-            super::merge::merge_speed(road, mine, &others, p, mine.desired_speed)
+            super::merge::merge_speed(road, mine, &others, p, &cfg.game, mine.desired_speed)
         }
         _ => None,
     };

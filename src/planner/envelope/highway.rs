@@ -65,7 +65,8 @@
 //!
 //! Where a lane ends ahead (a map's on-ramp, [`Highway::lane_end`]), its end is a standing
 //! wall across the lane ([`Rule::LaneEnd`], bound by the ego itself): a fallback that keeps
-//! the lane stops [`LANE_END_ROOM`] plus the margin short of it, and no fallback carries the
+//! the lane stops the room its lane change out of the lane needs ([`lane_end_room`]) plus the
+//! margin short of it, and no fallback carries the
 //! footprint past the end while it overlaps the lane.
 //!
 //! If no action is safe, the restriction is the minimal-risk action alone: the strongest
@@ -152,12 +153,54 @@ struct Other {
     keep_only: bool,
 }
 
-/// Room kept before the end of a lane the ego may have to leave, m: a fallback that keeps the
-/// lane stops this far short of the end (plus the margin), so that a vehicle that had to
-/// stop there can still steer out of the lane from standstill (a car's footprint clears a
-/// lane within about its own length at full lock). A lane change may use that room; the end
-/// itself binds every action.
+/// Least room kept before the end of a lane the ego may have to leave, m: a fallback that keeps
+/// the lane stops this far short of the end (plus the margin), or, in the lane the ego is in,
+/// as far as its lane change out of the lane needs ([`lane_end_room`]), so that a vehicle that
+/// had to stop there can still steer out of the lane. A lane change may use that room; the
+/// end itself binds every action.
 pub const LANE_END_ROOM: f64 = 10.0;
+
+/// A lane change's path is measured at no less than this speed, m/s: at walking pace the lane
+/// driver's path is longer, above it its length hardly depends on the speed (it steers by
+/// distance travelled), so a vehicle that stopped accelerates out along this path.
+pub const MIN_CHANGE_SPEED: f64 = 5.0;
+
+/// The room a keep-lane fallback leaves before the end of the ego's lane, m (without the
+/// margin): the distance along the road the ego's lane change out of it takes (the envelope's
+/// own path, [`lane_change_distances`], measured at no less than [`MIN_CHANGE_SPEED`]) until
+/// its footprint has left the lane, and at least [`LANE_END_ROOM`]. Only [`LANE_END_ROOM`]
+/// where no neighbouring lane goes on past the end.
+pub fn lane_end_room(
+    road: &Highway,
+    game: &GameConfig,
+    state: VehicleState,
+    dims: BoxDims,
+    p: &EnvelopeParams,
+) -> f64 {
+    let f = road.to_frenet(state.x, state.y);
+    let lane = road.lane_of(f.d);
+    let Some(end) = road.lane_end(lane, f.s) else {
+        return LANE_END_ROOM;
+    };
+    let w = road.lane_width();
+    let out = [(lane + 1, LaneChoice::Left), (lane - 1, LaneChoice::Right)]
+        .into_iter()
+        .find(|&(t, _)| road.lane_exists(t, end + 1.0) && road.lane_exists(t, f.s));
+    let Some((_, choice)) = out else {
+        return LANE_END_ROOM;
+    };
+    let edge = if choice == LaneChoice::Left {
+        (lane + 1) as f64 * w
+    } else {
+        lane as f64 * w
+    };
+    let moving = VehicleState {
+        v: state.v.max(MIN_CHANGE_SPEED),
+        ..state
+    };
+    let (_, leave) = lane_change_distances(road, game, moving, dims, choice, p, (edge, edge), 20.0);
+    leave.map_or(LANE_END_ROOM, |d| d.max(LANE_END_ROOM))
+}
 
 /// The deciding vehicle.
 struct Ego<'a> {
@@ -295,6 +338,7 @@ fn other(road: &Highway, ego: &Ego, o: &Observed, p: &EnvelopeParams) -> Option<
 /// that lane. A wall does not move, so the RSS distance to it is the ego's stopping distance.
 fn lane_ends(road: &Highway, ego: &Ego, me: AgentId, p: &EnvelopeParams) -> Vec<Other> {
     let lane = road.lane_of(ego.d0);
+    let mut own_room = None;
     let reach = travel(ego.state.v, p.ego_max_accel, p.response_time, p.ego_brake) + 10.0;
     let w = road.lane_width();
     let mut walls = Vec::new();
@@ -302,10 +346,20 @@ fn lane_ends(road: &Highway, ego: &Ego, me: AgentId, p: &EnvelopeParams) -> Vec<
         let Some(end) = road.lane_end(l, ego.s0) else {
             continue;
         };
-        if end - ego.s0 > reach + 0.5 * ego.dims.length + p.margin {
+        let within_reach = |at: f64| at - ego.s0 <= reach + 0.5 * ego.dims.length + p.margin;
+        // (The room is at most the lookahead of its measurement: 20 s at the change's speed.)
+        if !within_reach(end - 20.0 * ego.state.v.max(MIN_CHANGE_SPEED)) {
             continue;
         }
-        for (at, keep_only) in [(end, false), (end - LANE_END_ROOM, true)] {
+        let room = if l == lane {
+            *own_room.get_or_insert_with(|| lane_end_room(road, ego.game, ego.state, ego.dims, p))
+        } else {
+            LANE_END_ROOM
+        };
+        for (at, keep_only) in [(end, false), (end - room, true)] {
+            if !within_reach(at) {
+                continue;
+            }
             walls.push(Other {
                 id: me,
                 // The wall's footprint starts at `at`: a zero-length body there.
@@ -574,6 +628,64 @@ fn fallback(
         });
     }
     out
+}
+
+/// How far along the road a lane change held at constant speed from `state` has come when it
+/// reaches two lateral lines, m: where the footprint's edge towards the target lane first
+/// crosses `enter` (where a follower of that lane starts to bind, [`unsafe_cut_in`]), and
+/// where its far edge has crossed `leave` (the ego has left its lane). `None` for a line not
+/// crossed within `within` s. The path is the envelope's own (the game's bicycle and lane
+/// driver), whose lateral motion is set by distance travelled more than by time: above
+/// walking pace the distances hardly depend on the speed.
+#[allow(clippy::too_many_arguments)]
+pub fn lane_change_distances(
+    road: &Highway,
+    game: &GameConfig,
+    state: VehicleState,
+    dims: BoxDims,
+    choice: LaneChoice,
+    p: &EnvelopeParams,
+    (enter, leave): (f64, f64),
+    within: f64,
+) -> (Option<f64>, Option<f64>) {
+    let f = road.to_frenet(state.x, state.y);
+    let ego = Ego {
+        road,
+        game,
+        state,
+        d0: f.d,
+        s0: f.s,
+        dims,
+        cap: None,
+    };
+    let h = game.horizon;
+    let dt = h.dt / h.substeps.max(1) as f64;
+    let path = fallback(
+        &ego,
+        &Action {
+            accel: 0.0,
+            lane: choice,
+        },
+        p,
+        dt,
+        within,
+        false,
+    );
+    let left = choice.delta() > 0;
+    let distance_to = |crossed: &dyn Fn(&EgoSample) -> bool| {
+        path.iter().find(|e| crossed(e)).map(|e| e.station - ego.s0)
+    };
+    if left {
+        (
+            distance_to(&|e: &EgoSample| e.lat.1 > enter),
+            distance_to(&|e: &EgoSample| e.lat.0 >= leave),
+        )
+    } else {
+        (
+            distance_to(&|e: &EgoSample| e.lat.0 < enter),
+            distance_to(&|e: &EgoSample| e.lat.1 <= leave),
+        )
+    }
 }
 
 /// The follower in a lane the ego enters, if any, for which the cut-in along the held
