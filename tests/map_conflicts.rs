@@ -439,3 +439,61 @@ mod arbitrary_graphs {
         }
     }
 }
+
+/// OpenDRIVE junction `priority` elements decide the conflicts between the connecting roads
+/// they name, as an explicit relation of the map; the other pairs keep their rules. The
+/// T-junction written here, its stop sign removed (uncontrolled), with the side road's
+/// connecting road 11 stated above the main road's 10 (the opposite of what the rules of the
+/// road give somewhere, so the relation is seen to decide).
+#[test]
+fn opendrive_junction_priorities_decide_the_pairs_they_name() {
+    use pgame::map::opendrive::{self, OpenDriveOptions};
+    let text = read("params/maps/t_junction.xodr");
+    let start = text.find("<signals>").expect("the stop sign");
+    let end = text.find("</signals>").expect("the stop sign") + "</signals>".len();
+    let unsigned = format!("{}{}", &text[..start], &text[end..]);
+    let with_priority = unsigned.replace(
+        "  </junction>",
+        "    <priority high=\"11\" low=\"10\"/>\n    <priority high=\"12\"/>\n  </junction>",
+    );
+    assert_ne!(with_priority, unsigned);
+    let areas_of = |xodr: &str| {
+        let map = opendrive::parse(xodr, &OpenDriveOptions::default()).expect("map");
+        let controls = Controls::from_opendrive(&map);
+        (conflict_areas(&map.graph, &controls).expect("areas"), map)
+    };
+    let (before, _) = areas_of(&unsigned);
+    let (after, map) = areas_of(&with_priority);
+    assert_eq!(
+        map.junctions[0].priorities,
+        vec![("11".to_string(), "10".to_string())],
+        "an element without both attributes states nothing"
+    );
+    let road_of = |id: LaneletId| map.lanes[&id].road.clone();
+    assert_eq!(before.len(), after.len());
+    let (mut named, mut flipped) = (0, 0);
+    for (b, a) in before.iter().zip(&after) {
+        assert_eq!(b.lanelets, a.lanelets);
+        let roads = a.lanelets.map(road_of);
+        match (roads[0].as_str(), roads[1].as_str()) {
+            ("10", "11") | ("11", "10") => {
+                named += 1;
+                let low = a.lanelets[usize::from(roads[1] == "10")];
+                assert_eq!(a.gives_way(low), Some(true), "{a:?}");
+                assert_eq!(a.basis, Basis::MapRelation, "{a:?}");
+                flipped += usize::from(b.gives_way(low) != Some(true));
+            }
+            _ => assert_eq!(b, a, "a pair the priority does not name"),
+        }
+    }
+    assert!(named > 0 && flipped > 0, "{named} named, {flipped} flipped");
+    // A priority naming a road the map does not have is refused, naming the element.
+    let bad = unsigned.replace(
+        "  </junction>",
+        "    <priority high=\"99\" low=\"10\"/>\n  </junction>",
+    );
+    let err = opendrive::parse(&bad, &OpenDriveOptions::default())
+        .expect_err("unknown road")
+        .to_string();
+    assert!(err.contains("priority") && err.contains("99"), "{err}");
+}

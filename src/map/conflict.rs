@@ -81,6 +81,11 @@ pub struct Controls {
     /// CommonRoad's `isLeftOf`). A pair stated both ways is left to the lights (or to the
     /// signs and the rules of the road).
     pub gives_way: HashSet<(LaneletId, LaneletId)>,
+    /// `(a, b)`: traffic on the junction lanelet `a` gives way to traffic on the junction
+    /// lanelet `b` (OpenDRIVE's junction `priority`). Unlike [`Controls::gives_way`] these
+    /// name the lanelets inside the junction, not their approaches, so they do not stand in
+    /// for the approaches' signs: a pair they do not name is decided by those.
+    pub inside_junction: HashSet<(LaneletId, LaneletId)>,
 }
 
 impl Controls {
@@ -174,9 +179,30 @@ impl Controls {
 
     /// The rules an OpenDRIVE map's signals state on the lanelets they apply to: traffic
     /// lights, stop signs (206, R1-1), give-way signs (205, R1-2) and priority-road signs
-    /// (306). Junction priorities (`<priority>`) are not read.
+    /// (306); and its junctions' `<priority>` elements: every lanelet of the connecting road
+    /// `low` gives way to every lanelet of the connecting road `high`, an explicit relation of
+    /// the map like Lanelet2's `right_of_way` ([`Controls::inside_junction`]).
     pub fn from_opendrive(map: &OpenDriveMap) -> Self {
         let mut c = Self::default();
+        let lanelets_of = |road: &str| -> Vec<LaneletId> {
+            let mut ids: Vec<LaneletId> = map
+                .lanes
+                .iter()
+                .filter(|(_, r)| r.road == road)
+                .map(|(&id, _)| id)
+                .collect();
+            ids.sort();
+            ids
+        };
+        for junction in &map.junctions {
+            for (high, low) in &junction.priorities {
+                for a in lanelets_of(low) {
+                    for b in lanelets_of(high) {
+                        c.inside_junction.insert((a, b));
+                    }
+                }
+            }
+        }
         for signal in &map.signals {
             let control = match signal.role {
                 SignalRole::TrafficLight => Some(Control::Signal),
@@ -465,6 +491,15 @@ fn decide(
     approaches: [&Lanelet; 2],
     kind: ConflictKind,
 ) -> (Precedence, Basis) {
+    let [la, lb] = lanelets.map(|l| l.id);
+    match (
+        controls.inside_junction.contains(&(la, lb)),
+        controls.inside_junction.contains(&(lb, la)),
+    ) {
+        (true, false) => return (Precedence::Second, Basis::MapRelation),
+        (false, true) => return (Precedence::First, Basis::MapRelation),
+        _ => {}
+    }
     let [pa, pb] = approaches.map(|l| l.id);
     let posted = [pa, pb].map(|id| controls.posted.get(&id).copied());
     // Relations both ways (Autoware's maps state one per signal phase) leave it to the

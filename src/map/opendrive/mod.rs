@@ -17,7 +17,8 @@
 //! - lane sections, lane `type` (kept: [`DRIVABLE_LANE_TYPES`] unless the options say
 //!   otherwise), lane `link`s, lane `speed` and road `type/speed` (mph, km/h, m/s);
 //! - road `link`s (to roads and junctions, with contact points) and junction `connection`s
-//!   (with `connectingRoad`, or `linkedRoad` for direct junctions) and their `laneLink`s;
+//!   (with `connectingRoad`, or `linkedRoad` for direct junctions) and their `laneLink`s, and
+//!   junction `priority` elements (which connecting road gives way to which);
 //! - `signal`s, with stop lines for traffic lights, stop and give-way signs and stop-line
 //!   markings; the `header`'s `geoReference` and `offset`.
 //!
@@ -141,6 +142,10 @@ pub struct Junction {
     pub id: String,
     pub name: String,
     pub connections: usize,
+    /// Its `<priority>` elements as (high, low): traffic on the connecting road `low` gives
+    /// way to traffic on the connecting road `high` (file ids). An element without both
+    /// attributes states nothing and is left out.
+    pub priorities: Vec<(String, String)>,
 }
 
 /// What a signal asks of traffic, as far as a stop line is concerned.
@@ -1095,10 +1100,21 @@ pub fn parse(text: &str, options: &OpenDriveOptions) -> Result<OpenDriveMap, Rea
                 touches.push((a, inc_end, b, cp));
             }
         }
+        let mut priorities = Vec::new();
+        for pr in children(j, "priority") {
+            let (Some(high), Some(low)) = (pr.attribute("high"), pr.attribute("low")) else {
+                continue;
+            };
+            for id in [high, low] {
+                road_index(id, pr)?;
+            }
+            priorities.push((high.trim().to_string(), low.trim().to_string()));
+        }
         junctions.push(Junction {
             id: jid.to_string(),
             name: j.attribute("name").unwrap_or("").to_string(),
             connections: count,
+            priorities,
         });
     }
     let mut seen = BTreeSet::new();
