@@ -387,6 +387,26 @@ def paper_highway_xodr():
     return xodr_text("paper_highway", [road], [])
 
 
+def paper_curved_xodr():
+    """Scenario 4's road: one road whose reference line is the left edge, (0, 15) along +x for
+    60 m, then an arc curving left on a radius of 500 - 15 = 485 m for 1455 m (the right
+    edge's 1500 m on 500 m); lanes -1 (the leftmost, lanelets 3xx) to -3 (the rightmost, 1xx),
+    5 m; lane sections where the lanelets of paper_curved break (the right edge's 0, 60, 160,
+    ..., 1560 m)."""
+    w, straight_len, r, arc_len = 5.0, 60.0, 500.0, 1500.0
+    r_ref = r - 3 * w
+    scale = r_ref / r
+    starts = [0.0, straight_len] + [straight_len + 100.0 * k * scale for k in range(1, 15)]
+    sections = []
+    for j, s0 in enumerate(starts):
+        right = [(-k, w, 130, -k if j > 0 else None, -k if j < len(starts) - 1 else None)
+                 for k in (1, 2, 3)]
+        sections.append((s0, [], right))
+    road = XRoad(1, [(0.0, 3 * w, 0.0, straight_len, 0.0),
+                     (straight_len, 3 * w, 0.0, arc_len * scale, 1.0 / r_ref)], sections)
+    return xodr_text("paper_curved", [road], [])
+
+
 def t_junction_xodr():
     """The T-junction: arms 1 (west), 2 (east) and 3 (south, the side road, with a stop sign
     at its end), each one lane each way about its reference line; junction 100 of connecting
@@ -751,7 +771,8 @@ def main():
         write_lanelet2(m, os.path.join(out_dir, m.name + ".osm"))
         write_commonroad(m, os.path.join(out_dir, m.name + ".xml"))
         print("%s: %d lanelets" % (m.name, len(m.lanelets)))
-    for name, make in (("paper_highway", paper_highway_xodr), ("t_junction", t_junction_xodr)):
+    for name, make in (("paper_highway", paper_highway_xodr), ("paper_curved", paper_curved_xodr),
+                       ("t_junction", t_junction_xodr)):
         with open(os.path.join(out_dir, name + ".xodr"), "w") as f:
             f.write(make())
         print("%s.xodr" % name)

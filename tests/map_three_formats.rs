@@ -1,10 +1,10 @@
-//! One road, three formats: the paper's highway and the T-junction written in OpenDRIVE
-//! (`params/maps/*.xodr`, by `scripts/gen_maps.py` from the same parameters as the lanelets,
-//! not from them) read by the OpenDRIVE reader give the lane graph the CommonRoad and Lanelet2
-//! files give: OpenDRIVE's lanelets carry the reader's own ids (road, section, lane), so each is
-//! matched to the CommonRoad lanelet whose centreline starts and ends where its does, and then
-//! centrelines, widths, lengths, speed limits, stop lines, successors, predecessors and
-//! neighbours must agree.
+//! One road, three formats: the paper's highway, scenario 4's curved road and the T-junction
+//! written in OpenDRIVE (`params/maps/*.xodr`, by `scripts/gen_maps.py` from the same
+//! parameters as the lanelets, not from them) read by the OpenDRIVE reader give the lane graph
+//! the CommonRoad and Lanelet2 files give: OpenDRIVE's lanelets carry the reader's own ids
+//! (road, section, lane), so each is matched to the CommonRoad lanelet whose centreline starts
+//! and ends where its does, and then centrelines, widths, lengths, speed limits, stop lines,
+//! successors, predecessors and neighbours must agree.
 
 use pgame::map::opendrive::{self, OpenDriveOptions};
 use pgame::map::{commonroad, LaneGraph, LaneletId};
@@ -108,6 +108,13 @@ fn same_graph(name: &str) {
 #[test]
 fn the_paper_highway_reads_the_same_in_opendrive() {
     same_graph("paper_highway");
+}
+
+/// Scenario 4's curved road: an OpenDRIVE line and arc against the CommonRoad file's 5 m
+/// chords of the same curve.
+#[test]
+fn the_paper_curved_road_reads_the_same_in_opendrive() {
+    same_graph("paper_curved");
 }
 
 #[test]

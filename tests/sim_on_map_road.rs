@@ -1,7 +1,7 @@
 //! The paper's lane-change scenarios on the lane-graph version of its highway
 //! (`params/maps/paper_highway.osm` read, routed and fitted as a corridor, `road: highway:
 //! map:`) run exactly as on the highway the simulator draws: every vehicle's every logged
-//! state is the same.
+//! state is the same; scenario 4 runs on its road's OpenDRIVE file as on its Lanelet2 file.
 
 use pgame::game::AgentId;
 use pgame::sim::scenario::RunOptions;
@@ -123,4 +123,29 @@ fn lane_extents_round_trip_through_a_scenario_file() {
     assert_eq!(road.lane_end(2, -1e9), Some(900.0));
     assert!(road.lane_exists(1, 1e9) && !road.lane_exists(1, 10.0));
     assert_eq!(road.lane_end(1, 500.0), None);
+}
+
+/// Scenario 4's road in OpenDRIVE (`paper_curved.xodr`: a line and an arc) drives scenario 4
+/// as its Lanelet2 file (5 m chords of the same curve) does: the same lane change at the same
+/// time, the same collisions, lanes and summary; every logged position within 2 cm.
+#[test]
+fn scenario_4_on_the_opendrive_road_runs_as_on_the_lanelet2_road() {
+    let path = dir().join("lane_change_4_map.yaml");
+    let text = std::fs::read_to_string(&path).expect("scenario text");
+    assert!(text.contains("paper_curved.osm"));
+    let osm = Scenario::parse_in(&text, Some(&dir())).expect("map scenario");
+    let xodr_text = text.replace("paper_curved.osm", "paper_curved.xodr");
+    let xodr = Scenario::parse_in(&xodr_text, Some(&dir())).expect("OpenDRIVE scenario");
+    let (a, b) = (run(&osm), run(&xodr));
+    let (sa, sb) = (a.summary(), b.summary());
+    assert_eq!(format!("{sa:?}"), format!("{sb:?}"));
+    assert_eq!(sa.ego_lane_changes.len(), 1, "{:?}", sa.ego_lane_changes);
+    for id in a.ids() {
+        let (ta, tb) = (a.track(id), b.track(id));
+        assert_eq!(ta.len(), tb.len());
+        for ((t, ra), (_, rb)) in ta.iter().zip(&tb) {
+            let gap = (ra.x - rb.x).hypot(ra.y - rb.y);
+            assert!(gap < 0.02, "vehicle {id:?} at {t} s: {gap} m apart");
+        }
+    }
 }
