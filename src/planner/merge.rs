@@ -22,7 +22,7 @@
 //! [`lane_change_distances`]). Each with its margin.
 //!
 //! For each gap the search finds the earliest time at which the ego can be inside it,
-//! arriving at the gap's speed with accelerations within [`LINE_UP_ACCEL`] ([`reach`]), early
+//! arriving at the gap's speed with accelerations within `LINE_UP_ACCEL` (`reach`), early
 //! enough that the change is over before the ego's front passes the end. Of the gaps, the
 //! ego takes the one it reaches soonest and aims at the average speed that brings it there
 //! then (the gap's speed once it is inside). A gap that comes from behind is therefore

@@ -632,7 +632,7 @@ fn fallback(
 
 /// How far along the road a lane change held at constant speed from `state` has come when it
 /// reaches two lateral lines, m: where the footprint's edge towards the target lane first
-/// crosses `enter` (where a follower of that lane starts to bind, [`unsafe_cut_in`]), and
+/// crosses `enter` (where a follower of that lane starts to bind, the envelope's cut-in rule), and
 /// where its far edge has crossed `leave` (the ego has left its lane). `None` for a line not
 /// crossed within `within` s. The path is the envelope's own (the game's bicycle and lane
 /// driver), whose lateral motion is set by distance travelled more than by time: above
