@@ -12,7 +12,7 @@
 //!   the junction (the same start and the same stations), so that a vehicle on one follows a
 //!   vehicle on another as on the paper's intersection.
 //! - Each route's centreline is fitted by circular arcs that end on it (the corridor's fit,
-//!   [`super::corridor`]) until the path is within [`FIT_TOLERANCE`] of it.
+//!   `map::corridor`) until the path is within [`FIT_TOLERANCE`] of it.
 //! - Two routes are in conflict where their paths come within `conflict_distance` (as on the
 //!   paper's intersection); the map says who gives way where a lanelet of one meets a
 //!   lanelet of the other in a conflict area with a rule ([`ConflictArea::gives_way`]). Pairs

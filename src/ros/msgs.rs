@@ -343,7 +343,7 @@ pub struct PlannerStatus {
     /// Beliefs about the other vehicles in the scene (empty without intentions).
     pub beliefs: Vec<VehicleBelief>,
     pub predictions: Vec<PredictedTrajectory>,
-    /// The inputs the decision was taken from: "ego: <type> on <topic>; objects: ...; <reliability>".
+    /// The inputs the decision was taken from: `"ego: <type> on <topic>; objects: ...; <reliability>"`.
     pub inputs: String,
     /// Sim time: the inputs whose sample of this instant had not come when the bounded wait
     /// ended (`"ego"`, `"objects"`); empty when all came.

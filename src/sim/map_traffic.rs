@@ -11,7 +11,7 @@
 //! and only where the map has the lane (a vehicle is placed where a lanelet of the carriageway
 //! lies under its centre, driving its direction).
 //!
-//! The planner's road follows the map's edge to [`MAX_FIT_ERROR`], so a route ends where the
+//! The planner's road follows the map's edge to `MAX_FIT_ERROR`, so a route ends where the
 //! carriageway bends more tightly than that; lanes that start or end along it (an on-ramp's
 //! acceleration lane, a lane drop on the right) are the road's lane extents, which the
 //! planner, the envelope and the IDM/MOBIL drivers treat as the end of the lane.

@@ -5,7 +5,7 @@
 //!   integration step (default 0.05 s), letting every behaviour decide every decision period
 //!   (default 0.5 s) from the same snapshot (receding horizon), and detects collisions between
 //!   oriented boxes.
-//! - [`planner::plan`] is "decide for one vehicle": build the game from its point of view,
+//! - [`crate::planner::build::plan`] is "decide for one vehicle": build the game from its point of view,
 //!   solve, take its own component. The `ne` behaviour and the ROS planner node both use it.
 //! - [`Behaviour::Replay`] drives a vehicle along a given trajectory ([`replay`]): recorded
 //!   traffic that does not react, and [`replay::tracks_from_log`] records a run's for it.

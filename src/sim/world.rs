@@ -516,7 +516,7 @@ impl World {
     /// started from its stitched state ([`crate::planner::stitch`]; the game was built,
     /// and its safety envelope applied, from the measured state), and, with a command plant
     /// the simulator tracks for, its own strategy set restricted by the lane change it has
-    /// in progress ([`LaneChangeHold::restrict`], the planner side remembering the change
+    /// in progress ([`crate::planner::manoeuvre::LaneChangeHold::restrict`], the planner side remembering the change
     /// from decision to decision as the ROS planner node does). `None`: nothing changed.
     pub fn shape_ego_game(&self, id: AgentId, game: &Game) -> Result<Option<Game>, PlanError> {
         if id != self.ego {

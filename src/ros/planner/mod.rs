@@ -1,6 +1,6 @@
 //! The planner node's adaptation of the library's ego planner to ROS: parameters
-//! ([`params`]), messages to the planner's scene and back, and the status of each decision
-//! ([`status`]). Every decision and command comes from the library
+//! (`params`), messages to the planner's scene and back, and the status of each decision
+//! (`status`). Every decision and command comes from the library
 //! ([`crate::planner::ego::EgoPlanner`], [`crate::planner::decider::Decider`],
 //! [`crate::planner::command::CommandShaper`]); the node (`planner_node`) only moves
 //! messages and keeps time.
