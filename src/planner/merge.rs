@@ -30,7 +30,7 @@
 //! envelope's room), where a later gap can still be taken.
 
 use super::envelope::highway::{
-    lane_change_distances, rss_longitudinal_distance, LANE_END_ROOM, MIN_CHANGE_SPEED,
+    lane_change_distances, rss_longitudinal_distance, way_out, LANE_END_ROOM, MIN_CHANGE_SPEED,
 };
 use super::envelope::EnvelopeParams;
 use super::scene::Observed;
@@ -89,9 +89,8 @@ pub fn merge_speed(
     if end - f.s > lookahead {
         return None;
     }
-    let (target, choice) = [(lane + 1, LaneChoice::Left), (lane - 1, LaneChoice::Right)]
-        .into_iter()
-        .find(|&(t, _)| road.lane_exists(t, end + 1.0) && road.lane_exists(t, f.s))?;
+    let choice = way_out(road, lane, f.s, end)?;
+    let target = lane + choice.delta();
     let w = road.lane_width();
     let (lo, hi) = (target as f64 * w, (target + 1) as f64 * w);
     let mut cars: Vec<Car> = others

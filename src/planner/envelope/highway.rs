@@ -183,10 +183,7 @@ pub fn lane_end_room(
         return LANE_END_ROOM;
     };
     let w = road.lane_width();
-    let out = [(lane + 1, LaneChoice::Left), (lane - 1, LaneChoice::Right)]
-        .into_iter()
-        .find(|&(t, _)| road.lane_exists(t, end + 1.0) && road.lane_exists(t, f.s));
-    let Some((_, choice)) = out else {
+    let Some(choice) = way_out(road, lane, f.s, end) else {
         return LANE_END_ROOM;
     };
     let edge = if choice == LaneChoice::Left {
@@ -202,6 +199,15 @@ pub fn lane_end_room(
     leave.map_or(LANE_END_ROOM, |d| d.max(LANE_END_ROOM))
 }
 
+/// The change out of `lane` (which ends at `end`) into the neighbouring lane that exists at
+/// station `s` and goes on past the end: left if that lane does, else right; None if neither.
+pub fn way_out(road: &Highway, lane: i64, s: f64, end: f64) -> Option<LaneChoice> {
+    [LaneChoice::Left, LaneChoice::Right].into_iter().find(|c| {
+        let target = lane + c.delta();
+        road.lane_exists(target, end + 1.0) && road.lane_exists(target, s)
+    })
+}
+
 /// The deciding vehicle.
 struct Ego<'a> {
     road: &'a Highway,
@@ -211,6 +217,27 @@ struct Ego<'a> {
     s0: f64,
     dims: BoxDims,
     cap: Option<f64>,
+}
+
+impl<'a> Ego<'a> {
+    fn new(
+        road: &'a Highway,
+        game: &'a GameConfig,
+        state: VehicleState,
+        dims: BoxDims,
+        cap: Option<f64>,
+    ) -> Self {
+        let f = road.to_frenet(state.x, state.y);
+        Self {
+            road,
+            game,
+            state,
+            d0: f.d,
+            s0: f.s,
+            dims,
+            cap,
+        }
+    }
 }
 
 /// Restricts `me`'s strategy set on a highway (see the module documentation).
@@ -225,16 +252,8 @@ pub fn restrict(
     let Kinematics::Highway(state) = me.kinematics else {
         return Restriction::unrestricted(space.clone());
     };
-    let f = road.to_frenet(state.x, state.y);
-    let ego = Ego {
-        road,
-        game,
-        state,
-        d0: f.d,
-        s0: f.s,
-        dims: me.dims,
-        cap: game.saturate_at_desired.then_some(me.desired_speed),
-    };
+    let cap = game.saturate_at_desired.then_some(me.desired_speed);
+    let ego = Ego::new(road, game, state, me.dims, cap);
     let mut scene: Vec<Other> = others
         .iter()
         .filter_map(|o| other(road, &ego, o, params))
@@ -648,16 +667,7 @@ pub fn lane_change_distances(
     (enter, leave): (f64, f64),
     within: f64,
 ) -> (Option<f64>, Option<f64>) {
-    let f = road.to_frenet(state.x, state.y);
-    let ego = Ego {
-        road,
-        game,
-        state,
-        d0: f.d,
-        s0: f.s,
-        dims,
-        cap: None,
-    };
+    let ego = Ego::new(road, game, state, dims, None);
     let h = game.horizon;
     let dt = h.dt / h.substeps.max(1) as f64;
     let path = fallback(
