@@ -485,6 +485,20 @@ fn turn_of(l: &Lanelet) -> f64 {
     wrap_angle(l.centre.heading_at(l.length()) - l.centre.heading_at(0.0))
 }
 
+/// Who goes first between `a` and `b` by a map's give-way relation `(yields, to)`: None
+/// when it states neither way or both.
+fn stated(
+    relation: &HashSet<(LaneletId, LaneletId)>,
+    a: LaneletId,
+    b: LaneletId,
+) -> Option<Precedence> {
+    match (relation.contains(&(a, b)), relation.contains(&(b, a))) {
+        (true, false) => Some(Precedence::Second),
+        (false, true) => Some(Precedence::First),
+        _ => None,
+    }
+}
+
 fn decide(
     controls: &Controls,
     lanelets: [&Lanelet; 2],
@@ -492,25 +506,15 @@ fn decide(
     kind: ConflictKind,
 ) -> (Precedence, Basis) {
     let [la, lb] = lanelets.map(|l| l.id);
-    match (
-        controls.inside_junction.contains(&(la, lb)),
-        controls.inside_junction.contains(&(lb, la)),
-    ) {
-        (true, false) => return (Precedence::Second, Basis::MapRelation),
-        (false, true) => return (Precedence::First, Basis::MapRelation),
-        _ => {}
+    if let Some(p) = stated(&controls.inside_junction, la, lb) {
+        return (p, Basis::MapRelation);
     }
     let [pa, pb] = approaches.map(|l| l.id);
     let posted = [pa, pb].map(|id| controls.posted.get(&id).copied());
     // Relations both ways (Autoware's maps state one per signal phase) leave it to the
     // lights, or else to the signs and rules below.
-    match (
-        controls.gives_way.contains(&(pa, pb)),
-        controls.gives_way.contains(&(pb, pa)),
-    ) {
-        (true, false) => return (Precedence::Second, Basis::MapRelation),
-        (false, true) => return (Precedence::First, Basis::MapRelation),
-        _ => {}
+    if let Some(p) = stated(&controls.gives_way, pa, pb) {
+        return (p, Basis::MapRelation);
     }
     if posted.contains(&Some(Control::Signal)) {
         return (Precedence::Signal, Basis::Signal);

@@ -265,6 +265,12 @@ mod tests {
             .unwrap()
     }
 
+    /// `merge_speed` with the highway envelope and the default game.
+    fn speed(road: &Highway, me: &Observed, others: &[&Observed], desired: f64) -> Option<f64> {
+        let p = EnvelopeParams::highway();
+        merge_speed(road, me, others, &p, &GameConfig::default(), desired)
+    }
+
     fn car(id: u32, s: f64, lane: i64, v: f64) -> Observed {
         Observed {
             id: AgentId(id),
@@ -285,20 +291,9 @@ mod tests {
 
     #[test]
     fn no_lane_end_ahead_no_merge_speed() {
-        let p = EnvelopeParams::highway();
         let r = road();
         // In lane 1 (which goes on), and in lane 0 far from its end.
-        assert_eq!(
-            merge_speed(
-                &r,
-                &car(0, 300.0, 1, 25.0),
-                &[],
-                &p,
-                &GameConfig::default(),
-                30.0
-            ),
-            None
-        );
+        assert_eq!(speed(&r, &car(0, 300.0, 1, 25.0), &[], 30.0), None);
         let far = Highway::straight(3, 4.0, 5000.0)
             .unwrap()
             .with_lane_extents(&[LaneExtent {
@@ -307,101 +302,56 @@ mod tests {
                 to: 3000.0,
             }])
             .unwrap();
-        assert_eq!(
-            merge_speed(
-                &far,
-                &car(0, 100.0, 0, 25.0),
-                &[],
-                &p,
-                &GameConfig::default(),
-                30.0
-            ),
-            None
-        );
+        assert_eq!(speed(&far, &car(0, 100.0, 0, 25.0), &[], 30.0), None);
     }
 
     #[test]
     fn an_empty_target_lane_keeps_the_desired_speed() {
-        let p = EnvelopeParams::highway();
-        let v = merge_speed(
-            &road(),
-            &car(0, 200.0, 0, 20.0),
-            &[],
-            &p,
-            &GameConfig::default(),
-            30.0,
-        );
+        let v = speed(&road(), &car(0, 200.0, 0, 20.0), &[], 30.0);
         assert_eq!(v, Some(30.0));
     }
 
     #[test]
     fn the_ego_drops_back_behind_a_car_beside_it_into_the_gap_behind() {
-        let p = EnvelopeParams::highway();
         // A car beside the ego at the same speed, the next one 150 m behind: no room ahead
         // of the car beside before the lane's end is reached (it sits 10 m ahead), so the
         // ego aims below the car's speed to fall in behind it.
         let others = [car(1, 210.0, 1, 25.0), car(2, 60.0, 1, 25.0)];
         let refs: Vec<&Observed> = others.iter().collect();
-        let v = merge_speed(
-            &road(),
-            &car(0, 200.0, 0, 25.0),
-            &refs,
-            &p,
-            &GameConfig::default(),
-            30.0,
-        )
-        .unwrap();
+        let v = speed(&road(), &car(0, 200.0, 0, 25.0), &refs, 30.0).unwrap();
         assert!(v < 25.0, "{v}");
         // With the car beside 60 m behind instead and nothing ahead, the gap ahead of it is
         // taken: the ego keeps its speed or gains.
         let others = [car(1, 140.0, 1, 25.0)];
         let refs: Vec<&Observed> = others.iter().collect();
-        let v = merge_speed(
-            &road(),
-            &car(0, 200.0, 0, 25.0),
-            &refs,
-            &p,
-            &GameConfig::default(),
-            30.0,
-        )
-        .unwrap();
+        let v = speed(&road(), &car(0, 200.0, 0, 25.0), &refs, 30.0).unwrap();
         assert!(v >= 25.0, "{v}");
     }
 
     #[test]
     fn with_no_gap_before_the_end_the_ego_slows_to_stop() {
-        let p = EnvelopeParams::highway();
         // A platoon 30 m apart beside and around the ego: no slot fits anywhere.
         let others: Vec<Observed> = (0..20)
             .map(|k| car(k + 1, -200.0 + 30.0 * k as f64, 1, 25.0))
             .collect();
         let refs: Vec<&Observed> = others.iter().collect();
-        let v = merge_speed(
-            &road(),
-            &car(0, 300.0, 0, 25.0),
-            &refs,
-            &p,
-            &GameConfig::default(),
-            30.0,
-        );
+        let v = speed(&road(), &car(0, 300.0, 0, 25.0), &refs, 30.0);
         assert_eq!(v, Some(MIN_SPEED));
     }
 
     #[test]
     fn a_gap_that_comes_from_behind_is_waited_for() {
-        let p = EnvelopeParams::highway();
-        let g = GameConfig::default();
         // The ego at 17 m/s, a car 60 m behind it in the target lane at 30 m/s and nothing
         // else: getting ahead of that car would take the ego past the lane's end, so it slows
         // and lets the car pass, to merge behind it.
         let others = [car(1, 140.0, 1, 30.0)];
         let refs: Vec<&Observed> = others.iter().collect();
-        let v = merge_speed(&road(), &car(0, 200.0, 0, 17.0), &refs, &p, &g, 30.0).unwrap();
+        let v = speed(&road(), &car(0, 200.0, 0, 17.0), &refs, 30.0).unwrap();
         assert!(v < 17.0, "{v}");
         // The same car 300 m behind: the ego goes ahead of it at its desired speed.
         let others = [car(1, -100.0, 1, 30.0)];
         let refs: Vec<&Observed> = others.iter().collect();
-        let v = merge_speed(&road(), &car(0, 200.0, 0, 17.0), &refs, &p, &g, 30.0).unwrap();
+        let v = speed(&road(), &car(0, 200.0, 0, 17.0), &refs, 30.0).unwrap();
         assert!(v >= 17.0, "{v}");
     }
 
@@ -421,7 +371,7 @@ mod tests {
         for behind in (10..=200).step_by(5) {
             let others = [car(1, 200.0 - behind as f64, 1, 25.0)];
             let refs: Vec<&Observed> = others.iter().collect();
-            let v = merge_speed(&r, &ego, &refs, &p, &g, 25.0).unwrap();
+            let v = speed(&r, &ego, &refs, 25.0).unwrap();
             if (v - 25.0).abs() > 1e-9 {
                 outside += 1;
                 continue;
