@@ -58,6 +58,7 @@ class Map:
         self.description = description
         self.lanelets = []
         self.right_of_way = []  # (id, right_of_way ids, yield ids, stop line, sign pos, sign)
+        self.all_way_stop = []  # (id, yield ids, stop line per lanelet, sign pos per lanelet)
         self.intersections = []  # list of incomings: (incoming ids, right, straight, left)
 
     def add(self, lanelet):
@@ -105,6 +106,55 @@ def arc(cx, cy, r, a0, a1, n=16):
 
 def straight(p, q, n=1):
     return [(p[0] + (q[0] - p[0]) * k / n, p[1] + (q[1] - p[1]) * k / n) for k in range(n + 1)]
+
+
+# --- paper_intersection ------------------------------------------------------------------
+def paper_intersection():
+    """The paper's 4-way intersection (section V-B, `road::Intersection::new`) as a lane graph:
+    one 4 m lane each way on every arm, a 2w x 2w box centred at the origin, turns of radius
+    w/2 (right) and 3w/2 (left) along their centrelines, 40 m of approach and exit."""
+    w, far = 4.0, 44.0
+    m = Map("paper_intersection", ["urban", "intersection", "turn_left", "turn_right"],
+            "The paper's 4-way intersection: one 4 m lane each way on every arm, the box "
+            "x, y in [-4, 4] centred at the origin, arms from 4 m to 44 m from the centre. "
+            "Arms k = 1 (south), 2 (east), 3 (north), 4 (west), each the south arm turned by "
+            "(k - 1) quarter turns: 100 k + 1 incoming, + 3 outgoing; in the box 100 k + 11 "
+            "straight on, + 21 the left turn (centreline radius 6 m about the far corner), "
+            "+ 22 the right turn (centreline radius 2 m about the near corner, whose inner "
+            "bound is that corner: written as a 5 cm spike out of it and back). An all-way "
+            "stop on every approach: no approach has priority, the vehicles settle the order "
+            "among themselves (first to arrive, first to go), as on the paper's intersection. "
+            "30 km/h.")
+    h = math.pi / 2
+
+    def turned(points, k):
+        c, s_ = [(1, 0), (0, 1), (-1, 0), (0, -1)][k]
+        return [(c * x - s_ * y, s_ * x + c * y) for x, y in points]
+
+    stops, signs, incoming = [], [], []
+    for k in range(4):
+        base = 100 * (k + 1)
+        add = lambda lid, left, right, kind="road", cr="urban", marks=("dashed", "solid"): m.add(
+            Lanelet(lid, turned(left, k), turned(right, k), kind, 30, left_marking=marks[0],
+                    right_marking=marks[1], cr_type=cr))
+        # Incoming (northbound on the south arm, x in [0, w]), outgoing (southbound).
+        add(base + 1, straight((0, -far), (0, -w), 8), straight((w, -far), (w, -w), 8))
+        add(base + 3, straight((0, -w), (0, -far), 8), straight((-w, -w), (-w, -far), 8))
+        inside = dict(cr="intersection", marks=("no_marking", "no_marking"))
+        add(base + 11, straight((0, -w), (0, w), 8), straight((w, -w), (w, w), 8), **inside)
+        # Left turn into the west arm's outgoing lane (y in [0, w], westbound), about (-w, -w).
+        add(base + 21, arc(-w, -w, w, 0, h), arc(-w, -w, 2 * w, 0, h), **inside)
+        # Right turn into the east arm's outgoing lane (y in [-w, 0], eastbound), about (w, -w).
+        d = 0.05 / math.sqrt(2.0)
+        add(base + 22, arc(w, -w, w, math.pi, h),
+            [(w, -w), (w - d, -w + d), (w, -w)], **inside)
+        stops.append(tuple(turned([(0.0, -w), (w, -w)], k)))
+        signs.append(turned([(w + 1.0, -w - 1.0)], k)[0])
+        incoming.append(base + 1)
+        m.lanelets[-5].stop_line = stops[-1]
+    m.all_way_stop.append({"id": 9001, "yield": incoming, "stop_lines": stops,
+                           "sign_pos": signs, "sign": "de206"})
+    return m
 
 
 # --- paper_highway -----------------------------------------------------------------------
@@ -632,6 +682,18 @@ def write_lanelet2(m, path):
                                         ("type", "regulatory_element")]))
         for lid in r["right_of_way"] + r["yield"]:
             regs_of.setdefault(lid, []).append(r["id"])
+    for r in m.all_way_stop:
+        members = []
+        for lid, line, (sx, sy) in zip(r["yield"], r["stop_lines"], r["sign_pos"]):
+            stop = way(list(line), [("type", "stop_line")])
+            sign = way([(sx, sy), (sx + 0.6, sy)],
+                       [("type", "traffic_sign"), ("subtype", r["sign"])])
+            members += [("relation", lid, "yield"), ("way", stop, "ref_line"),
+                        ("way", sign, "refers")]
+        regs.append((r["id"], members, [("subtype", "all_way_stop"),
+                                        ("type", "regulatory_element")]))
+        for lid in r["yield"]:
+            regs_of.setdefault(lid, []).append(r["id"])
     for ll in m.lanelets:
         left = way(ll.left, bound_tags(ll.left_marking))
         right = way(ll.right, bound_tags(ll.right_marking))
@@ -765,11 +827,14 @@ def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "params", "maps")
     os.makedirs(out_dir, exist_ok=True)
-    for make in (paper_highway, paper_curved, motorway_ramps, t_junction, four_arm, roundabout):
+    for make in (paper_highway, paper_curved, motorway_ramps, t_junction, four_arm, roundabout,
+                 paper_intersection):
         m = make()
         m.derive_topology()
         write_lanelet2(m, os.path.join(out_dir, m.name + ".osm"))
-        write_commonroad(m, os.path.join(out_dir, m.name + ".xml"))
+        # CommonRoad 2020a has no all-way stop sign: the paper's intersection is Lanelet2 only.
+        if not m.all_way_stop:
+            write_commonroad(m, os.path.join(out_dir, m.name + ".xml"))
         print("%s: %d lanelets" % (m.name, len(m.lanelets)))
     for name, make in (("paper_highway", paper_highway_xodr), ("paper_curved", paper_curved_xodr),
                        ("t_junction", t_junction_xodr)):

@@ -88,6 +88,8 @@ pub enum GeometryError {
     NoSegments,
     #[error("unknown route '{0}'")]
     UnknownRoute(String),
+    #[error("route name '{0}' is empty or given to two routes")]
+    DuplicateRoute(String),
 }
 
 /// Why a solver could not produce an answer.

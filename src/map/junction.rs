@@ -442,6 +442,78 @@ fn build(
     })
 }
 
+/// Most a route's first heading may be from a compass direction, or its turn from a quarter
+/// turn (or none), to be named by [`compass_names`], rad (30 degrees).
+const COMPASS_TOLERANCE: f64 = std::f64::consts::PI / 6.0;
+
+/// Names of a junction's routes by the side they come from and their turn, as the paper's
+/// intersection names its routes (`south_straight`, `east_left`, ...), for
+/// [`Intersection::with_route_names`]: a scenario written for the paper's intersection then
+/// runs on a map's junction. The side is the one a route's first heading points away from
+/// (north-bound: `south`; +y is north); the turn its heading change to its end: within 30
+/// degrees of none `straight`, of a quarter turn counter-clockwise `left`, clockwise `right`.
+/// Refuses a route that fits none of them, or two routes given one name (two lanes on an
+/// approach), naming them.
+pub fn compass_names(ix: &Intersection) -> Result<Vec<String>, CompassError> {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let near = |a: f64, b: f64| crate::road::geometry::wrap_angle(a - b).abs() <= COMPASS_TOLERANCE;
+    let mut names: Vec<String> = Vec::with_capacity(ix.routes().len());
+    for r in ix.routes() {
+        let h0 = r.path.pose(0.0).heading;
+        let h1 = r.path.pose(r.path.length()).heading;
+        let side = [
+            (FRAC_PI_2, "south"),
+            (0.0, "west"),
+            (-FRAC_PI_2, "north"),
+            (PI, "east"),
+        ]
+        .into_iter()
+        .find(|(h, _)| near(h0, *h))
+        .map(|(_, n)| n);
+        let turn = [
+            (0.0, "straight"),
+            (FRAC_PI_2, "left"),
+            (-FRAC_PI_2, "right"),
+        ]
+        .into_iter()
+        .find(|(t, _)| near(h1 - h0, *t))
+        .map(|(_, n)| n);
+        let (Some(side), Some(turn)) = (side, turn) else {
+            return Err(CompassError::NoCompassName {
+                route: r.name(),
+                heading_deg: h0.to_degrees(),
+                turn_deg: crate::road::geometry::wrap_angle(h1 - h0).to_degrees(),
+            });
+        };
+        let name = format!("{side}_{turn}");
+        if let Some(k) = names.iter().position(|n| *n == name) {
+            return Err(CompassError::SameName {
+                name,
+                routes: [ix.routes()[k].name(), r.name()],
+            });
+        }
+        names.push(name);
+    }
+    Ok(names)
+}
+
+/// Why a junction's routes have no compass names.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CompassError {
+    #[error(
+        "route {route} starts at heading {heading_deg:.1} deg and turns by {turn_deg:.1} deg: \
+         no side and turn within 30 deg"
+    )]
+    NoCompassName {
+        route: String,
+        heading_deg: f64,
+        turn_deg: f64,
+    },
+    #[error("routes {} and {} would both be {name}", routes[0], routes[1])]
+    SameName { name: String, routes: [String; 2] },
+}
+
 fn bad_line() -> GeometryError {
     GeometryError::BadParameter {
         field: "route centreline",

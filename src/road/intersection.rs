@@ -355,6 +355,31 @@ impl Intersection {
         self
     }
 
+    /// The same intersection with its routes renamed, `names[i]` for route `i` (e.g. a map
+    /// junction's routes by compass side and turn, [`crate::map::junction::compass_names`],
+    /// so that a scenario written for the paper's intersection names them). Geometry,
+    /// conflicts and rules are unchanged. Refuses a list of another length, an empty name or a
+    /// name given twice.
+    pub fn with_route_names(mut self, names: &[String]) -> Result<Self, GeometryError> {
+        if names.len() != self.routes.len() {
+            return Err(GeometryError::BadParameter {
+                field: "routes.names",
+                expected: "one name per route",
+                value: names.len() as f64,
+            });
+        }
+        let mut seen = std::collections::HashSet::new();
+        for n in names {
+            if n.is_empty() || !seen.insert(n.as_str()) {
+                return Err(GeometryError::DuplicateRoute(n.clone()));
+            }
+        }
+        for (r, n) in self.routes.iter_mut().zip(names) {
+            Arc::make_mut(r).name = n.clone();
+        }
+        Ok(self)
+    }
+
     /// Whether a vehicle on `a` must give way to one on `b` (Some(false): `b` gives way to
     /// it; None: the junction has no rule for them).
     pub fn gives_way(&self, a: &Route, b: &Route) -> Option<bool> {

@@ -199,6 +199,14 @@ pub struct IntersectionSpec {
     pub exit_length: f64,
     /// Centre-line distance below which two routes conflict, m.
     pub conflict_distance: f64,
+    /// The intersection as a junction of a map instead: [`Scenario::parse_in`] reads the map
+    /// and lays its routes out ([`crate::map::junction`]) with `approach_length`,
+    /// `exit_length` and `conflict_distance`; the lane width is the map's (leave it out).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub map: Option<JunctionMapSpec>,
+    /// The junction the map gave ([`Scenario::read_map_file`]); not written to files.
+    #[serde(skip)]
+    pub resolved: Option<Arc<Intersection>>,
 }
 
 impl Default for IntersectionSpec {
@@ -208,8 +216,102 @@ impl Default for IntersectionSpec {
             approach_length: 40.0,
             exit_length: 40.0,
             conflict_distance: 3.0,
+            map: None,
+            resolved: None,
         }
     }
+}
+
+/// An intersection taken from a map: one of its junctions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JunctionMapSpec {
+    /// The map file (`.xml` CommonRoad, `.osm` Lanelet2, `.xodr` OpenDRIVE), relative to the
+    /// scenario file.
+    pub file: String,
+    /// Which junction (0: the one with the most lanelets, [`crate::map::junction::junction`]).
+    #[serde(default)]
+    pub junction: usize,
+    /// How the vehicles' `route`s name the junction's routes.
+    #[serde(default)]
+    pub route_names: RouteNames,
+}
+
+/// Names of a map junction's routes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RouteNames {
+    /// By lanelet ids, `approach-junction...-exit` (`31-42-23`).
+    #[default]
+    Lanelets,
+    /// By side and turn as on the paper's intersection (`south_straight`, `east_left`;
+    /// [`crate::map::junction::compass_names`]): a scenario written for it runs on the map.
+    Compass,
+}
+
+/// The map file a scenario names, relative to `base` (else to the working directory), read.
+fn read_named_map(
+    file: &str,
+    base: Option<&std::path::Path>,
+) -> Result<(std::path::PathBuf, String), ScenarioError> {
+    let path = match base {
+        Some(b) => b.join(file),
+        None => std::path::PathBuf::from(file),
+    };
+    let text = std::fs::read_to_string(&path).map_err(|e| ScenarioError::Io {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    })?;
+    Ok((path, text))
+}
+
+/// With `road: intersection: map:`, reads the map and makes its junction the scenario's
+/// intersection (its rules from the map's conflict areas), its routes named as asked.
+fn read_junction_map(
+    x: &mut IntersectionSpec,
+    base: Option<&std::path::Path>,
+) -> Result<(), ScenarioError> {
+    let Some(spec) = x.map.clone() else {
+        return Ok(());
+    };
+    let invalid = |reason: String| ScenarioError::Invalid {
+        field: "road.intersection.map".into(),
+        reason,
+    };
+    if x.lane_width != IntersectionSpec::default().lane_width {
+        return Err(invalid(
+            "an intersection from a map takes its lane width from the map: leave lane_width out"
+                .into(),
+        ));
+    }
+    let (path, text) = read_named_map(&spec.file, base)?;
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+    let (graph, controls) = crate::map::parse_with_controls(ext, &text)
+        .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
+    let areas = crate::map::conflict::conflict_areas(&graph, &controls)
+        .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
+    let params = crate::map::junction::JunctionParams {
+        approach_length: x.approach_length,
+        exit_length: x.exit_length,
+        conflict_distance: x.conflict_distance,
+    };
+    let j = crate::map::junction::junction(&graph, &areas, spec.junction, &params)
+        .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
+    let mut ix = j.intersection;
+    if spec.route_names == RouteNames::Compass {
+        let names = crate::map::junction::compass_names(&ix)
+            .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
+        ix = ix
+            .with_route_names(&names)
+            .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
+    }
+    // The scenario keeps the map's full path, as a highway's does.
+    let file = std::fs::canonicalize(&path)
+        .map(|p| p.display().to_string())
+        .unwrap_or(spec.file.clone());
+    x.map = Some(JunctionMapSpec { file, ..spec });
+    x.resolved = Some(Arc::new(ix));
+    Ok(())
 }
 
 /// Behaviour of a vehicle in a scenario file.
@@ -440,8 +542,9 @@ impl Scenario {
     /// directory) and sets the highway from its route's corridor. The map's road must follow
     /// the route to its goal: a route the corridor cuts short is refused.
     pub fn read_map_file(&mut self, base: Option<&std::path::Path>) -> Result<(), ScenarioError> {
-        let RoadSpec::Highway(h) = &mut self.road else {
-            return Ok(());
+        let h = match &mut self.road {
+            RoadSpec::Highway(h) => h,
+            RoadSpec::Intersection(x) => return read_junction_map(x, base),
         };
         let Some(spec) = h.map.clone() else {
             return Ok(());
@@ -454,14 +557,7 @@ impl Scenario {
             map: None,
             ..h.clone()
         };
-        let path = match base {
-            Some(b) => b.join(&spec.file),
-            None => std::path::PathBuf::from(&spec.file),
-        };
-        let text = std::fs::read_to_string(&path).map_err(|e| ScenarioError::Io {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
+        let (path, text) = read_named_map(&spec.file, base)?;
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
         let graph = crate::map::parse_by_extension(ext, &text)
             .map_err(|e| invalid(format!("{}: {e}", path.display())))?;
@@ -514,6 +610,18 @@ impl Scenario {
                 )?
                 .with_lane_extents(&h.lane_extents)?,
             )),
+            RoadSpec::Intersection(IntersectionSpec {
+                resolved: Some(ix), ..
+            }) => Environment::Intersection(ix.clone()),
+            RoadSpec::Intersection(IntersectionSpec { map: Some(m), .. }) => {
+                return Err(ScenarioError::Invalid {
+                    field: "road.intersection.map".into(),
+                    reason: format!(
+                        "the map {} has not been read (load the scenario with Scenario::load or parse_in)",
+                        m.file
+                    ),
+                })
+            }
             RoadSpec::Intersection(x) => Environment::Intersection(Arc::new(Intersection::new(
                 (0.0, 0.0),
                 x.lane_width,
