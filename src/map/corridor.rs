@@ -83,28 +83,49 @@ impl Corridor {
             .iter()
             .map(|&id| graph.same_direction_group(id))
             .collect();
+        // Where the edge's lane ends and the carriageway goes on to its right (a lane dropped
+        // on the left), the edge runs on beside the lane now leftmost, as far left of it as
+        // the dropped lanes were wide (`dropped`: their number, and that offset in m), so
+        // that the corridor keeps its lanes and the dropped ones become lanes with an end.
         let mut edge_lanelets: Vec<LaneletId> = Vec::with_capacity(full.len());
+        let mut dropped: Vec<(usize, f64)> = Vec::with_capacity(full.len());
         for (&id, group) in full.iter().zip(&groups) {
-            let tracked = edge_lanelets
-                .last()
-                .and_then(|prev| graph.get(*prev))
-                .and_then(|l| l.successors.iter().find(|s| group.contains(s)).copied());
-            edge_lanelets.push(tracked.unwrap_or(*group.last().unwrap_or(&id)));
+            let prev = edge_lanelets.last().and_then(|p| graph.get(*p));
+            let carried = dropped.last().copied().unwrap_or((0, 0.0));
+            let tracked =
+                prev.and_then(|l| l.successors.iter().find(|s| group.contains(s)).copied());
+            let (edge, drop) = match (tracked, prev.and_then(|l| left_drop(graph, l, group))) {
+                (Some(t), _) => (t, carried),
+                (None, Some((t, lanes, width))) => (t, (carried.0 + lanes, carried.1 + width)),
+                (None, None) => (*group.last().unwrap_or(&id), (0, 0.0)),
+            };
+            edge_lanelets.push(edge);
+            dropped.push(drop);
         }
-        let bound_of = |id: LaneletId| -> Result<&[Point2<f64>], CorridorError> {
-            Ok(graph
-                .get(id)
-                .ok_or(CorridorError::UnknownLanelet(id))?
-                .left
-                .points())
-        };
+        let bounds: Vec<Vec<Point2<f64>>> = edge_lanelets
+            .iter()
+            .zip(&dropped)
+            .map(|(id, &(_, offset))| {
+                let points = graph
+                    .get(*id)
+                    .ok_or(CorridorError::UnknownLanelet(*id))?
+                    .left
+                    .points();
+                Ok(if offset > 0.0 {
+                    offset_left(points, offset)
+                } else {
+                    points.to_vec()
+                })
+            })
+            .collect::<Result<_, CorridorError>>()?;
+        let bound_of = |i: usize| -> &[Point2<f64>] { &bounds[i] };
         // Where the edge breaks (a junction, a carriageway that ends), the corridor ends: a
         // break behind the ego drops what lies behind it, one ahead what lies beyond.
         let (mut first, mut last) = (0, full.len());
         let mut truncated_at = None;
-        for i in 1..full.len() {
-            let end = bound_of(edge_lanelets[i - 1])?.last().copied();
-            let start = bound_of(edge_lanelets[i])?.first().copied();
+        for (i, pair) in bounds.windows(2).enumerate().map(|(k, w)| (k + 1, w)) {
+            let end = pair[0].last().copied();
+            let start = pair[1].first().copied();
             let gap = match (end, start) {
                 (Some(a), Some(b)) => length(&(b - a)),
                 _ => 0.0,
@@ -134,14 +155,21 @@ impl Corridor {
                     .map_or(group.len(), |e| e + 1)
             })
             .collect();
-        let lanes = lanes_here.iter().copied().max().unwrap_or(1).max(1);
-        for (group, &left) in groups[first..last].iter().zip(&edge_lanelets[first..last]) {
+        let dropped_here: Vec<usize> = dropped[first..last].iter().map(|d| d.0).collect();
+        let lanes = lanes_here
+            .iter()
+            .zip(&dropped_here)
+            .map(|(n, d)| n + d)
+            .max()
+            .unwrap_or(1)
+            .max(1);
+        for (k, group) in groups[first..last].iter().enumerate() {
             for g in group {
                 if let Some(l) = graph.get(*g) {
                     widths.push(l.width_at(l.length() / 2.0));
                 }
             }
-            let bound = bound_of(left)?;
+            let bound = bound_of(first + k);
             if edge.is_empty() {
                 edge.extend_from_slice(bound);
             } else {
@@ -210,7 +238,13 @@ impl Corridor {
         }
         match (best, refused) {
             (Some(mut c), _) => {
-                c.lane_extents = lane_extents(graph, &c, &edge_lanelets[first..last], &lanes_here)?;
+                c.lane_extents = lane_extents(
+                    graph,
+                    &c,
+                    &edge_lanelets[first..last],
+                    &lanes_here,
+                    &dropped_here,
+                )?;
                 Ok(c)
             }
             (None, Some(e)) => Err(e.into()),
@@ -225,18 +259,25 @@ impl Corridor {
     }
 }
 
-/// Where the planner's lanes exist along the corridor: lane `L` (0 = rightmost) exists beside
-/// spine lanelet `k` when the carriageway there has at least `lanes - L` lanes up to its
-/// edge (`lanes_here[k]`), over the stations of the edge lanelet `edge_lanelets[k]`. Lanes
-/// that exist along the whole corridor get no extent; an extent that reaches the corridor's
-/// first or last lanelet runs on past that end of the road (`-inf` / `+inf`).
+/// Where the planner's lanes exist along the corridor: beside spine lanelet `k` the
+/// carriageway has `lanes_here[k]` lanes from the right up to its edge lanelet
+/// `edge_lanelets[k]`, and `dropped[k]` lanes left of it have ended; lane `L` (0 =
+/// rightmost) exists there when `lanes - dropped - lanes_here <= L < lanes - dropped`, over
+/// the stations of the edge lanelet. Lanes that exist along the whole corridor get no extent;
+/// an extent that reaches the corridor's first or last lanelet runs on past that end of the
+/// road (`-inf` / `+inf`).
 fn lane_extents(
     graph: &LaneGraph,
     corridor: &Corridor,
     edge_lanelets: &[LaneletId],
     lanes_here: &[usize],
+    dropped: &[usize],
 ) -> Result<Vec<LaneExtent>, CorridorError> {
-    if lanes_here.iter().all(|&n| n == corridor.lanes) {
+    if lanes_here
+        .iter()
+        .zip(dropped)
+        .all(|(&n, &d)| n == corridor.lanes && d == 0)
+    {
         return Ok(Vec::new());
     }
     let road = Highway::new(
@@ -267,7 +308,10 @@ fn lane_extents(
         .collect::<Result<_, CorridorError>>()?;
     let mut extents = Vec::new();
     for lane in 0..corridor.lanes {
-        let exists = |k: usize| lanes_here[k] + lane >= corridor.lanes;
+        let exists = |k: usize| {
+            lanes_here[k] + dropped[k] + lane >= corridor.lanes
+                && lane + dropped[k] < corridor.lanes
+        };
         if (0..lanes_here.len()).all(exists) {
             continue;
         }
@@ -300,6 +344,49 @@ fn lane_extents(
         }
     }
     Ok(extents)
+}
+
+/// A lane dropped on the left: `edge` (the carriageway's leftmost lanelet) has no successor,
+/// and the successor of a same-direction lanelet to its right is `group`'s leftmost lanelet.
+/// That lanelet, how many lanes ended (those from `edge` to just left of the one it
+/// follows) and how far left of it their edge ran, m (the gap between the two left bounds).
+fn left_drop(
+    graph: &LaneGraph,
+    edge: &super::Lanelet,
+    group: &[LaneletId],
+) -> Option<(LaneletId, usize, f64)> {
+    if !edge.successors.is_empty() {
+        return None;
+    }
+    let leftmost = *group.last()?;
+    let mut at = edge;
+    for lanes in 1..=group.len().max(1) {
+        let n = at.right_neighbour.filter(|n| n.same_direction)?;
+        at = graph.get(n.id)?;
+        if at.successors.contains(&leftmost) {
+            let next = graph.get(leftmost)?;
+            let offset = length(&(next.left.first() - edge.left.last()));
+            return Some((leftmost, lanes, offset));
+        }
+    }
+    None
+}
+
+/// `points` moved `offset` m to their left (normal to the line through their neighbours).
+fn offset_left(points: &[Point2<f64>], offset: f64) -> Vec<Point2<f64>> {
+    let n = points.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (points[i.saturating_sub(1)], points[(i + 1).min(n - 1)]);
+            let d = b - a;
+            let len = length(&d);
+            if len > 0.0 {
+                points[i] + left_normal(&(d / len)) * offset
+            } else {
+                points[i]
+            }
+        })
+        .collect()
 }
 
 /// The route's lanelets along successors, lane changes folded in, extended backwards; and the

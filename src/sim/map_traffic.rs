@@ -419,6 +419,11 @@ pub fn on_map(
                 let gap_draw = -mean_gap * (1.0 - rng.gen_range(0.0..1.0_f64)).ln();
                 let here = s;
                 s += gap_draw.max(size.length + S0);
+                // On a lanelet of the map that is a lane of the road here: beside a lane's
+                // extent lies another lanelet (an off-ramp leaving), not the lane.
+                if !road.lane_exists(lane, here) {
+                    continue;
+                }
                 let Some(lane_limit) = lane_at(graph, &road, here, d) else {
                     continue;
                 };

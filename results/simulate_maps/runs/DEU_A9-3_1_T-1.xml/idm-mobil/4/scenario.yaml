@@ -248,9 +248,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 180.02331135769714
-  speed: 26.341159598848414
-  desired_speed: 29.26795510983157
+  s: 270.6905593505972
+  speed: 26.25902544893422
+  desired_speed: 29.176694943260244
   weights: null
   behaviour: idm_mobil
   size: null
@@ -260,7 +260,7 @@ vehicles:
 - id: 2
   lane: 1
   route: null
-  s: 301.8340955932482
+  s: 386.00134358614827
   speed: 27.344578572130246
   desired_speed: 30.382865080144718
   weights: null
@@ -272,7 +272,7 @@ vehicles:
 - id: 3
   lane: 1
   route: null
-  s: 539.2803447329571
+  s: 623.4475927258571
   speed: 24.745483595757882
   desired_speed: 27.494981773064314
   weights: null
@@ -284,7 +284,7 @@ vehicles:
 - id: 4
   lane: 1
   route: null
-  s: 695.3455650918597
+  s: 779.5128130847597
   speed: 26.792422437577713
   desired_speed: 29.769358263975235
   weights: null
@@ -296,7 +296,7 @@ vehicles:
 - id: 5
   lane: 1
   route: null
-  s: 763.899955218058
+  s: 848.067203210958
   speed: 27.3656686468374
   desired_speed: 30.406298496486
   weights: null
@@ -308,7 +308,7 @@ vehicles:
 - id: 6
   lane: 1
   route: null
-  s: 854.1203716825939
+  s: 938.2876196754939
   speed: 21.495269227473305
   desired_speed: 23.883632474970337
   weights: null
@@ -320,7 +320,7 @@ vehicles:
 - id: 7
   lane: 1
   route: null
-  s: 901.1512658038442
+  s: 985.3185137967442
   speed: 26.060777365568782
   desired_speed: 28.956419295076426
   weights: null
@@ -332,7 +332,7 @@ vehicles:
 - id: 8
   lane: 1
   route: null
-  s: 950.6134815249222
+  s: 1034.7807295178222
   speed: 21.31064229330012
   desired_speed: 23.678491437000133
   weights: null
@@ -344,7 +344,7 @@ vehicles:
 - id: 9
   lane: 1
   route: null
-  s: 1040.0260294781351
+  s: 1124.1932774710353
   speed: 22.232647913940863
   desired_speed: 24.70294212660096
   weights: null
@@ -356,7 +356,7 @@ vehicles:
 - id: 10
   lane: 1
   route: null
-  s: 1081.508733430206
+  s: 1165.6759814231061
   speed: 23.620712692406663
   desired_speed: 26.24523632489629
   weights: null
@@ -368,7 +368,7 @@ vehicles:
 - id: 11
   lane: 1
   route: null
-  s: 1240.0609989176503
+  s: 1324.2282469105505
   speed: 26.697425638754144
   desired_speed: 29.663806265282382
   weights: null
@@ -378,11 +378,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 12
-  lane: 1
+  lane: 2
   route: null
-  s: 1371.9838886267335
-  speed: 24.73361280733584
-  desired_speed: 27.481792008150936
+  s: 29.693003116761464
+  speed: 26.8973451879437
+  desired_speed: 29.88593909771522
   weights: null
   behaviour: idm_mobil
   size: null
@@ -392,9 +392,9 @@ vehicles:
 - id: 13
   lane: 2
   route: null
-  s: 45.161548579663304
-  speed: 25.102913389251675
-  desired_speed: 27.892125988057415
+  s: 114.4714942530628
+  speed: 23.057336256011435
+  desired_speed: 25.619262506679373
   weights: null
   behaviour: idm_mobil
   size: null
@@ -404,7 +404,7 @@ vehicles:
 - id: 14
   lane: 2
   route: null
-  s: 142.61830447576375
+  s: 167.86597447349402
   speed: 21.558966262645093
   desired_speed: 23.95440695849455
   weights: null
@@ -416,7 +416,7 @@ vehicles:
 - id: 15
   lane: 2
   route: null
-  s: 184.95857427297037
+  s: 210.20624427070064
   speed: 23.14332449300669
   desired_speed: 25.714804992229656
   weights: null
@@ -428,7 +428,7 @@ vehicles:
 - id: 16
   lane: 2
   route: null
-  s: 252.14281634034927
+  s: 277.39048633807954
   speed: 25.638858830018208
   desired_speed: 28.487620922242453
   weights: null
@@ -440,7 +440,7 @@ vehicles:
 - id: 17
   lane: 2
   route: null
-  s: 344.60176904135625
+  s: 369.8494390390865
   speed: 22.92504367641455
   desired_speed: 25.47227075157172
   weights: null
@@ -452,7 +452,7 @@ vehicles:
 - id: 18
   lane: 2
   route: null
-  s: 495.1565239534088
+  s: 520.4041939511391
   speed: 26.092793756623685
   desired_speed: 28.991993062915206
   weights: null
@@ -464,7 +464,7 @@ vehicles:
 - id: 19
   lane: 2
   route: null
-  s: 547.6017196652796
+  s: 572.8493896630099
   speed: 25.91566402564045
   desired_speed: 28.79518225071161
   weights: null
@@ -476,7 +476,7 @@ vehicles:
 - id: 20
   lane: 2
   route: null
-  s: 693.3269184474443
+  s: 718.5745884451746
   speed: 25.51682248427316
   desired_speed: 28.352024982525734
   weights: null
@@ -488,7 +488,7 @@ vehicles:
 - id: 21
   lane: 2
   route: null
-  s: 801.1313686126528
+  s: 826.3790386103831
   speed: 23.256244343557388
   desired_speed: 25.84027149284154
   weights: null
@@ -500,7 +500,7 @@ vehicles:
 - id: 22
   lane: 2
   route: null
-  s: 891.5132928488384
+  s: 916.7609628465688
   speed: 21.84615672263465
   desired_speed: 24.273507469594055
   weights: null
@@ -512,7 +512,7 @@ vehicles:
 - id: 23
   lane: 2
   route: null
-  s: 1006.0616376369538
+  s: 1031.309307634684
   speed: 25.117873571672675
   desired_speed: 27.90874841296964
   weights: null
@@ -524,7 +524,7 @@ vehicles:
 - id: 24
   lane: 2
   route: null
-  s: 1054.1859093502953
+  s: 1079.4335793480257
   speed: 25.78601375647801
   desired_speed: 28.651126396086678
   weights: null
@@ -536,7 +536,7 @@ vehicles:
 - id: 25
   lane: 2
   route: null
-  s: 1137.9726254319112
+  s: 1163.2202954296415
   speed: 26.589906183450452
   desired_speed: 29.544340203833833
   weights: null
@@ -548,7 +548,7 @@ vehicles:
 - id: 26
   lane: 2
   route: null
-  s: 1245.9268127638654
+  s: 1271.1744827615958
   speed: 24.349420913185682
   desired_speed: 27.05491212576187
   weights: null
@@ -560,7 +560,7 @@ vehicles:
 - id: 27
   lane: 2
   route: null
-  s: 1312.2270013361906
+  s: 1337.474671333921
   speed: 27.008900009649533
   desired_speed: 30.00988889961059
   weights: null

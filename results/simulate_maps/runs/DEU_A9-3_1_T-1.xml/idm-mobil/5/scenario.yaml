@@ -248,9 +248,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 189.77068888520762
-  speed: 26.489176123011948
-  desired_speed: 29.43241791445772
+  s: 291.49371431710875
+  speed: 27.368283361655642
+  desired_speed: 30.409203735172934
   weights: null
   behaviour: idm_mobil
   size: null
@@ -260,7 +260,7 @@ vehicles:
 - id: 2
   lane: 1
   route: null
-  s: 258.12251743741035
+  s: 349.1086006868643
   speed: 25.334143105072826
   desired_speed: 28.149047894525363
   weights: null
@@ -272,7 +272,7 @@ vehicles:
 - id: 3
   lane: 1
   route: null
-  s: 360.6024022780355
+  s: 451.58848552748947
   speed: 25.588011287370446
   desired_speed: 28.43112365263383
   weights: null
@@ -284,7 +284,7 @@ vehicles:
 - id: 4
   lane: 1
   route: null
-  s: 472.48461604031723
+  s: 563.4706992897711
   speed: 23.505371439717102
   desired_speed: 26.117079377463448
   weights: null
@@ -296,7 +296,7 @@ vehicles:
 - id: 5
   lane: 1
   route: null
-  s: 565.2894083012897
+  s: 656.2754915507435
   speed: 23.14174814276113
   desired_speed: 25.71305349195681
   weights: null
@@ -308,7 +308,7 @@ vehicles:
 - id: 6
   lane: 1
   route: null
-  s: 612.2890125938541
+  s: 703.2750958433079
   speed: 24.697058486033665
   desired_speed: 27.44117609559296
   weights: null
@@ -320,7 +320,7 @@ vehicles:
 - id: 7
   lane: 1
   route: null
-  s: 656.3951964487845
+  s: 747.3812796982384
   speed: 26.42569147546923
   desired_speed: 29.36187941718803
   weights: null
@@ -332,7 +332,7 @@ vehicles:
 - id: 8
   lane: 1
   route: null
-  s: 756.8838058109937
+  s: 847.8698890604476
   speed: 23.182583071239534
   desired_speed: 25.758425634710594
   weights: null
@@ -344,7 +344,7 @@ vehicles:
 - id: 9
   lane: 1
   route: null
-  s: 940.1086470684368
+  s: 1031.0947303178907
   speed: 22.30603485162768
   desired_speed: 24.784483168475198
   weights: null
@@ -356,7 +356,7 @@ vehicles:
 - id: 10
   lane: 1
   route: null
-  s: 1151.0550447880541
+  s: 1242.041128037508
   speed: 21.30711092279204
   desired_speed: 23.674567691991157
   weights: null
@@ -368,7 +368,7 @@ vehicles:
 - id: 11
   lane: 1
   route: null
-  s: 1223.7961979610038
+  s: 1314.7822812104578
   speed: 22.6106212526544
   desired_speed: 25.122912502949333
   weights: null
@@ -380,7 +380,7 @@ vehicles:
 - id: 12
   lane: 1
   route: null
-  s: 1298.126258230728
+  s: 1389.1123414801818
   speed: 21.770913453845765
   desired_speed: 24.189903837606405
   weights: null
@@ -390,11 +390,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 13
-  lane: 1
+  lane: 2
   route: null
-  s: 1341.0016596846347
-  speed: 21.907524384532074
-  desired_speed: 24.341693760591195
+  s: 6.358339972156046
+  speed: 23.828141359478995
+  desired_speed: 26.475712621643325
   weights: null
   behaviour: idm_mobil
   size: null
@@ -404,9 +404,9 @@ vehicles:
 - id: 14
   lane: 2
   route: null
-  s: 14.175048389891476
-  speed: 25.029264937728485
-  desired_speed: 27.81029437525387
+  s: 100.67041131615264
+  speed: 26.774085885928553
+  desired_speed: 29.74898431769839
   weights: null
   behaviour: idm_mobil
   size: null
@@ -416,9 +416,9 @@ vehicles:
 - id: 15
   lane: 2
   route: null
-  s: 79.65642691951325
-  speed: 21.491542332557536
-  desired_speed: 23.879491480619485
+  s: 149.97494201437573
+  speed: 26.837353303612023
+  desired_speed: 29.819281448457804
   weights: null
   behaviour: idm_mobil
   size: null
@@ -428,9 +428,9 @@ vehicles:
 - id: 16
   lane: 2
   route: null
-  s: 130.02916123031687
-  speed: 21.744396942084933
-  desired_speed: 24.160441046761036
+  s: 207.47408102282225
+  speed: 21.491542332557536
+  desired_speed: 23.879491480619485
   weights: null
   behaviour: idm_mobil
   size: null
@@ -440,9 +440,9 @@ vehicles:
 - id: 17
   lane: 2
   route: null
-  s: 242.6922014841786
-  speed: 22.97200806002223
-  desired_speed: 25.5244534000247
+  s: 257.84681533362584
+  speed: 21.744396942084933
+  desired_speed: 24.160441046761036
   weights: null
   behaviour: idm_mobil
   size: null
@@ -452,9 +452,9 @@ vehicles:
 - id: 18
   lane: 2
   route: null
-  s: 313.47010427567056
-  speed: 22.02260029425431
-  desired_speed: 24.46955588250479
+  s: 370.50985558748755
+  speed: 22.97200806002223
+  desired_speed: 25.5244534000247
   weights: null
   behaviour: idm_mobil
   size: null
@@ -464,9 +464,9 @@ vehicles:
 - id: 19
   lane: 2
   route: null
-  s: 388.66042111140615
-  speed: 22.80176850973933
-  desired_speed: 25.33529834415481
+  s: 441.2877583789795
+  speed: 22.02260029425431
+  desired_speed: 24.46955588250479
   weights: null
   behaviour: idm_mobil
   size: null
@@ -476,9 +476,9 @@ vehicles:
 - id: 20
   lane: 2
   route: null
-  s: 433.8419315371757
-  speed: 26.058471557305257
-  desired_speed: 28.95385728589473
+  s: 516.4780752147151
+  speed: 22.80176850973933
+  desired_speed: 25.33529834415481
   weights: null
   behaviour: idm_mobil
   size: null
@@ -488,9 +488,9 @@ vehicles:
 - id: 21
   lane: 2
   route: null
-  s: 512.5793752213792
-  speed: 21.686495573206017
-  desired_speed: 24.096106192451128
+  s: 561.6595856404847
+  speed: 26.058471557305257
+  desired_speed: 28.95385728589473
   weights: null
   behaviour: idm_mobil
   size: null
@@ -500,9 +500,9 @@ vehicles:
 - id: 22
   lane: 2
   route: null
-  s: 615.5030026757224
-  speed: 21.726831225919106
-  desired_speed: 24.14092358435456
+  s: 640.3970293246882
+  speed: 21.686495573206017
+  desired_speed: 24.096106192451128
   weights: null
   behaviour: idm_mobil
   size: null
@@ -512,9 +512,9 @@ vehicles:
 - id: 23
   lane: 2
   route: null
-  s: 751.9183338136878
-  speed: 26.959103398892616
-  desired_speed: 29.954559332102907
+  s: 743.3206567790314
+  speed: 21.726831225919106
+  desired_speed: 24.14092358435456
   weights: null
   behaviour: idm_mobil
   size: null
@@ -524,9 +524,9 @@ vehicles:
 - id: 24
   lane: 2
   route: null
-  s: 799.4732760460079
-  speed: 22.169636842362717
-  desired_speed: 24.632929824847462
+  s: 879.7359879169968
+  speed: 26.959103398892616
+  desired_speed: 29.954559332102907
   weights: null
   behaviour: idm_mobil
   size: null
@@ -536,9 +536,9 @@ vehicles:
 - id: 25
   lane: 2
   route: null
-  s: 880.2220838482257
-  speed: 22.766795754211895
-  desired_speed: 25.296439726902104
+  s: 927.2909301493169
+  speed: 22.169636842362717
+  desired_speed: 24.632929824847462
   weights: null
   behaviour: idm_mobil
   size: null
@@ -548,9 +548,9 @@ vehicles:
 - id: 26
   lane: 2
   route: null
-  s: 950.6633352831842
-  speed: 25.599147441873335
-  desired_speed: 28.443497157637037
+  s: 1008.0397379515347
+  speed: 22.766795754211895
+  desired_speed: 25.296439726902104
   weights: null
   behaviour: idm_mobil
   size: null
@@ -560,9 +560,9 @@ vehicles:
 - id: 27
   lane: 2
   route: null
-  s: 1044.8063323928661
-  speed: 23.329835342154965
-  desired_speed: 25.92203926906107
+  s: 1078.4809893864933
+  speed: 25.599147441873335
+  desired_speed: 28.443497157637037
   weights: null
   behaviour: idm_mobil
   size: null
@@ -572,9 +572,9 @@ vehicles:
 - id: 28
   lane: 2
   route: null
-  s: 1091.730823954764
-  speed: 26.110859157286477
-  desired_speed: 29.012065730318305
+  s: 1172.6239864961751
+  speed: 23.329835342154965
+  desired_speed: 25.92203926906107
   weights: null
   behaviour: idm_mobil
   size: null
@@ -584,9 +584,9 @@ vehicles:
 - id: 29
   lane: 2
   route: null
-  s: 1166.6629725362359
-  speed: 21.582268493803724
-  desired_speed: 23.980298326448583
+  s: 1219.548478058073
+  speed: 26.110859157286477
+  desired_speed: 29.012065730318305
   weights: null
   behaviour: idm_mobil
   size: null
@@ -596,9 +596,9 @@ vehicles:
 - id: 30
   lane: 2
   route: null
-  s: 1229.6834359329623
-  speed: 23.98230470715983
-  desired_speed: 26.647005230177587
+  s: 1294.4806266395449
+  speed: 21.582268493803724
+  desired_speed: 23.980298326448583
   weights: null
   behaviour: idm_mobil
   size: null
@@ -608,9 +608,9 @@ vehicles:
 - id: 31
   lane: 2
   route: null
-  s: 1357.9730507187326
-  speed: 21.626831038731847
-  desired_speed: 24.029812265257608
+  s: 1357.5010900362713
+  speed: 23.98230470715983
+  desired_speed: 26.647005230177587
   weights: null
   behaviour: idm_mobil
   size: null
@@ -618,11 +618,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 32
-  lane: 2
+  lane: 3
   route: null
-  s: 1397.3869731424022
-  speed: 26.821339510047736
-  desired_speed: 29.801488344497482
+  s: 8.82661425036727
+  speed: 24.05137288139816
+  desired_speed: 26.723747645997953
   weights: null
   behaviour: idm_mobil
   size: null
@@ -632,9 +632,9 @@ vehicles:
 - id: 33
   lane: 3
   route: null
-  s: 23.25236946887661
-  speed: 24.348224981360335
-  desired_speed: 27.053583312622592
+  s: 65.10416277514155
+  speed: 24.15847870730425
+  desired_speed: 26.842754119226946
   weights: null
   behaviour: idm_mobil
   size: null
@@ -644,9 +644,9 @@ vehicles:
 - id: 34
   lane: 3
   route: null
-  s: 128.52052999299377
-  speed: 26.330696557461483
-  desired_speed: 29.256329508290534
+  s: 175.95712852200427
+  speed: 24.348224981360335
+  desired_speed: 27.053583312622592
   weights: null
   behaviour: idm_mobil
   size: null
@@ -656,9 +656,9 @@ vehicles:
 - id: 35
   lane: 3
   route: null
-  s: 188.747668417536
-  speed: 23.820558631525426
-  desired_speed: 26.467287368361585
+  s: 281.2252890461214
+  speed: 26.330696557461483
+  desired_speed: 29.256329508290534
   weights: null
   behaviour: idm_mobil
   size: null
@@ -668,9 +668,9 @@ vehicles:
 - id: 36
   lane: 3
   route: null
-  s: 257.1763995083438
-  speed: 23.588999407768856
-  desired_speed: 26.209999341965396
+  s: 341.4524274706637
+  speed: 23.820558631525426
+  desired_speed: 26.467287368361585
   weights: null
   behaviour: idm_mobil
   size: null
@@ -680,9 +680,9 @@ vehicles:
 - id: 37
   lane: 3
   route: null
-  s: 461.83725501291417
-  speed: 23.655979307053876
-  desired_speed: 26.284421452282086
+  s: 409.88115856147147
+  speed: 23.588999407768856
+  desired_speed: 26.209999341965396
   weights: null
   behaviour: idm_mobil
   size: null
@@ -692,9 +692,9 @@ vehicles:
 - id: 38
   lane: 3
   route: null
-  s: 511.7900976783425
-  speed: 26.317657247620335
-  desired_speed: 29.24184138624482
+  s: 614.5420140660418
+  speed: 23.655979307053876
+  desired_speed: 26.284421452282086
   weights: null
   behaviour: idm_mobil
   size: null
@@ -704,9 +704,9 @@ vehicles:
 - id: 39
   lane: 3
   route: null
-  s: 597.2864906440587
-  speed: 23.011230381936894
-  desired_speed: 25.56803375770766
+  s: 664.4948567314701
+  speed: 26.317657247620335
+  desired_speed: 29.24184138624482
   weights: null
   behaviour: idm_mobil
   size: null
@@ -716,9 +716,9 @@ vehicles:
 - id: 40
   lane: 3
   route: null
-  s: 683.4632367982488
-  speed: 25.609748566852186
-  desired_speed: 28.455276185391316
+  s: 749.9912496971864
+  speed: 23.011230381936894
+  desired_speed: 25.56803375770766
   weights: null
   behaviour: idm_mobil
   size: null
@@ -728,9 +728,9 @@ vehicles:
 - id: 41
   lane: 3
   route: null
-  s: 750.0045149329998
-  speed: 24.954306524643112
-  desired_speed: 27.727007249603457
+  s: 836.1679958513764
+  speed: 25.609748566852186
+  desired_speed: 28.455276185391316
   weights: null
   behaviour: idm_mobil
   size: null
@@ -740,9 +740,9 @@ vehicles:
 - id: 42
   lane: 3
   route: null
-  s: 819.4263010535622
-  speed: 25.861321701015736
-  desired_speed: 28.734801890017483
+  s: 902.7092739861274
+  speed: 24.954306524643112
+  desired_speed: 27.727007249603457
   weights: null
   behaviour: idm_mobil
   size: null
@@ -752,9 +752,9 @@ vehicles:
 - id: 43
   lane: 3
   route: null
-  s: 1027.0179696882346
-  speed: 27.467491578130705
-  desired_speed: 30.519435086811892
+  s: 972.1310601066898
+  speed: 25.861321701015736
+  desired_speed: 28.734801890017483
   weights: null
   behaviour: idm_mobil
   size: null
@@ -764,9 +764,9 @@ vehicles:
 - id: 44
   lane: 3
   route: null
-  s: 1076.6354914980845
-  speed: 26.959603729098273
-  desired_speed: 29.955115254553636
+  s: 1179.7227287413623
+  speed: 27.467491578130705
+  desired_speed: 30.519435086811892
   weights: null
   behaviour: idm_mobil
   size: null
@@ -776,9 +776,9 @@ vehicles:
 - id: 45
   lane: 3
   route: null
-  s: 1202.538238225457
-  speed: 25.2530532539575
-  desired_speed: 28.058948059952776
+  s: 1229.3402505512122
+  speed: 26.959603729098273
+  desired_speed: 29.955115254553636
   weights: null
   behaviour: idm_mobil
   size: null
@@ -788,9 +788,9 @@ vehicles:
 - id: 46
   lane: 3
   route: null
-  s: 1262.6433493266902
-  speed: 22.704629685657725
-  desired_speed: 25.227366317397472
+  s: 1355.2429972785847
+  speed: 25.2530532539575
+  desired_speed: 28.058948059952776
   weights: null
   behaviour: idm_mobil
   size: null
@@ -798,11 +798,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 47
-  lane: 3
+  lane: 4
   route: null
-  s: 1385.4866888933925
-  speed: 27.000911305422857
-  desired_speed: 30.001012561580954
+  s: 45.71484718541521
+  speed: 22.794327427386822
+  desired_speed: 25.327030474874245
   weights: null
   behaviour: idm_mobil
   size: null
@@ -812,7 +812,7 @@ vehicles:
 - id: 48
   lane: 4
   route: null
-  s: 46.582567366297624
+  s: 185.10416833675143
   speed: 22.884260692704125
   desired_speed: 25.426956325226804
   weights: null
@@ -824,7 +824,7 @@ vehicles:
 - id: 49
   lane: 4
   route: null
-  s: 127.62267742538572
+  s: 266.14427839583954
   speed: 21.950324649919033
   desired_speed: 24.389249611021146
   weights: null
@@ -836,7 +836,7 @@ vehicles:
 - id: 50
   lane: 4
   route: null
-  s: 172.4741019202545
+  s: 310.99570289070834
   speed: 26.7161090378781
   desired_speed: 29.68456559764233
   weights: null
@@ -848,7 +848,7 @@ vehicles:
 - id: 51
   lane: 4
   route: null
-  s: 274.3053686622269
+  s: 412.82696963268074
   speed: 25.094338227596374
   desired_speed: 27.88259803066264
   weights: null
@@ -860,7 +860,7 @@ vehicles:
 - id: 52
   lane: 4
   route: null
-  s: 374.7458414908742
+  s: 513.2674424613281
   speed: 21.552074995999714
   desired_speed: 23.946749995555237
   weights: null
@@ -872,7 +872,7 @@ vehicles:
 - id: 53
   lane: 4
   route: null
-  s: 581.6487151874695
+  s: 720.1703161579234
   speed: 26.93180811425282
   desired_speed: 29.924231238058688
   weights: null
@@ -884,7 +884,7 @@ vehicles:
 - id: 54
   lane: 4
   route: null
-  s: 660.3139764082529
+  s: 798.8355773787067
   speed: 27.115300536955125
   desired_speed: 30.128111707727918
   weights: null
@@ -896,7 +896,7 @@ vehicles:
 - id: 55
   lane: 4
   route: null
-  s: 912.052437356164
+  s: 1050.574038326618
   speed: 21.91124313632171
   desired_speed: 24.34582570702412
   weights: null
@@ -908,7 +908,7 @@ vehicles:
 - id: 56
   lane: 4
   route: null
-  s: 1051.0873344277754
+  s: 1189.6089353982293
   speed: 23.2275760325786
   desired_speed: 25.80841781397622
   weights: null
@@ -920,7 +920,7 @@ vehicles:
 - id: 57
   lane: 4
   route: null
-  s: 1133.0989292552163
+  s: 1271.62053022567
   speed: 25.165265388760155
   desired_speed: 27.96140598751128
   weights: null
@@ -930,11 +930,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 58
-  lane: 4
+  lane: 5
   route: null
-  s: 1271.1374532334507
-  speed: 21.649260303603146
-  desired_speed: 24.05473367067016
+  s: 8.555384530188281
+  speed: 22.228341317601764
+  desired_speed: 24.698157019557517
   weights: null
   behaviour: idm_mobil
   size: null
@@ -944,9 +944,9 @@ vehicles:
 - id: 59
   lane: 5
   route: null
-  s: 28.907026946841697
-  speed: 23.302090986048437
-  desired_speed: 25.891212206720486
+  s: 59.188575984165546
+  speed: 24.86536743862467
+  desired_speed: 27.628186042916298
   weights: null
   behaviour: idm_mobil
   size: null
@@ -956,7 +956,7 @@ vehicles:
 - id: 60
   lane: 5
   route: null
-  s: 82.98030861840778
+  s: 145.35672999903608
   speed: 21.890945920499615
   desired_speed: 24.323273244999573
   weights: null
@@ -968,9 +968,9 @@ vehicles:
 - id: 61
   lane: 5
   route: null
-  s: 263.8821964307141
-  speed: 21.873500217360345
-  desired_speed: 24.303889130400382
+  s: 304.33879669210876
+  speed: 23.059952218427213
+  desired_speed: 25.622169131585792
   weights: null
   behaviour: idm_mobil
   size: null
@@ -980,7 +980,7 @@ vehicles:
 - id: 62
   lane: 5
   route: null
-  s: 319.21695951905804
+  s: 381.5933808996864
   speed: 22.864804082751583
   desired_speed: 25.40533786972398
   weights: null
@@ -992,7 +992,7 @@ vehicles:
 - id: 63
   lane: 5
   route: null
-  s: 368.76858278560024
+  s: 431.1450041662286
   speed: 24.300953425378307
   desired_speed: 27.00105936153145
   weights: null
@@ -1004,7 +1004,7 @@ vehicles:
 - id: 64
   lane: 5
   route: null
-  s: 431.76943893654874
+  s: 494.1458603171771
   speed: 25.194366298762176
   desired_speed: 27.993740331957973
   weights: null
@@ -1016,7 +1016,7 @@ vehicles:
 - id: 65
   lane: 5
   route: null
-  s: 495.5251552821337
+  s: 557.9015766627621
   speed: 22.62182307945577
   desired_speed: 25.135358977173077
   weights: null
@@ -1028,7 +1028,7 @@ vehicles:
 - id: 66
   lane: 5
   route: null
-  s: 560.7359821318006
+  s: 623.112403512429
   speed: 25.671974735855077
   desired_speed: 28.524416373172308
   weights: null
@@ -1040,7 +1040,7 @@ vehicles:
 - id: 67
   lane: 5
   route: null
-  s: 606.6075358768289
+  s: 668.9839572574573
   speed: 22.492694797406145
   desired_speed: 24.99188310822905
   weights: null
@@ -1052,7 +1052,7 @@ vehicles:
 - id: 68
   lane: 5
   route: null
-  s: 650.6319776280237
+  s: 713.0083990086521
   speed: 25.075584353541164
   desired_speed: 27.861760392823513
   weights: null
@@ -1064,7 +1064,7 @@ vehicles:
 - id: 69
   lane: 5
   route: null
-  s: 750.6752416033997
+  s: 813.0516629840281
   speed: 25.71892498614745
   desired_speed: 28.57658331794161
   weights: null
@@ -1076,7 +1076,7 @@ vehicles:
 - id: 70
   lane: 5
   route: null
-  s: 851.3341129129386
+  s: 913.710534293567
   speed: 26.952044463585057
   desired_speed: 29.946716070650062
   weights: null
@@ -1088,7 +1088,7 @@ vehicles:
 - id: 71
   lane: 5
   route: null
-  s: 927.8129217562173
+  s: 990.1893431368457
   speed: 26.448228464156315
   desired_speed: 29.38692051572924
   weights: null
@@ -1100,7 +1100,7 @@ vehicles:
 - id: 72
   lane: 5
   route: null
-  s: 1004.5834405106665
+  s: 1066.9598618912948
   speed: 24.045025327929743
   desired_speed: 26.716694808810825
   weights: null
@@ -1112,7 +1112,7 @@ vehicles:
 - id: 73
   lane: 5
   route: null
-  s: 1059.0465638531346
+  s: 1121.422985233763
   speed: 25.57067328838516
   desired_speed: 28.41185920931684
   weights: null
@@ -1124,7 +1124,7 @@ vehicles:
 - id: 74
   lane: 5
   route: null
-  s: 1131.9316741425307
+  s: 1194.3080955231592
   speed: 26.16363258629038
   desired_speed: 29.070702873655975
   weights: null
@@ -1136,7 +1136,7 @@ vehicles:
 - id: 75
   lane: 5
   route: null
-  s: 1187.4079128647115
+  s: 1249.78433424534
   speed: 25.99277538568651
   desired_speed: 28.88086153965168
   weights: null
@@ -1148,21 +1148,9 @@ vehicles:
 - id: 76
   lane: 5
   route: null
-  s: 1302.6141038790809
+  s: 1364.9905252597093
   speed: 25.39084368762249
   desired_speed: 28.212048541802766
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 77
-  lane: 5
-  route: null
-  s: 1351.9328253995002
-  speed: 23.817385541770495
-  desired_speed: 26.463761713078327
   weights: null
   behaviour: idm_mobil
   size: null

@@ -152,9 +152,6 @@ non_strategic:
 - 70
 - 71
 - 72
-- 73
-- 74
-- 75
 road:
   highway:
     lanes: 5
@@ -336,9 +333,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 2.7737338140482515
-  speed: 23.587696994848322
-  desired_speed: 26.208552216498134
+  s: 294.67025816633395
+  speed: 22.095995750600864
+  desired_speed: 24.551106389556516
   weights: null
   behaviour: idm_mobil
   size: null
@@ -348,9 +345,9 @@ vehicles:
 - id: 2
   lane: 1
   route: null
-  s: 271.27160389205943
-  speed: 22.095995750600864
-  desired_speed: 24.551106389556516
+  s: 339.46027589675333
+  speed: 26.021735032367012
+  desired_speed: 28.913038924852234
   weights: null
   behaviour: idm_mobil
   size: null
@@ -360,9 +357,9 @@ vehicles:
 - id: 3
   lane: 1
   route: null
-  s: 316.0616216224788
-  speed: 26.021735032367012
-  desired_speed: 28.913038924852234
+  s: 431.3117304984978
+  speed: 26.53845516593
+  desired_speed: 29.487172406588886
   weights: null
   behaviour: idm_mobil
   size: null
@@ -372,9 +369,9 @@ vehicles:
 - id: 4
   lane: 1
   route: null
-  s: 407.91307622422335
-  speed: 26.53845516593
-  desired_speed: 29.487172406588886
+  s: 543.0870065829735
+  speed: 26.023836845110072
+  desired_speed: 28.915374272344522
   weights: null
   behaviour: idm_mobil
   size: null
@@ -384,9 +381,9 @@ vehicles:
 - id: 5
   lane: 1
   route: null
-  s: 519.688352308699
-  speed: 26.023836845110072
-  desired_speed: 28.915374272344522
+  s: 668.7086461547718
+  speed: 26.862083235903917
+  desired_speed: 29.846759151004353
   weights: null
   behaviour: idm_mobil
   size: null
@@ -396,9 +393,9 @@ vehicles:
 - id: 6
   lane: 1
   route: null
-  s: 645.3099918804974
-  speed: 26.862083235903917
-  desired_speed: 29.846759151004353
+  s: 716.7516529480793
+  speed: 27.493531132986462
+  desired_speed: 30.548367925540514
   weights: null
   behaviour: idm_mobil
   size: null
@@ -408,9 +405,9 @@ vehicles:
 - id: 7
   lane: 1
   route: null
-  s: 693.3529986738048
-  speed: 27.493531132986462
-  desired_speed: 30.548367925540514
+  s: 792.932104744498
+  speed: 25.135525348465627
+  desired_speed: 27.92836149829514
   weights: null
   behaviour: idm_mobil
   size: null
@@ -420,9 +417,9 @@ vehicles:
 - id: 8
   lane: 1
   route: null
-  s: 769.5334504702236
-  speed: 25.135525348465627
-  desired_speed: 27.92836149829514
+  s: 837.2425102966849
+  speed: 24.601774198307627
+  desired_speed: 27.33530466478625
   weights: null
   behaviour: idm_mobil
   size: null
@@ -432,9 +429,9 @@ vehicles:
 - id: 9
   lane: 1
   route: null
-  s: 813.8438560224105
-  speed: 24.601774198307627
-  desired_speed: 27.33530466478625
+  s: 945.1898775703039
+  speed: 26.560306037782908
+  desired_speed: 29.511451153092118
   weights: null
   behaviour: idm_mobil
   size: null
@@ -444,9 +441,9 @@ vehicles:
 - id: 10
   lane: 1
   route: null
-  s: 921.7912232960296
-  speed: 26.560306037782908
-  desired_speed: 29.511451153092118
+  s: 992.6111331579484
+  speed: 22.975120382996977
+  desired_speed: 25.527911536663307
   weights: null
   behaviour: idm_mobil
   size: null
@@ -456,9 +453,9 @@ vehicles:
 - id: 11
   lane: 1
   route: null
-  s: 969.2124788836741
-  speed: 22.975120382996977
-  desired_speed: 25.527911536663307
+  s: 1036.3016009032683
+  speed: 26.0693633032802
+  desired_speed: 28.965959225866886
   weights: null
   behaviour: idm_mobil
   size: null
@@ -468,9 +465,9 @@ vehicles:
 - id: 12
   lane: 1
   route: null
-  s: 1012.902946628994
-  speed: 26.0693633032802
-  desired_speed: 28.965959225866886
+  s: 1144.512720183293
+  speed: 25.247157936407383
+  desired_speed: 28.052397707119315
   weights: null
   behaviour: idm_mobil
   size: null
@@ -480,9 +477,9 @@ vehicles:
 - id: 13
   lane: 1
   route: null
-  s: 1121.1140659090186
-  speed: 25.247157936407383
-  desired_speed: 28.052397707119315
+  s: 1213.6288810297715
+  speed: 21.487856719508855
+  desired_speed: 23.875396355009837
   weights: null
   behaviour: idm_mobil
   size: null
@@ -492,19 +489,7 @@ vehicles:
 - id: 14
   lane: 1
   route: null
-  s: 1190.2302267554971
-  speed: 21.487856719508855
-  desired_speed: 23.875396355009837
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 15
-  lane: 1
-  route: null
-  s: 1312.6033394468277
+  s: 1336.0019937211018
   speed: 23.778435600121778
   desired_speed: 26.420484000135307
   weights: null
@@ -513,12 +498,24 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 16
-  lane: 1
+- id: 15
+  lane: 2
   route: null
-  s: 1391.5989278999361
-  speed: 24.575170788030086
-  desired_speed: 27.305745320033427
+  s: 28.985123192893578
+  speed: 26.73385034307458
+  desired_speed: 29.704278158971753
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 16
+  lane: 2
+  route: null
+  s: 85.76115286442705
+  speed: 25.170639206355265
+  desired_speed: 27.967376895950295
   weights: null
   behaviour: idm_mobil
   size: null
@@ -528,9 +525,9 @@ vehicles:
 - id: 17
   lane: 2
   route: null
-  s: 43.85369444904081
-  speed: 21.39311216657794
-  desired_speed: 23.770124629531043
+  s: 131.19792797892197
+  speed: 26.047030420269763
+  desired_speed: 28.94114491141085
   weights: null
   behaviour: idm_mobil
   size: null
@@ -540,9 +537,9 @@ vehicles:
 - id: 18
   lane: 2
   route: null
-  s: 108.13282559935308
-  speed: 26.047030420269763
-  desired_speed: 28.94114491141085
+  s: 219.66247170148756
+  speed: 24.993426717811918
+  desired_speed: 27.77047413090213
   weights: null
   behaviour: idm_mobil
   size: null
@@ -552,9 +549,9 @@ vehicles:
 - id: 19
   lane: 2
   route: null
-  s: 196.59736932191868
-  speed: 24.993426717811918
-  desired_speed: 27.77047413090213
+  s: 302.06879637088105
+  speed: 24.01035842808001
+  desired_speed: 26.67817603120001
   weights: null
   behaviour: idm_mobil
   size: null
@@ -564,9 +561,9 @@ vehicles:
 - id: 20
   lane: 2
   route: null
-  s: 279.00369399131216
-  speed: 24.01035842808001
-  desired_speed: 26.67817603120001
+  s: 347.0775950342377
+  speed: 24.399196494357515
+  desired_speed: 27.110218327063905
   weights: null
   behaviour: idm_mobil
   size: null
@@ -576,9 +573,9 @@ vehicles:
 - id: 21
   lane: 2
   route: null
-  s: 324.0124926546688
-  speed: 24.399196494357515
-  desired_speed: 27.110218327063905
+  s: 515.9581966666462
+  speed: 27.384749980931513
+  desired_speed: 30.427499978812794
   weights: null
   behaviour: idm_mobil
   size: null
@@ -588,9 +585,9 @@ vehicles:
 - id: 22
   lane: 2
   route: null
-  s: 492.8930942870773
-  speed: 27.384749980931513
-  desired_speed: 30.427499978812794
+  s: 622.444859406468
+  speed: 24.139217139717935
+  desired_speed: 26.821352377464372
   weights: null
   behaviour: idm_mobil
   size: null
@@ -600,9 +597,9 @@ vehicles:
 - id: 23
   lane: 2
   route: null
-  s: 599.3797570268991
-  speed: 24.139217139717935
-  desired_speed: 26.821352377464372
+  s: 679.1703064458337
+  speed: 25.40264714134852
+  desired_speed: 28.225163490387246
   weights: null
   behaviour: idm_mobil
   size: null
@@ -612,9 +609,9 @@ vehicles:
 - id: 24
   lane: 2
   route: null
-  s: 656.1052040662648
-  speed: 25.40264714134852
-  desired_speed: 28.225163490387246
+  s: 773.7434276803956
+  speed: 22.946338468655945
+  desired_speed: 25.495931631839937
   weights: null
   behaviour: idm_mobil
   size: null
@@ -624,9 +621,9 @@ vehicles:
 - id: 25
   lane: 2
   route: null
-  s: 750.6783253008268
-  speed: 22.946338468655945
-  desired_speed: 25.495931631839937
+  s: 851.923760072323
+  speed: 26.37346466480106
+  desired_speed: 29.303849627556733
   weights: null
   behaviour: idm_mobil
   size: null
@@ -636,9 +633,9 @@ vehicles:
 - id: 26
   lane: 2
   route: null
-  s: 828.8586576927543
-  speed: 26.37346466480106
-  desired_speed: 29.303849627556733
+  s: 1012.2753604058095
+  speed: 21.46459991936023
+  desired_speed: 23.84955546595581
   weights: null
   behaviour: idm_mobil
   size: null
@@ -648,9 +645,9 @@ vehicles:
 - id: 27
   lane: 2
   route: null
-  s: 989.2102580262407
-  speed: 21.46459991936023
-  desired_speed: 23.84955546595581
+  s: 1076.275020100154
+  speed: 24.037133571095275
+  desired_speed: 26.70792619010586
   weights: null
   behaviour: idm_mobil
   size: null
@@ -660,9 +657,9 @@ vehicles:
 - id: 28
   lane: 2
   route: null
-  s: 1053.2099177205853
-  speed: 24.037133571095275
-  desired_speed: 26.70792619010586
+  s: 1120.6734986966505
+  speed: 22.514793402797626
+  desired_speed: 25.016437114219585
   weights: null
   behaviour: idm_mobil
   size: null
@@ -672,9 +669,9 @@ vehicles:
 - id: 29
   lane: 2
   route: null
-  s: 1097.6083963170818
-  speed: 22.514793402797626
-  desired_speed: 25.016437114219585
+  s: 1162.874355524262
+  speed: 24.127111152253292
+  desired_speed: 26.807901280281435
   weights: null
   behaviour: idm_mobil
   size: null
@@ -684,9 +681,9 @@ vehicles:
 - id: 30
   lane: 2
   route: null
-  s: 1139.8092531446932
-  speed: 24.127111152253292
-  desired_speed: 26.807901280281435
+  s: 1222.676155984038
+  speed: 24.23201304909232
+  desired_speed: 26.924458943435912
   weights: null
   behaviour: idm_mobil
   size: null
@@ -696,19 +693,7 @@ vehicles:
 - id: 31
   lane: 2
   route: null
-  s: 1199.6110536044691
-  speed: 24.23201304909232
-  desired_speed: 26.924458943435912
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 32
-  lane: 2
-  route: null
-  s: 1295.5455667163694
+  s: 1318.6106690959382
   speed: 24.6193293307666
   desired_speed: 27.354810367518443
   weights: null
@@ -717,12 +702,24 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 33
-  lane: 2
+- id: 32
+  lane: 3
   route: null
-  s: 1395.3868832285914
-  speed: 22.641260011980982
-  desired_speed: 25.156955568867758
+  s: 45.77804108773257
+  speed: 24.029502196180378
+  desired_speed: 26.699446884644864
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 33
+  lane: 3
+  route: null
+  s: 113.6563697794695
+  speed: 21.930926499819908
+  desired_speed: 24.36769611091101
   weights: null
   behaviour: idm_mobil
   size: null
@@ -732,9 +729,9 @@ vehicles:
 - id: 34
   lane: 3
   route: null
-  s: 22.220639918249674
-  speed: 22.973993854987526
-  desired_speed: 25.52665983887503
+  s: 180.92844338009766
+  speed: 27.10403987908087
+  desired_speed: 30.115599865645407
   weights: null
   behaviour: idm_mobil
   size: null
@@ -744,9 +741,9 @@ vehicles:
 - id: 35
   lane: 3
   route: null
-  s: 77.52748720171873
-  speed: 21.930926499819908
-  desired_speed: 24.36769611091101
+  s: 259.0454084905309
+  speed: 23.838908842807413
+  desired_speed: 26.487676492008237
   weights: null
   behaviour: idm_mobil
   size: null
@@ -756,9 +753,9 @@ vehicles:
 - id: 36
   lane: 3
   route: null
-  s: 144.7995608023469
-  speed: 27.10403987908087
-  desired_speed: 30.115599865645407
+  s: 411.95872720509544
+  speed: 22.6594544567482
+  desired_speed: 25.177171618609112
   weights: null
   behaviour: idm_mobil
   size: null
@@ -768,9 +765,9 @@ vehicles:
 - id: 37
   lane: 3
   route: null
-  s: 222.91652591278014
-  speed: 23.838908842807413
-  desired_speed: 26.487676492008237
+  s: 522.4902264601731
+  speed: 26.59201406632919
+  desired_speed: 29.546682295921322
   weights: null
   behaviour: idm_mobil
   size: null
@@ -780,9 +777,9 @@ vehicles:
 - id: 38
   lane: 3
   route: null
-  s: 375.82984462734476
-  speed: 22.6594544567482
-  desired_speed: 25.177171618609112
+  s: 783.2314430070905
+  speed: 24.034168106907998
+  desired_speed: 26.704631229897775
   weights: null
   behaviour: idm_mobil
   size: null
@@ -792,9 +789,9 @@ vehicles:
 - id: 39
   lane: 3
   route: null
-  s: 486.36134388242243
-  speed: 26.59201406632919
-  desired_speed: 29.546682295921322
+  s: 829.9972940236273
+  speed: 24.097524052998068
+  desired_speed: 26.77502672555341
   weights: null
   behaviour: idm_mobil
   size: null
@@ -804,9 +801,9 @@ vehicles:
 - id: 40
   lane: 3
   route: null
-  s: 747.1025604293399
-  speed: 24.034168106907998
-  desired_speed: 26.704631229897775
+  s: 883.6968521787691
+  speed: 26.506367319797835
+  desired_speed: 29.451519244219817
   weights: null
   behaviour: idm_mobil
   size: null
@@ -816,9 +813,9 @@ vehicles:
 - id: 41
   lane: 3
   route: null
-  s: 793.8684114458766
-  speed: 24.097524052998068
-  desired_speed: 26.77502672555341
+  s: 934.4070629407612
+  speed: 23.158780134459757
+  desired_speed: 25.731977927177507
   weights: null
   behaviour: idm_mobil
   size: null
@@ -828,9 +825,9 @@ vehicles:
 - id: 42
   lane: 3
   route: null
-  s: 847.5679696010184
-  speed: 26.506367319797835
-  desired_speed: 29.451519244219817
+  s: 989.2521068064345
+  speed: 21.87905305358691
+  desired_speed: 24.3100589484299
   weights: null
   behaviour: idm_mobil
   size: null
@@ -840,9 +837,9 @@ vehicles:
 - id: 43
   lane: 3
   route: null
-  s: 898.2781803630105
-  speed: 23.158780134459757
-  desired_speed: 25.731977927177507
+  s: 1113.7175112600178
+  speed: 24.810545468405365
+  desired_speed: 27.56727274267263
   weights: null
   behaviour: idm_mobil
   size: null
@@ -852,31 +849,7 @@ vehicles:
 - id: 44
   lane: 3
   route: null
-  s: 953.1232242286839
-  speed: 21.87905305358691
-  desired_speed: 24.3100589484299
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 45
-  lane: 3
-  route: null
-  s: 1077.588628682267
-  speed: 24.810545468405365
-  desired_speed: 27.56727274267263
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 46
-  lane: 3
-  route: null
-  s: 1185.6803843305777
+  s: 1221.8092669083285
   speed: 26.52900284904522
   desired_speed: 29.476669832272467
   weights: null
@@ -885,12 +858,36 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 47
-  lane: 3
+- id: 45
+  lane: 4
   route: null
-  s: 1381.2141178777806
-  speed: 22.879145153579326
-  desired_speed: 25.42127239286592
+  s: 33.273637122546575
+  speed: 23.303084298285878
+  desired_speed: 25.892315886984306
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 46
+  lane: 4
+  route: null
+  s: 303.86307399747034
+  speed: 22.46847179400834
+  desired_speed: 24.964968660009266
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 47
+  lane: 4
+  route: null
+  s: 378.0852524250204
+  speed: 25.36378659596435
+  desired_speed: 28.181985106627053
   weights: null
   behaviour: idm_mobil
   size: null
@@ -900,9 +897,9 @@ vehicles:
 - id: 48
   lane: 4
   route: null
-  s: 16.409761605358696
-  speed: 21.51159898845493
-  desired_speed: 23.901776653838812
+  s: 515.2551973494294
+  speed: 24.62390176449257
+  desired_speed: 27.359890849436187
   weights: null
   behaviour: idm_mobil
   size: null
@@ -912,9 +909,9 @@ vehicles:
 - id: 49
   lane: 4
   route: null
-  s: 271.91891089043656
-  speed: 22.46847179400834
-  desired_speed: 24.964968660009266
+  s: 582.9905723816488
+  speed: 26.865435483919757
+  desired_speed: 29.850483871021954
   weights: null
   behaviour: idm_mobil
   size: null
@@ -924,9 +921,9 @@ vehicles:
 - id: 50
   lane: 4
   route: null
-  s: 346.14108931798665
-  speed: 25.36378659596435
-  desired_speed: 28.181985106627053
+  s: 659.9675771765278
+  speed: 26.8925416963643
+  desired_speed: 29.880601884849224
   weights: null
   behaviour: idm_mobil
   size: null
@@ -936,9 +933,9 @@ vehicles:
 - id: 51
   lane: 4
   route: null
-  s: 483.3110342423957
-  speed: 24.62390176449257
-  desired_speed: 27.359890849436187
+  s: 866.09025604109
+  speed: 22.45521129229514
+  desired_speed: 24.95023476921682
   weights: null
   behaviour: idm_mobil
   size: null
@@ -948,9 +945,9 @@ vehicles:
 - id: 52
   lane: 4
   route: null
-  s: 551.0464092746151
-  speed: 26.865435483919757
-  desired_speed: 29.850483871021954
+  s: 1005.8448263118864
+  speed: 26.315503326094635
+  desired_speed: 29.23944814010515
   weights: null
   behaviour: idm_mobil
   size: null
@@ -960,9 +957,9 @@ vehicles:
 - id: 53
   lane: 4
   route: null
-  s: 628.0234140694942
-  speed: 26.8925416963643
-  desired_speed: 29.880601884849224
+  s: 1085.2077786402724
+  speed: 25.84138706766156
+  desired_speed: 28.712652297401732
   weights: null
   behaviour: idm_mobil
   size: null
@@ -972,9 +969,9 @@ vehicles:
 - id: 54
   lane: 4
   route: null
-  s: 834.1460929340564
-  speed: 22.45521129229514
-  desired_speed: 24.95023476921682
+  s: 1143.587197260812
+  speed: 23.78523711976373
+  desired_speed: 26.42804124418192
   weights: null
   behaviour: idm_mobil
   size: null
@@ -984,9 +981,9 @@ vehicles:
 - id: 55
   lane: 4
   route: null
-  s: 973.9006632048529
-  speed: 26.315503326094635
-  desired_speed: 29.23944814010515
+  s: 1266.3924972795976
+  speed: 23.213319190053536
+  desired_speed: 25.792576877837263
   weights: null
   behaviour: idm_mobil
   size: null
@@ -996,9 +993,9 @@ vehicles:
 - id: 56
   lane: 4
   route: null
-  s: 1053.2636155332389
-  speed: 25.84138706766156
-  desired_speed: 28.712652297401732
+  s: 1313.9585790023996
+  speed: 23.118061000824024
+  desired_speed: 25.686734445360027
   weights: null
   behaviour: idm_mobil
   size: null
@@ -1008,43 +1005,7 @@ vehicles:
 - id: 57
   lane: 4
   route: null
-  s: 1111.6430341537784
-  speed: 23.78523711976373
-  desired_speed: 26.42804124418192
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 58
-  lane: 4
-  route: null
-  s: 1234.448334172564
-  speed: 23.213319190053536
-  desired_speed: 25.792576877837263
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 59
-  lane: 4
-  route: null
-  s: 1282.014415895366
-  speed: 23.118061000824024
-  desired_speed: 25.686734445360027
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 60
-  lane: 4
-  route: null
-  s: 1337.029824958035
+  s: 1368.9739880650686
   speed: 24.66348148480902
   desired_speed: 27.403868316454464
   weights: null
@@ -1053,7 +1014,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 61
+- id: 58
   lane: 5
   route: null
   s: 7.496618874492477
@@ -1065,7 +1026,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 62
+- id: 59
   lane: 5
   route: null
   s: 83.1762416639249
@@ -1077,7 +1038,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 63
+- id: 60
   lane: 5
   route: null
   s: 135.62527777476964
@@ -1089,7 +1050,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 64
+- id: 61
   lane: 5
   route: null
   s: 280.20517912266973
@@ -1101,7 +1062,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 65
+- id: 62
   lane: 5
   route: null
   s: 398.9550020893621
@@ -1113,7 +1074,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 66
+- id: 63
   lane: 5
   route: null
   s: 505.7161927373706
@@ -1125,7 +1086,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 67
+- id: 64
   lane: 5
   route: null
   s: 633.5365730581594
@@ -1137,7 +1098,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 68
+- id: 65
   lane: 5
   route: null
   s: 689.914754483249
@@ -1149,7 +1110,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 69
+- id: 66
   lane: 5
   route: null
   s: 750.7887187638006
@@ -1161,7 +1122,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 70
+- id: 67
   lane: 5
   route: null
   s: 805.3136409361487
@@ -1173,7 +1134,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 71
+- id: 68
   lane: 5
   route: null
   s: 884.7161467966363
@@ -1185,7 +1146,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 72
+- id: 69
   lane: 5
   route: null
   s: 972.7690940320915
@@ -1197,7 +1158,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 73
+- id: 70
   lane: 5
   route: null
   s: 1053.6301146930386
@@ -1209,7 +1170,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 74
+- id: 71
   lane: 5
   route: null
   s: 1107.5759266088387
@@ -1221,7 +1182,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 75
+- id: 72
   lane: 5
   route: null
   s: 1186.1297119445683

@@ -108,7 +108,6 @@ non_strategic:
 - 26
 - 27
 - 28
-- 29
 road:
   highway:
     lanes: 5
@@ -188,11 +187,11 @@ vehicles:
     route_hypotheses: false
   intentions: false
 - id: 1
-  lane: 1
+  lane: 2
   route: null
-  s: 199.32437679968493
-  speed: 15.623020543707643
-  desired_speed: 17.358911715230715
+  s: 1.6453760463754685
+  speed: 13.597447479180978
+  desired_speed: 15.108274976867753
   weights: null
   behaviour: idm_mobil
   size: null
@@ -202,9 +201,9 @@ vehicles:
 - id: 2
   lane: 2
   route: null
-  s: 18.43297780743869
-  speed: 14.712660964242447
-  desired_speed: 16.347401071380496
+  s: 49.691478663719764
+  speed: 14.132473335557902
+  desired_speed: 15.702748150619891
   weights: null
   behaviour: idm_mobil
   size: null
@@ -214,7 +213,7 @@ vehicles:
 - id: 3
   lane: 2
   route: null
-  s: 71.56609560451105
+  s: 121.48808249291639
   speed: 14.292527575582602
   desired_speed: 15.88058619509178
   weights: null
@@ -226,7 +225,7 @@ vehicles:
 - id: 4
   lane: 2
   route: null
-  s: 225.7420549336067
+  s: 275.66404182201205
   speed: 14.117348753137781
   desired_speed: 15.685943059041978
   weights: null
@@ -238,7 +237,7 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 272.36737527134073
+  s: 322.2893621597461
   speed: 16.092770037193493
   desired_speed: 17.88085559688166
   weights: null
@@ -250,7 +249,7 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 332.3302257925338
+  s: 382.2522126809391
   speed: 12.797465271719712
   desired_speed: 14.219405857466347
   weights: null
@@ -262,7 +261,7 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 376.2652679281652
+  s: 426.18725481657054
   speed: 15.596395432364446
   desired_speed: 17.329328258182716
   weights: null
@@ -274,7 +273,7 @@ vehicles:
 - id: 8
   lane: 2
   route: null
-  s: 441.8693082482545
+  s: 491.79129513665987
   speed: 14.352721587631645
   desired_speed: 15.947468430701829
   weights: null
@@ -284,11 +283,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 9
-  lane: 2
+  lane: 3
   route: null
-  s: 532.8824929481025
-  speed: 13.711855477408838
-  desired_speed: 15.235394974898709
+  s: 11.125963069516976
+  speed: 15.922633872019128
+  desired_speed: 17.691815413354586
   weights: null
   behaviour: idm_mobil
   size: null
@@ -298,9 +297,9 @@ vehicles:
 - id: 10
   lane: 3
   route: null
-  s: 42.301784960254984
-  speed: 14.505916189618912
-  desired_speed: 16.117684655132123
+  s: 110.80544940792589
+  speed: 15.83696082277518
+  desired_speed: 17.596623136416866
   weights: null
   behaviour: idm_mobil
   size: null
@@ -310,9 +309,9 @@ vehicles:
 - id: 11
   lane: 3
   route: null
-  s: 127.16229574585091
-  speed: 15.83696082277518
-  desired_speed: 17.596623136416866
+  s: 218.3115265552498
+  speed: 14.552035219064134
+  desired_speed: 16.16892802118237
   weights: null
   behaviour: idm_mobil
   size: null
@@ -322,9 +321,9 @@ vehicles:
 - id: 12
   lane: 3
   route: null
-  s: 234.66837289317482
-  speed: 14.552035219064134
-  desired_speed: 16.16892802118237
+  s: 305.4372150505844
+  speed: 13.06291091777809
+  desired_speed: 14.514345464197877
   weights: null
   behaviour: idm_mobil
   size: null
@@ -334,9 +333,9 @@ vehicles:
 - id: 13
   lane: 3
   route: null
-  s: 321.7940613885095
-  speed: 13.06291091777809
-  desired_speed: 14.514345464197877
+  s: 334.05152225643366
+  speed: 16.336508560426896
+  desired_speed: 18.151676178252107
   weights: null
   behaviour: idm_mobil
   size: null
@@ -346,9 +345,9 @@ vehicles:
 - id: 14
   lane: 3
   route: null
-  s: 350.4083685943587
-  speed: 16.336508560426896
-  desired_speed: 18.151676178252107
+  s: 381.26614852910205
+  speed: 13.96074631417639
+  desired_speed: 15.511940349084878
   weights: null
   behaviour: idm_mobil
   size: null
@@ -358,19 +357,7 @@ vehicles:
 - id: 15
   lane: 3
   route: null
-  s: 397.6229948670271
-  speed: 13.96074631417639
-  desired_speed: 15.511940349084878
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 16
-  lane: 3
-  route: null
-  s: 520.7286108237994
+  s: 504.37176448587434
   speed: 14.826906258929865
   desired_speed: 16.47434028769985
   weights: null
@@ -379,7 +366,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 17
+- id: 16
   lane: 4
   route: null
   s: 48.51884405199607
@@ -391,7 +378,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 18
+- id: 17
   lane: 4
   route: null
   s: 102.11222048299769
@@ -403,7 +390,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 19
+- id: 18
   lane: 4
   route: null
   s: 173.49273371348096
@@ -415,7 +402,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 20
+- id: 19
   lane: 4
   route: null
   s: 210.57723369509804
@@ -427,7 +414,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 21
+- id: 20
   lane: 4
   route: null
   s: 261.84554715725056
@@ -439,7 +426,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 22
+- id: 21
   lane: 4
   route: null
   s: 320.3099646800595
@@ -451,7 +438,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 23
+- id: 22
   lane: 4
   route: null
   s: 395.11409177764017
@@ -463,7 +450,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 24
+- id: 23
   lane: 4
   route: null
   s: 494.8745819138252
@@ -475,7 +462,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 25
+- id: 24
   lane: 5
   route: null
   s: 33.90748192865307
@@ -487,7 +474,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 26
+- id: 25
   lane: 5
   route: null
   s: 66.33604444732137
@@ -499,7 +486,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 27
+- id: 26
   lane: 5
   route: null
   s: 152.71867400145211
@@ -511,7 +498,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 28
+- id: 27
   lane: 5
   route: null
   s: 329.1069831366923
@@ -523,7 +510,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 29
+- id: 28
   lane: 5
   route: null
   s: 449.60185230207065

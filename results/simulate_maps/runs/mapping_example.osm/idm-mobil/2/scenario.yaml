@@ -180,9 +180,9 @@ vehicles:
 - id: 1
   lane: 2
   route: null
-  s: 71.36275004814945
-  speed: 12.174845540917183
-  desired_speed: 13.527606156574647
+  s: 115.53175963325756
+  speed: 10.87862038876494
+  desired_speed: 12.087355987516599
   weights: null
   behaviour: idm_mobil
   size: null
@@ -192,9 +192,9 @@ vehicles:
 - id: 2
   lane: 2
   route: null
-  s: 99.92788111282131
-  speed: 11.891558986701707
-  desired_speed: 13.212843318557452
+  s: 140.27738603047297
+  speed: 11.103019177384487
+  desired_speed: 12.336687974871653
   weights: null
   behaviour: idm_mobil
   size: null
@@ -204,9 +204,9 @@ vehicles:
 - id: 3
   lane: 2
   route: null
-  s: 127.27588134083959
-  speed: 12.83916754478185
-  desired_speed: 14.265741716424277
+  s: 166.0071110579143
+  speed: 12.372434073112268
+  desired_speed: 13.747148970124742
   weights: null
   behaviour: idm_mobil
   size: null
@@ -214,11 +214,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 4
-  lane: 2
+  lane: 3
   route: null
-  s: 167.87400414422117
-  speed: 13.481457216148264
-  desired_speed: 14.979396906831404
+  s: 133.5002067626333
+  speed: 10.803886042714744
+  desired_speed: 12.004317825238605
   weights: null
   behaviour: idm_mobil
   size: null
@@ -228,9 +228,9 @@ vehicles:
 - id: 5
   lane: 3
   route: null
-  s: 137.97190190315143
-  speed: 13.415086981668274
-  desired_speed: 14.905652201853638
+  s: 166.7850232909407
+  speed: 11.807854349285538
+  desired_speed: 13.11983816587282
   weights: null
   behaviour: idm_mobil
   size: null

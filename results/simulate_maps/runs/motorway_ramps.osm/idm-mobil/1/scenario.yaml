@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 1
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 13 lanelets, seed 1
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,109 +82,142 @@ planning_range: 100.0
 road:
   highway:
     lanes: 5
-    lane_width: 3.7499878560869884
+    lane_width: 3.749988470908337
     segments:
-    - length: 40.10004984436268
-      curvature: 0.0006650717431721647
-    - length: 20.0497767494326
-      curvature: 0.0006644199883252521
-    - length: 20.05044243019456
-      curvature: 0.0006661655974604862
-    - length: 20.04952078300993
-      curvature: 0.0006637479113162487
-    - length: 20.05046312384231
-      curvature: 0.0006662210712146233
-    - length: 20.049422764600045
-      curvature: 0.0006634907841006698
-    - length: 20.050692376007284
-      curvature: 0.0006668224008599945
-    - length: 20.049315156573172
-      curvature: 0.0006632086860421868
-    - length: 20.05066332149238
-      curvature: 0.0006667465881150824
-    - length: 20.04926106528232
-      curvature: 0.0006630668345518979
-    - length: 20.050816922384218
-      curvature: 0.0006671497822718323
-    - length: 20.049119561831592
-      curvature: 0.0006626954083313987
-    - length: 20.050979376427577
-      curvature: 0.000667576076993232
-    - length: 20.048815065540868
-      curvature: 0.000661896021223638
-    - length: 20.051327118592315
-      curvature: 0.0006684861908723465
-    - length: 20.048655784134375
-      curvature: 0.0006614768540754778
-    - length: 20.051437273013143
-      curvature: 0.0006687755145946089
-    - length: 20.048530084079193
-      curvature: 0.0006611486103994604
-    - length: 20.051492478381142
-      curvature: 0.0006689217724702506
-    - length: 20.048402798561316
-      curvature: 0.0006608158450518869
-    - length: 20.051538174755542
-      curvature: 0.0006690412679110046
-    - length: 20.04864274180643
-      curvature: 0.0006614445047970955
-    - length: 20.051215680315323
-      curvature: 0.0006681964046143926
-    - length: 20.04876679999791
-      curvature: 0.0006617700377584112
-    - length: 20.051308580995105
-      curvature: 0.000668438132324272
-    - length: 20.04870907083045
-      curvature: 0.0006616176490224191
-    - length: 20.051338415676767
-      curvature: 0.0006685168846515908
-    - length: 20.048404007556815
-      curvature: 0.0006608180007617961
-    - length: 20.05186590957837
-      curvature: 0.0006699004290417186
-    - length: 20.04813095457394
-      curvature: 0.0006601020496552095
-    - length: 20.051802366451792
-      curvature: 0.0006697354682251943
-    - length: 20.04810551689474
-      curvature: 0.000660035075048035
-    - length: 20.052020743885638
-      curvature: 0.0006703075256801629
-    - length: 20.047909035850267
-      curvature: 0.0006595197234635707
-    - length: 20.051910545633664
-      curvature: 0.0006700173899455709
-    - length: 20.04839901190228
-      curvature: 0.0006608035361636081
-    - length: 20.05138886062485
-      curvature: 0.0006686485075004057
-    - length: 20.048720512363072
-      curvature: 0.0006616477454348532
-    - length: 20.05130134017243
-      curvature: 0.0006684201124583854
-    - length: 20.048629910713228
-      curvature: 0.0006614105092447067
-    - length: 20.051458513821036
-      curvature: 0.0006688318946067608
-    - length: 20.04849373090649
-      curvature: 0.0006610537786945921
-    - length: 20.051428881605577
-      curvature: 0.0006687537430546693
-    - length: 20.04854251706429
-      curvature: 0.0006611813806361964
+    - length: 40.10026245824299
+      curvature: 0.0006650717429319425
+    - length: 20.049882825609036
+      curvature: 0.0006644193933756965
+    - length: 20.050549158867742
+      curvature: 0.0006661667085964513
+    - length: 20.04962683767811
+      curvature: 0.0006637472746973134
+    - length: 20.050569618685326
+      curvature: 0.0006662215845507566
+    - length: 20.04952851641141
+      curvature: 0.0006634893678498466
+    - length: 20.050799679383708
+      curvature: 0.0006668250432186231
+    - length: 20.049420186977972
+      curvature: 0.0006632053926277458
+    - length: 20.050770601479442
+      curvature: 0.0006667491811693558
+    - length: 20.049366850632296
+      curvature: 0.0006630655318320749
+    - length: 20.050923603273308
+      curvature: 0.0006671508160304495
+    - length: 20.049225305326022
+      curvature: 0.0006626940138367264
+    - length: 20.0510861250773
+      curvature: 0.000667577297954875
+    - length: 20.04892088998811
+      curvature: 0.0006618948534437255
+    - length: 20.05143405888147
+      curvature: 0.0006684879210673353
+    - length: 20.048761330333743
+      curvature: 0.0006614749732379585
+    - length: 20.051544112199096
+      curvature: 0.0006687769922226638
+    - length: 20.04863586057113
+      curvature: 0.0006611473475157
+    - length: 20.051599181960995
+      curvature: 0.000668922905234192
+    - length: 20.048508714255714
+      curvature: 0.0006608149618504464
+    - length: 20.051644750722012
+      curvature: 0.0006690420790894076
+    - length: 20.048748544420366
+      curvature: 0.0006614433332344622
+    - length: 20.05132252191409
+      curvature: 0.0006681979281050981
+    - length: 20.048872466335464
+      curvature: 0.00066176851961576
+    - length: 20.05141543209007
+      curvature: 0.0006684396928227635
+    - length: 20.04881467303789
+      curvature: 0.0006616159765894415
+    - length: 20.051445201540908
+      curvature: 0.0006685182849158289
+    - length: 20.048509898420264
+      curvature: 0.0006608171022263529
+    - length: 20.051972365842794
+      curvature: 0.00066990096963278
+    - length: 20.04823695203074
+      curvature: 0.0006601014452168501
+    - length: 20.051909037943414
+      curvature: 0.0006697365865319286
+    - length: 20.048211123183492
+      curvature: 0.0006600334581530712
+    - length: 20.05212769363057
+      curvature: 0.0006703093828392907
+    - length: 20.04801453637768
+      curvature: 0.0006595178440402573
+    - length: 20.052017635262803
+      curvature: 0.0006700196309842224
+    - length: 20.048504138815257
+      curvature: 0.0006608006831329039
+    - length: 20.05149627968578
+      curvature: 0.0006686516320736496
+    - length: 20.048825458506712
+      curvature: 0.0006616444253182583
+    - length: 20.051408829317896
+      curvature: 0.0006684234324007643
+    - length: 20.04873503908621
+      curvature: 0.0006614076811290923
+    - length: 20.051565546816597
+      curvature: 0.0006688340283108787
+    - length: 20.04859937077553
+      curvature: 0.0006610523065147617
+    - length: 20.051535388355465
+      curvature: 0.0006687545091083526
+    - length: 20.048648823986884
+      curvature: 0.0006611816714546844
+    - length: 20.05159189773813
+      curvature: 0.0006689022512934454
+    - length: 20.04869500735519
+      curvature: 0.0006613017622172829
+    - length: 20.05150469904842
+      curvature: 0.000668673920334785
+    - length: 20.048818911091388
+      curvature: 0.0006616282178019804
+    - length: 20.05116347500856
+      curvature: 0.0006677792233029215
+    - length: 20.04918265852204
+      curvature: 0.0006625819505002308
+    - length: 20.050989477420075
+      curvature: 0.0006673224877392228
+    - length: 20.04920191967992
+      curvature: 0.0006626325320319129
+    - length: 20.051100409244874
+      curvature: 0.0006676134610763855
+    - length: 20.04897711780407
+      curvature: 0.0006620428004113665
+    - length: 20.051305054386564
+      curvature: 0.0006681496302535779
+    - length: 20.04900276293328
+      curvature: 0.0006621097966939526
+    - length: 20.051116353007593
+      curvature: 0.0006676553637976609
+    - length: 20.0491462383654
+      curvature: 0.0006624865528450986
+    - length: 20.0509147810828
+      curvature: 0.0006671264700182719
     origin:
-      x: -0.000010818619916618646
-      "y": -3.7499392804318212
-      heading: -5.769949307466923e-7
+      x: -0.000010654249279297447
+      "y": -3.749942354538657
+      heading: -5.68228375204434e-7
     lane_extents:
     - lane: 0
-      from: 100.24982087178566
-      to: 350.87505021188343
+      from: 100.24982100453596
+      to: 350.8750504164044
+    - lane: 4
+      from: -.inf
+      to: 902.2492921581307
 vehicles:
 - id: 0
   lane: 4
   route: null
-  s: 5.044035053364467
+  s: 5.0440350139323815
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -196,9 +229,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 63.26076052788905
-  speed: 18.842535314219592
-  desired_speed: 20.93615034913288
+  s: 111.031784344497
+  speed: 20.185895473040144
+  desired_speed: 22.428772747822382
   weights: null
   behaviour: idm_mobil
   size: null
@@ -208,9 +241,9 @@ vehicles:
 - id: 2
   lane: 1
   route: null
-  s: 111.031784344497
-  speed: 20.330478538908586
-  desired_speed: 22.589420598787317
+  s: 188.86025428458873
+  speed: 17.50184229548589
+  desired_speed: 19.446491439428765
   weights: null
   behaviour: idm_mobil
   size: null
@@ -218,11 +251,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 1
+  lane: 2
   route: null
-  s: 161.72408134659267
-  speed: 18.761050496158465
-  desired_speed: 20.845611662398294
+  s: 17.24660840745249
+  speed: 26.08824221444604
+  desired_speed: 28.986935793828934
   weights: null
   behaviour: idm_mobil
   size: null
@@ -230,11 +263,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 4
-  lane: 1
+  lane: 2
   route: null
-  s: 703.4420324682934
-  speed: 18.640976160535857
-  desired_speed: 20.71219573392873
+  s: 114.7140750532848
+  speed: 31.90053658203198
+  desired_speed: 35.445040646702196
   weights: null
   behaviour: idm_mobil
   size: null
@@ -244,9 +277,9 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 40.18750765264767
-  speed: 28.086991261117873
-  desired_speed: 31.20776806790875
+  s: 181.38755271275951
+  speed: 29.914859445101662
+  desired_speed: 33.23873271677962
   weights: null
   behaviour: idm_mobil
   size: null
@@ -256,9 +289,9 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 382.88159003177657
-  speed: 26.08824221444604
-  desired_speed: 28.986935793828934
+  s: 313.0613917524379
+  speed: 29.929425818039512
+  desired_speed: 33.25491757559946
   weights: null
   behaviour: idm_mobil
   size: null
@@ -268,9 +301,9 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 480.3490566776089
-  speed: 31.90053658203198
-  desired_speed: 35.445040646702196
+  s: 444.15939659156754
+  speed: 27.713499289080648
+  desired_speed: 30.792776987867388
   weights: null
   behaviour: idm_mobil
   size: null
@@ -280,9 +313,9 @@ vehicles:
 - id: 8
   lane: 2
   route: null
-  s: 547.0225343370836
-  speed: 29.914859445101662
-  desired_speed: 33.23873271677962
+  s: 513.9235850099318
+  speed: 29.14017712297252
+  desired_speed: 32.37797458108058
   weights: null
   behaviour: idm_mobil
   size: null
@@ -292,9 +325,9 @@ vehicles:
 - id: 9
   lane: 2
   route: null
-  s: 678.6963733767619
-  speed: 29.929425818039512
-  desired_speed: 33.25491757559946
+  s: 596.9979808936046
+  speed: 29.444691817950375
+  desired_speed: 32.71632424216708
   weights: null
   behaviour: idm_mobil
   size: null
@@ -304,9 +337,9 @@ vehicles:
 - id: 10
   lane: 2
   route: null
-  s: 809.7943782158916
-  speed: 27.713499289080648
-  desired_speed: 30.792776987867388
+  s: 665.8114428314705
+  speed: 28.73551460749548
+  desired_speed: 31.928349563883867
   weights: null
   behaviour: idm_mobil
   size: null
@@ -316,9 +349,9 @@ vehicles:
 - id: 11
   lane: 2
   route: null
-  s: 879.5585666342557
-  speed: 29.14017712297252
-  desired_speed: 32.37797458108058
+  s: 762.6332957232427
+  speed: 26.37893780646482
+  desired_speed: 29.30993089607202
   weights: null
   behaviour: idm_mobil
   size: null
@@ -326,11 +359,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 12
-  lane: 3
+  lane: 2
   route: null
-  s: 37.374055721882215
-  speed: 31.9183734611039
-  desired_speed: 35.464859401226555
+  s: 828.9010087120787
+  speed: 25.801343029663652
+  desired_speed: 28.6681589218485
   weights: null
   behaviour: idm_mobil
   size: null
@@ -338,11 +371,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 13
-  lane: 3
+  lane: 2
   route: null
-  s: 102.92619454388085
-  speed: 27.43241491904701
-  desired_speed: 30.480461021163343
+  s: 1090.3487204328294
+  speed: 27.88621003506929
+  desired_speed: 30.984677816743655
   weights: null
   behaviour: idm_mobil
   size: null
@@ -350,11 +383,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 14
-  lane: 3
+  lane: 2
   route: null
-  s: 152.22464866334386
-  speed: 27.78246917335322
-  desired_speed: 30.869410192614687
+  s: 1140.980385834875
+  speed: 28.285258514518866
+  desired_speed: 31.428065016132074
   weights: null
   behaviour: idm_mobil
   size: null
@@ -364,9 +397,9 @@ vehicles:
 - id: 15
   lane: 3
   route: null
-  s: 255.88183792609075
-  speed: 27.85375472768603
-  desired_speed: 30.94861636409559
+  s: 12.89439239412692
+  speed: 31.349116556789895
+  desired_speed: 34.83235172976655
   weights: null
   behaviour: idm_mobil
   size: null
@@ -376,9 +409,9 @@ vehicles:
 - id: 16
   lane: 3
   route: null
-  s: 326.65836635218096
-  speed: 25.978414562432327
-  desired_speed: 28.864905069369254
+  s: 68.93034062823136
+  speed: 28.445901487269946
+  desired_speed: 31.606557208077717
   weights: null
   behaviour: idm_mobil
   size: null
@@ -388,9 +421,9 @@ vehicles:
 - id: 17
   lane: 3
   route: null
-  s: 373.17305269798777
-  speed: 27.43415885911904
-  desired_speed: 30.48239873235449
+  s: 156.5411543536644
+  speed: 31.87494639143704
+  desired_speed: 35.41660710159671
   weights: null
   behaviour: idm_mobil
   size: null
@@ -400,9 +433,9 @@ vehicles:
 - id: 18
   lane: 3
   route: null
-  s: 520.7126341090898
-  speed: 31.349116556789895
-  desired_speed: 34.83235172976655
+  s: 218.31531073899305
+  speed: 32.113364035003606
+  desired_speed: 35.68151559444845
   weights: null
   behaviour: idm_mobil
   size: null
@@ -412,9 +445,9 @@ vehicles:
 - id: 19
   lane: 3
   route: null
-  s: 576.7485823431941
-  speed: 28.445901487269946
-  desired_speed: 31.606557208077717
+  s: 333.6714649880604
+  speed: 26.63077539657632
+  desired_speed: 29.589750440640355
   weights: null
   behaviour: idm_mobil
   size: null
@@ -424,9 +457,9 @@ vehicles:
 - id: 20
   lane: 3
   route: null
-  s: 664.3593960686272
-  speed: 31.87494639143704
-  desired_speed: 35.41660710159671
+  s: 669.9693237163997
+  speed: 32.219701937747445
+  desired_speed: 35.79966881971938
   weights: null
   behaviour: idm_mobil
   size: null
@@ -436,9 +469,9 @@ vehicles:
 - id: 21
   lane: 3
   route: null
-  s: 726.1335524539559
-  speed: 32.113364035003606
-  desired_speed: 35.68151559444845
+  s: 729.2943679428203
+  speed: 28.06212203103463
+  desired_speed: 31.180135590038475
   weights: null
   behaviour: idm_mobil
   size: null
@@ -448,9 +481,9 @@ vehicles:
 - id: 22
   lane: 3
   route: null
-  s: 841.4897067030232
-  speed: 26.63077539657632
-  desired_speed: 29.589750440640355
+  s: 869.4130989148953
+  speed: 25.867519162387687
+  desired_speed: 28.74168795820854
   weights: null
   behaviour: idm_mobil
   size: null
@@ -458,11 +491,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 23
-  lane: 4
+  lane: 3
   route: null
-  s: 147.88473438774633
-  speed: 26.09778750476919
-  desired_speed: 28.997541671965767
+  s: 919.2483632692592
+  speed: 30.472011986112935
+  desired_speed: 33.85779109568104
   weights: null
   behaviour: idm_mobil
   size: null
@@ -470,11 +503,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 24
-  lane: 4
+  lane: 3
   route: null
-  s: 204.26291581283584
-  speed: 26.663799904738898
-  desired_speed: 29.626444338598773
+  s: 1069.7084286751328
+  speed: 28.23466027516175
+  desired_speed: 31.371844750179722
   weights: null
   behaviour: idm_mobil
   size: null
@@ -484,9 +517,9 @@ vehicles:
 - id: 25
   lane: 4
   route: null
-  s: 265.1368800933875
-  speed: 25.74766252861977
-  desired_speed: 28.608513920688633
+  s: 94.81734224471603
+  speed: 29.1832764871482
+  desired_speed: 32.425862763497996
   weights: null
   behaviour: idm_mobil
   size: null
@@ -496,9 +529,9 @@ vehicles:
 - id: 26
   lane: 4
   route: null
-  s: 319.6618022657356
-  speed: 31.017862854753904
-  desired_speed: 34.46429206083767
+  s: 182.87028948017132
+  speed: 26.770734652890265
+  desired_speed: 29.745260725433628
   weights: null
   behaviour: idm_mobil
   size: null
@@ -508,9 +541,9 @@ vehicles:
 - id: 27
   lane: 4
   route: null
-  s: 399.0643081262232
-  speed: 29.1832764871482
-  desired_speed: 32.425862763497996
+  s: 263.7313101411185
+  speed: 30.48913299915577
+  desired_speed: 33.87681444350641
   weights: null
   behaviour: idm_mobil
   size: null
@@ -520,9 +553,9 @@ vehicles:
 - id: 28
   lane: 4
   route: null
-  s: 487.1172553616785
-  speed: 26.770734652890265
-  desired_speed: 29.745260725433628
+  s: 317.6771220569185
+  speed: 31.40964238874692
+  desired_speed: 34.899602654163246
   weights: null
   behaviour: idm_mobil
   size: null
@@ -532,9 +565,9 @@ vehicles:
 - id: 29
   lane: 4
   route: null
-  s: 567.9782760226257
-  speed: 30.48913299915577
-  desired_speed: 33.87681444350641
+  s: 396.23090739264796
+  speed: 32.531069675897776
+  desired_speed: 36.14563297321975
   weights: null
   behaviour: idm_mobil
   size: null
@@ -544,9 +577,9 @@ vehicles:
 - id: 30
   lane: 4
   route: null
-  s: 621.9240879384257
-  speed: 31.40964238874692
-  desired_speed: 34.899602654163246
+  s: 612.1454071563012
+  speed: 28.457137589777624
+  desired_speed: 31.61904176641958
   weights: null
   behaviour: idm_mobil
   size: null
@@ -556,9 +589,9 @@ vehicles:
 - id: 31
   lane: 4
   route: null
-  s: 700.4778732741552
-  speed: 32.531069675897776
-  desired_speed: 36.14563297321975
+  s: 891.1855447274837
+  speed: 31.336359417012044
+  desired_speed: 34.81817713001338
   weights: null
   behaviour: idm_mobil
   size: null
@@ -566,11 +599,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 32
-  lane: 5
+  lane: 4
   route: null
-  s: 27.07884960765259
-  speed: 32.9383287121751
-  desired_speed: 36.59814301352789
+  s: 945.1731278604632
+  speed: 28.6182363008249
+  desired_speed: 31.79804033424989
   weights: null
   behaviour: idm_mobil
   size: null
@@ -578,11 +611,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 33
-  lane: 5
+  lane: 4
   route: null
-  s: 98.2231210597742
-  speed: 27.539765248131282
-  desired_speed: 30.59973916459031
+  s: 1097.7903477334728
+  speed: 32.46455768798894
+  desired_speed: 36.07173076443216
   weights: null
   behaviour: idm_mobil
   size: null
@@ -590,11 +623,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 34
-  lane: 5
+  lane: 4
   route: null
-  s: 173.51785592348432
-  speed: 32.64563980279139
-  desired_speed: 36.272933114212655
+  s: 1168.063544348011
+  speed: 31.800293781455952
+  desired_speed: 35.33365975717328
   weights: null
   behaviour: idm_mobil
   size: null
@@ -604,9 +637,9 @@ vehicles:
 - id: 35
   lane: 5
   route: null
-  s: 232.96468955447335
-  speed: 31.97479433215257
-  desired_speed: 35.5275492579473
+  s: 7.237261878554968
+  speed: 26.733448457846208
+  desired_speed: 29.70383161982912
   weights: null
   behaviour: idm_mobil
   size: null
@@ -616,9 +649,9 @@ vehicles:
 - id: 36
   lane: 5
   route: null
-  s: 364.94294669330134
-  speed: 26.585589281783246
-  desired_speed: 29.53954364642583
+  s: 75.33413558219168
+  speed: 25.881918084164017
+  desired_speed: 28.75768676018224
   weights: null
   behaviour: idm_mobil
   size: null
@@ -628,9 +661,9 @@ vehicles:
 - id: 37
   lane: 5
   route: null
-  s: 456.58426227335417
-  speed: 26.733448457846208
-  desired_speed: 29.70383161982912
+  s: 156.77644054326288
+  speed: 26.82641869270322
+  desired_speed: 29.807131880781355
   weights: null
   behaviour: idm_mobil
   size: null
@@ -640,9 +673,9 @@ vehicles:
 - id: 38
   lane: 5
   route: null
-  s: 524.6811359769908
-  speed: 25.881918084164017
-  desired_speed: 28.75768676018224
+  s: 225.3668855155068
+  speed: 28.78445406859951
+  desired_speed: 31.982726742888342
   weights: null
   behaviour: idm_mobil
   size: null
@@ -652,9 +685,9 @@ vehicles:
 - id: 39
   lane: 5
   route: null
-  s: 606.1234409380621
-  speed: 26.82641869270322
-  desired_speed: 29.807131880781355
+  s: 338.09663241715293
+  speed: 29.380350356414436
+  desired_speed: 32.64483372934937
   weights: null
   behaviour: idm_mobil
   size: null
@@ -664,9 +697,9 @@ vehicles:
 - id: 40
   lane: 5
   route: null
-  s: 674.7138859103061
-  speed: 28.78445406859951
-  desired_speed: 31.982726742888342
+  s: 491.7834715489803
+  speed: 28.93140859907364
+  desired_speed: 32.146009554526266
   weights: null
   behaviour: idm_mobil
   size: null
@@ -676,9 +709,21 @@ vehicles:
 - id: 41
   lane: 5
   route: null
-  s: 787.4436328119523
-  speed: 29.380350356414436
-  desired_speed: 32.64483372934937
+  s: 563.990256450655
+  speed: 31.56294421139697
+  desired_speed: 35.0699380126633
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 42
+  lane: 5
+  route: null
+  s: 632.646775627999
+  speed: 32.57458665902099
+  desired_speed: 36.193985176689985
   weights: null
   behaviour: idm_mobil
   size: null

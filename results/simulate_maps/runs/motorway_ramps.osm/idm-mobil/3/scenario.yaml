@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 3
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 12 lanelets, seed 3
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,109 +82,142 @@ planning_range: 100.0
 road:
   highway:
     lanes: 5
-    lane_width: 3.7499878560869884
+    lane_width: 3.749988470908337
     segments:
-    - length: 40.10004984436268
-      curvature: 0.0006650717431721647
-    - length: 20.0497767494326
-      curvature: 0.0006644199883252521
-    - length: 20.05044243019456
-      curvature: 0.0006661655974604862
-    - length: 20.04952078300993
-      curvature: 0.0006637479113162487
-    - length: 20.05046312384231
-      curvature: 0.0006662210712146233
-    - length: 20.049422764600045
-      curvature: 0.0006634907841006698
-    - length: 20.050692376007284
-      curvature: 0.0006668224008599945
-    - length: 20.049315156573172
-      curvature: 0.0006632086860421868
-    - length: 20.05066332149238
-      curvature: 0.0006667465881150824
-    - length: 20.04926106528232
-      curvature: 0.0006630668345518979
-    - length: 20.050816922384218
-      curvature: 0.0006671497822718323
-    - length: 20.049119561831592
-      curvature: 0.0006626954083313987
-    - length: 20.050979376427577
-      curvature: 0.000667576076993232
-    - length: 20.048815065540868
-      curvature: 0.000661896021223638
-    - length: 20.051327118592315
-      curvature: 0.0006684861908723465
-    - length: 20.048655784134375
-      curvature: 0.0006614768540754778
-    - length: 20.051437273013143
-      curvature: 0.0006687755145946089
-    - length: 20.048530084079193
-      curvature: 0.0006611486103994604
-    - length: 20.051492478381142
-      curvature: 0.0006689217724702506
-    - length: 20.048402798561316
-      curvature: 0.0006608158450518869
-    - length: 20.051538174755542
-      curvature: 0.0006690412679110046
-    - length: 20.04864274180643
-      curvature: 0.0006614445047970955
-    - length: 20.051215680315323
-      curvature: 0.0006681964046143926
-    - length: 20.04876679999791
-      curvature: 0.0006617700377584112
-    - length: 20.051308580995105
-      curvature: 0.000668438132324272
-    - length: 20.04870907083045
-      curvature: 0.0006616176490224191
-    - length: 20.051338415676767
-      curvature: 0.0006685168846515908
-    - length: 20.048404007556815
-      curvature: 0.0006608180007617961
-    - length: 20.05186590957837
-      curvature: 0.0006699004290417186
-    - length: 20.04813095457394
-      curvature: 0.0006601020496552095
-    - length: 20.051802366451792
-      curvature: 0.0006697354682251943
-    - length: 20.04810551689474
-      curvature: 0.000660035075048035
-    - length: 20.052020743885638
-      curvature: 0.0006703075256801629
-    - length: 20.047909035850267
-      curvature: 0.0006595197234635707
-    - length: 20.051910545633664
-      curvature: 0.0006700173899455709
-    - length: 20.04839901190228
-      curvature: 0.0006608035361636081
-    - length: 20.05138886062485
-      curvature: 0.0006686485075004057
-    - length: 20.048720512363072
-      curvature: 0.0006616477454348532
-    - length: 20.05130134017243
-      curvature: 0.0006684201124583854
-    - length: 20.048629910713228
-      curvature: 0.0006614105092447067
-    - length: 20.051458513821036
-      curvature: 0.0006688318946067608
-    - length: 20.04849373090649
-      curvature: 0.0006610537786945921
-    - length: 20.051428881605577
-      curvature: 0.0006687537430546693
-    - length: 20.04854251706429
-      curvature: 0.0006611813806361964
+    - length: 40.10026245824299
+      curvature: 0.0006650717429319425
+    - length: 20.049882825609036
+      curvature: 0.0006644193933756965
+    - length: 20.050549158867742
+      curvature: 0.0006661667085964513
+    - length: 20.04962683767811
+      curvature: 0.0006637472746973134
+    - length: 20.050569618685326
+      curvature: 0.0006662215845507566
+    - length: 20.04952851641141
+      curvature: 0.0006634893678498466
+    - length: 20.050799679383708
+      curvature: 0.0006668250432186231
+    - length: 20.049420186977972
+      curvature: 0.0006632053926277458
+    - length: 20.050770601479442
+      curvature: 0.0006667491811693558
+    - length: 20.049366850632296
+      curvature: 0.0006630655318320749
+    - length: 20.050923603273308
+      curvature: 0.0006671508160304495
+    - length: 20.049225305326022
+      curvature: 0.0006626940138367264
+    - length: 20.0510861250773
+      curvature: 0.000667577297954875
+    - length: 20.04892088998811
+      curvature: 0.0006618948534437255
+    - length: 20.05143405888147
+      curvature: 0.0006684879210673353
+    - length: 20.048761330333743
+      curvature: 0.0006614749732379585
+    - length: 20.051544112199096
+      curvature: 0.0006687769922226638
+    - length: 20.04863586057113
+      curvature: 0.0006611473475157
+    - length: 20.051599181960995
+      curvature: 0.000668922905234192
+    - length: 20.048508714255714
+      curvature: 0.0006608149618504464
+    - length: 20.051644750722012
+      curvature: 0.0006690420790894076
+    - length: 20.048748544420366
+      curvature: 0.0006614433332344622
+    - length: 20.05132252191409
+      curvature: 0.0006681979281050981
+    - length: 20.048872466335464
+      curvature: 0.00066176851961576
+    - length: 20.05141543209007
+      curvature: 0.0006684396928227635
+    - length: 20.04881467303789
+      curvature: 0.0006616159765894415
+    - length: 20.051445201540908
+      curvature: 0.0006685182849158289
+    - length: 20.048509898420264
+      curvature: 0.0006608171022263529
+    - length: 20.051972365842794
+      curvature: 0.00066990096963278
+    - length: 20.04823695203074
+      curvature: 0.0006601014452168501
+    - length: 20.051909037943414
+      curvature: 0.0006697365865319286
+    - length: 20.048211123183492
+      curvature: 0.0006600334581530712
+    - length: 20.05212769363057
+      curvature: 0.0006703093828392907
+    - length: 20.04801453637768
+      curvature: 0.0006595178440402573
+    - length: 20.052017635262803
+      curvature: 0.0006700196309842224
+    - length: 20.048504138815257
+      curvature: 0.0006608006831329039
+    - length: 20.05149627968578
+      curvature: 0.0006686516320736496
+    - length: 20.048825458506712
+      curvature: 0.0006616444253182583
+    - length: 20.051408829317896
+      curvature: 0.0006684234324007643
+    - length: 20.04873503908621
+      curvature: 0.0006614076811290923
+    - length: 20.051565546816597
+      curvature: 0.0006688340283108787
+    - length: 20.04859937077553
+      curvature: 0.0006610523065147617
+    - length: 20.051535388355465
+      curvature: 0.0006687545091083526
+    - length: 20.048648823986884
+      curvature: 0.0006611816714546844
+    - length: 20.05159189773813
+      curvature: 0.0006689022512934454
+    - length: 20.04869500735519
+      curvature: 0.0006613017622172829
+    - length: 20.05150469904842
+      curvature: 0.000668673920334785
+    - length: 20.048818911091388
+      curvature: 0.0006616282178019804
+    - length: 20.05116347500856
+      curvature: 0.0006677792233029215
+    - length: 20.04918265852204
+      curvature: 0.0006625819505002308
+    - length: 20.050989477420075
+      curvature: 0.0006673224877392228
+    - length: 20.04920191967992
+      curvature: 0.0006626325320319129
+    - length: 20.051100409244874
+      curvature: 0.0006676134610763855
+    - length: 20.04897711780407
+      curvature: 0.0006620428004113665
+    - length: 20.051305054386564
+      curvature: 0.0006681496302535779
+    - length: 20.04900276293328
+      curvature: 0.0006621097966939526
+    - length: 20.051116353007593
+      curvature: 0.0006676553637976609
+    - length: 20.0491462383654
+      curvature: 0.0006624865528450986
+    - length: 20.0509147810828
+      curvature: 0.0006671264700182719
     origin:
-      x: -0.000010818619916618646
-      "y": -3.7499392804318212
-      heading: -5.769949307466923e-7
+      x: -0.000010654249279297447
+      "y": -3.749942354538657
+      heading: -5.68228375204434e-7
     lane_extents:
     - lane: 0
-      from: 100.24982087178566
-      to: 350.87505021188343
+      from: 100.24982100453596
+      to: 350.8750504164044
+    - lane: 4
+      from: -.inf
+      to: 902.2492921581307
 vehicles:
 - id: 0
-  lane: 5
+  lane: 4
   route: null
-  s: 5.056755499646644
+  s: 105.29395629937164
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -196,9 +229,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 66.60848958682769
-  speed: 20.351487401257916
-  desired_speed: 22.612763779175463
+  s: 130.91522310342572
+  speed: 21.95659649105272
+  desired_speed: 24.396218323391913
   weights: null
   behaviour: idm_mobil
   size: null
@@ -206,30 +239,6 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 1
-  route: null
-  s: 153.09775393272974
-  speed: 20.086925793396084
-  desired_speed: 22.31880643710676
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 3
-  lane: 1
-  route: null
-  s: 731.357576788115
-  speed: 18.224377413530807
-  desired_speed: 20.24930823725645
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 4
   lane: 2
   route: null
   s: 31.571555622204173
@@ -241,7 +250,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 5
+- id: 3
   lane: 2
   route: null
   s: 108.5102149939825
@@ -253,7 +262,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 6
+- id: 4
   lane: 2
   route: null
   s: 221.0091877712024
@@ -265,7 +274,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 7
+- id: 5
   lane: 2
   route: null
   s: 285.55886840819124
@@ -277,7 +286,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 8
+- id: 6
   lane: 2
   route: null
   s: 387.39061888082915
@@ -289,7 +298,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 9
+- id: 7
   lane: 2
   route: null
   s: 461.10111811192183
@@ -301,7 +310,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 10
+- id: 8
   lane: 2
   route: null
   s: 518.8517417194781
@@ -313,7 +322,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 11
+- id: 9
   lane: 2
   route: null
   s: 706.7118785127659
@@ -325,7 +334,7 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 12
+- id: 10
   lane: 2
   route: null
   s: 847.3905214862209
@@ -337,12 +346,36 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
+- id: 11
+  lane: 2
+  route: null
+  s: 1129.412408131471
+  speed: 30.826845582167323
+  desired_speed: 34.25205064685258
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 12
+  lane: 2
+  route: null
+  s: 1198.4511496392154
+  speed: 29.80522991958902
+  desired_speed: 33.11692213287669
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
 - id: 13
   lane: 3
   route: null
-  s: 18.14304080222744
-  speed: 30.040869904404545
-  desired_speed: 33.37874433822727
+  s: 46.544038357594516
+  speed: 28.838495814138188
+  desired_speed: 32.04277312682021
   weights: null
   behaviour: idm_mobil
   size: null
@@ -352,9 +385,9 @@ vehicles:
 - id: 14
   lane: 3
   route: null
-  s: 80.07920378941071
-  speed: 27.452288999614982
-  desired_speed: 30.502543332905535
+  s: 158.7957146202255
+  speed: 27.29981725825539
+  desired_speed: 30.333130286950436
   weights: null
   behaviour: idm_mobil
   size: null
@@ -364,9 +397,9 @@ vehicles:
 - id: 15
   lane: 3
   route: null
-  s: 129.24859867015365
-  speed: 28.838495814138188
-  desired_speed: 32.04277312682021
+  s: 224.05365393487855
+  speed: 30.316540241344825
+  desired_speed: 33.68504471260536
   weights: null
   behaviour: idm_mobil
   size: null
@@ -376,9 +409,9 @@ vehicles:
 - id: 16
   lane: 3
   route: null
-  s: 241.50027493278463
-  speed: 27.29981725825539
-  desired_speed: 30.333130286950436
+  s: 321.7945564186378
+  speed: 30.238764703264316
+  desired_speed: 33.59862744807146
   weights: null
   behaviour: idm_mobil
   size: null
@@ -388,9 +421,9 @@ vehicles:
 - id: 17
   lane: 3
   route: null
-  s: 306.7582142474377
-  speed: 30.316540241344825
-  desired_speed: 33.68504471260536
+  s: 374.12421320429615
+  speed: 27.345345975680356
+  desired_speed: 30.38371775075595
   weights: null
   behaviour: idm_mobil
   size: null
@@ -400,9 +433,9 @@ vehicles:
 - id: 18
   lane: 3
   route: null
-  s: 404.4991167311969
-  speed: 30.238764703264316
-  desired_speed: 33.59862744807146
+  s: 473.3632688260871
+  speed: 26.91009542621271
+  desired_speed: 29.900106029125233
   weights: null
   behaviour: idm_mobil
   size: null
@@ -412,9 +445,9 @@ vehicles:
 - id: 19
   lane: 3
   route: null
-  s: 456.8287735168553
-  speed: 27.345345975680356
-  desired_speed: 30.38371775075595
+  s: 563.8893262616731
+  speed: 31.104312899615717
+  desired_speed: 34.560347666239686
   weights: null
   behaviour: idm_mobil
   size: null
@@ -424,9 +457,9 @@ vehicles:
 - id: 20
   lane: 3
   route: null
-  s: 556.0678291386462
-  speed: 26.91009542621271
-  desired_speed: 29.900106029125233
+  s: 657.8186838899585
+  speed: 29.037746670642303
+  desired_speed: 32.26416296738034
   weights: null
   behaviour: idm_mobil
   size: null
@@ -436,9 +469,9 @@ vehicles:
 - id: 21
   lane: 3
   route: null
-  s: 646.5938865742322
-  speed: 31.104312899615717
-  desired_speed: 34.560347666239686
+  s: 732.380043465259
+  speed: 29.217792170883225
+  desired_speed: 32.46421352320358
   weights: null
   behaviour: idm_mobil
   size: null
@@ -448,9 +481,9 @@ vehicles:
 - id: 22
   lane: 3
   route: null
-  s: 740.5232442025176
-  speed: 29.037746670642303
-  desired_speed: 32.26416296738034
+  s: 798.0496580952614
+  speed: 32.216031447846596
+  desired_speed: 35.79559049760733
   weights: null
   behaviour: idm_mobil
   size: null
@@ -460,9 +493,9 @@ vehicles:
 - id: 23
   lane: 3
   route: null
-  s: 815.0846037778181
-  speed: 29.217792170883225
-  desired_speed: 32.46421352320358
+  s: 861.2544566077725
+  speed: 29.291550865382995
+  desired_speed: 32.54616762820333
   weights: null
   behaviour: idm_mobil
   size: null
@@ -472,9 +505,9 @@ vehicles:
 - id: 24
   lane: 3
   route: null
-  s: 880.7542184078205
-  speed: 32.216031447846596
-  desired_speed: 35.79559049760733
+  s: 911.9457665670398
+  speed: 27.949879232422894
+  desired_speed: 31.055421369358772
   weights: null
   behaviour: idm_mobil
   size: null
@@ -482,11 +515,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 25
-  lane: 4
+  lane: 3
   route: null
-  s: 2.7768810088633633
-  speed: 29.901008235422555
-  desired_speed: 33.22334248380284
+  s: 1034.8451869130186
+  speed: 32.96580345189101
+  desired_speed: 36.62867050210112
   weights: null
   behaviour: idm_mobil
   size: null
@@ -494,11 +527,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 26
-  lane: 4
+  lane: 3
   route: null
-  s: 66.00173276200613
-  speed: 31.98761424668298
-  desired_speed: 35.54179360742553
+  s: 1189.2169945582048
+  speed: 28.953424964566302
+  desired_speed: 32.17047218285145
   weights: null
   behaviour: idm_mobil
   size: null
@@ -508,9 +541,9 @@ vehicles:
 - id: 27
   lane: 4
   route: null
-  s: 142.30374203195296
-  speed: 32.03357268764027
-  desired_speed: 35.59285854182252
+  s: 8.153560112433588
+  speed: 25.601373849540057
+  desired_speed: 28.445970943933396
   weights: null
   behaviour: idm_mobil
   size: null
@@ -520,9 +553,9 @@ vehicles:
 - id: 28
   lane: 4
   route: null
-  s: 411.8304216837307
-  speed: 32.49372143186242
-  desired_speed: 36.10413492429157
+  s: 224.8337856117875
+  speed: 31.637953055591343
+  desired_speed: 35.15328117287927
   weights: null
   behaviour: idm_mobil
   size: null
@@ -532,9 +565,9 @@ vehicles:
 - id: 29
   lane: 4
   route: null
-  s: 488.22976201359626
-  speed: 26.723034016865043
-  desired_speed: 29.692260018738935
+  s: 297.954794238135
+  speed: 29.708168935446352
+  desired_speed: 33.00907659494039
   weights: null
   behaviour: idm_mobil
   size: null
@@ -544,9 +577,9 @@ vehicles:
 - id: 30
   lane: 4
   route: null
-  s: 585.473105599061
-  speed: 30.929183475703947
-  desired_speed: 34.36575941744883
+  s: 350.59238878924396
+  speed: 28.45874351210129
+  desired_speed: 31.620826124556988
   weights: null
   behaviour: idm_mobil
   size: null
@@ -556,9 +589,9 @@ vehicles:
 - id: 31
   lane: 4
   route: null
-  s: 735.7615958863463
-  speed: 31.637953055591343
-  desired_speed: 35.15328117287927
+  s: 412.97762466186373
+  speed: 28.594546774427624
+  desired_speed: 31.771718638252914
   weights: null
   behaviour: idm_mobil
   size: null
@@ -568,9 +601,9 @@ vehicles:
 - id: 32
   lane: 4
   route: null
-  s: 808.8826045126938
-  speed: 29.708168935446352
-  desired_speed: 33.00907659494039
+  s: 503.89981987890195
+  speed: 29.8832602369483
+  desired_speed: 33.20362248549811
   weights: null
   behaviour: idm_mobil
   size: null
@@ -580,9 +613,9 @@ vehicles:
 - id: 33
   lane: 4
   route: null
-  s: 861.5201990638027
-  speed: 28.45874351210129
-  desired_speed: 31.620826124556988
+  s: 633.2279063927257
+  speed: 31.017052484442697
+  desired_speed: 34.463391649380775
   weights: null
   behaviour: idm_mobil
   size: null
@@ -590,11 +623,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 34
-  lane: 5
+  lane: 4
   route: null
-  s: 74.81853911069113
-  speed: 31.496433132604075
-  desired_speed: 34.996036814004526
+  s: 715.3648798470203
+  speed: 27.41783377990565
+  desired_speed: 30.46425975545072
   weights: null
   behaviour: idm_mobil
   size: null
@@ -602,11 +635,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 35
-  lane: 5
+  lane: 4
   route: null
-  s: 683.505930523528
-  speed: 29.92075699149405
-  desired_speed: 33.2452855461045
+  s: 766.375841358214
+  speed: 32.364632849721545
+  desired_speed: 35.96070316635727
   weights: null
   behaviour: idm_mobil
   size: null
@@ -614,11 +647,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 36
-  lane: 5
+  lane: 4
   route: null
-  s: 750.0218624508956
-  speed: 25.720860473758442
-  desired_speed: 28.578733859731603
+  s: 852.8406736087115
+  speed: 30.70492505641181
+  desired_speed: 34.11658339601312
   weights: null
   behaviour: idm_mobil
   size: null
@@ -626,11 +659,119 @@ vehicles:
   envelope: null
   intentions: false
 - id: 37
+  lane: 4
+  route: null
+  s: 936.0012635099404
+  speed: 27.16022850140919
+  desired_speed: 30.178031668232432
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 38
+  lane: 4
+  route: null
+  s: 1039.1497357585943
+  speed: 30.911901760117857
+  desired_speed: 34.34655751124206
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 39
+  lane: 4
+  route: null
+  s: 1119.511111611512
+  speed: 32.061818761574195
+  desired_speed: 35.62424306841577
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 40
   lane: 5
   route: null
-  s: 802.7582998175604
-  speed: 31.57853046183755
-  desired_speed: 35.087256068708385
+  s: 28.059939022188562
+  speed: 27.088680203459518
+  desired_speed: 30.098533559399463
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 41
+  lane: 5
+  route: null
+  s: 78.56823312156232
+  speed: 29.451041261089742
+  desired_speed: 32.7233791789886
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 42
+  lane: 5
+  route: null
+  s: 230.92139724768438
+  speed: 25.79961822683924
+  desired_speed: 28.66624247426582
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 43
+  lane: 5
+  route: null
+  s: 379.8379463610585
+  speed: 29.267944466371397
+  desired_speed: 32.51993829596822
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 44
+  lane: 5
+  route: null
+  s: 433.177114110083
+  speed: 26.140879154719425
+  desired_speed: 29.045421283021582
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 45
+  lane: 5
+  route: null
+  s: 486.865801000288
+  speed: 28.145482215763227
+  desired_speed: 31.272758017514697
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 46
+  lane: 5
+  route: null
+  s: 680.9655657978374
+  speed: 27.592876580923903
+  desired_speed: 30.658751756582113
   weights: null
   behaviour: idm_mobil
   size: null

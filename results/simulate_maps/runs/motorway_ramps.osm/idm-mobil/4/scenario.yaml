@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 4
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 13 lanelets, seed 4
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,109 +82,142 @@ planning_range: 100.0
 road:
   highway:
     lanes: 5
-    lane_width: 3.7499878560869884
+    lane_width: 3.749988470908337
     segments:
-    - length: 40.10004984436268
-      curvature: 0.0006650717431721647
-    - length: 20.0497767494326
-      curvature: 0.0006644199883252521
-    - length: 20.05044243019456
-      curvature: 0.0006661655974604862
-    - length: 20.04952078300993
-      curvature: 0.0006637479113162487
-    - length: 20.05046312384231
-      curvature: 0.0006662210712146233
-    - length: 20.049422764600045
-      curvature: 0.0006634907841006698
-    - length: 20.050692376007284
-      curvature: 0.0006668224008599945
-    - length: 20.049315156573172
-      curvature: 0.0006632086860421868
-    - length: 20.05066332149238
-      curvature: 0.0006667465881150824
-    - length: 20.04926106528232
-      curvature: 0.0006630668345518979
-    - length: 20.050816922384218
-      curvature: 0.0006671497822718323
-    - length: 20.049119561831592
-      curvature: 0.0006626954083313987
-    - length: 20.050979376427577
-      curvature: 0.000667576076993232
-    - length: 20.048815065540868
-      curvature: 0.000661896021223638
-    - length: 20.051327118592315
-      curvature: 0.0006684861908723465
-    - length: 20.048655784134375
-      curvature: 0.0006614768540754778
-    - length: 20.051437273013143
-      curvature: 0.0006687755145946089
-    - length: 20.048530084079193
-      curvature: 0.0006611486103994604
-    - length: 20.051492478381142
-      curvature: 0.0006689217724702506
-    - length: 20.048402798561316
-      curvature: 0.0006608158450518869
-    - length: 20.051538174755542
-      curvature: 0.0006690412679110046
-    - length: 20.04864274180643
-      curvature: 0.0006614445047970955
-    - length: 20.051215680315323
-      curvature: 0.0006681964046143926
-    - length: 20.04876679999791
-      curvature: 0.0006617700377584112
-    - length: 20.051308580995105
-      curvature: 0.000668438132324272
-    - length: 20.04870907083045
-      curvature: 0.0006616176490224191
-    - length: 20.051338415676767
-      curvature: 0.0006685168846515908
-    - length: 20.048404007556815
-      curvature: 0.0006608180007617961
-    - length: 20.05186590957837
-      curvature: 0.0006699004290417186
-    - length: 20.04813095457394
-      curvature: 0.0006601020496552095
-    - length: 20.051802366451792
-      curvature: 0.0006697354682251943
-    - length: 20.04810551689474
-      curvature: 0.000660035075048035
-    - length: 20.052020743885638
-      curvature: 0.0006703075256801629
-    - length: 20.047909035850267
-      curvature: 0.0006595197234635707
-    - length: 20.051910545633664
-      curvature: 0.0006700173899455709
-    - length: 20.04839901190228
-      curvature: 0.0006608035361636081
-    - length: 20.05138886062485
-      curvature: 0.0006686485075004057
-    - length: 20.048720512363072
-      curvature: 0.0006616477454348532
-    - length: 20.05130134017243
-      curvature: 0.0006684201124583854
-    - length: 20.048629910713228
-      curvature: 0.0006614105092447067
-    - length: 20.051458513821036
-      curvature: 0.0006688318946067608
-    - length: 20.04849373090649
-      curvature: 0.0006610537786945921
-    - length: 20.051428881605577
-      curvature: 0.0006687537430546693
-    - length: 20.04854251706429
-      curvature: 0.0006611813806361964
+    - length: 40.10026245824299
+      curvature: 0.0006650717429319425
+    - length: 20.049882825609036
+      curvature: 0.0006644193933756965
+    - length: 20.050549158867742
+      curvature: 0.0006661667085964513
+    - length: 20.04962683767811
+      curvature: 0.0006637472746973134
+    - length: 20.050569618685326
+      curvature: 0.0006662215845507566
+    - length: 20.04952851641141
+      curvature: 0.0006634893678498466
+    - length: 20.050799679383708
+      curvature: 0.0006668250432186231
+    - length: 20.049420186977972
+      curvature: 0.0006632053926277458
+    - length: 20.050770601479442
+      curvature: 0.0006667491811693558
+    - length: 20.049366850632296
+      curvature: 0.0006630655318320749
+    - length: 20.050923603273308
+      curvature: 0.0006671508160304495
+    - length: 20.049225305326022
+      curvature: 0.0006626940138367264
+    - length: 20.0510861250773
+      curvature: 0.000667577297954875
+    - length: 20.04892088998811
+      curvature: 0.0006618948534437255
+    - length: 20.05143405888147
+      curvature: 0.0006684879210673353
+    - length: 20.048761330333743
+      curvature: 0.0006614749732379585
+    - length: 20.051544112199096
+      curvature: 0.0006687769922226638
+    - length: 20.04863586057113
+      curvature: 0.0006611473475157
+    - length: 20.051599181960995
+      curvature: 0.000668922905234192
+    - length: 20.048508714255714
+      curvature: 0.0006608149618504464
+    - length: 20.051644750722012
+      curvature: 0.0006690420790894076
+    - length: 20.048748544420366
+      curvature: 0.0006614433332344622
+    - length: 20.05132252191409
+      curvature: 0.0006681979281050981
+    - length: 20.048872466335464
+      curvature: 0.00066176851961576
+    - length: 20.05141543209007
+      curvature: 0.0006684396928227635
+    - length: 20.04881467303789
+      curvature: 0.0006616159765894415
+    - length: 20.051445201540908
+      curvature: 0.0006685182849158289
+    - length: 20.048509898420264
+      curvature: 0.0006608171022263529
+    - length: 20.051972365842794
+      curvature: 0.00066990096963278
+    - length: 20.04823695203074
+      curvature: 0.0006601014452168501
+    - length: 20.051909037943414
+      curvature: 0.0006697365865319286
+    - length: 20.048211123183492
+      curvature: 0.0006600334581530712
+    - length: 20.05212769363057
+      curvature: 0.0006703093828392907
+    - length: 20.04801453637768
+      curvature: 0.0006595178440402573
+    - length: 20.052017635262803
+      curvature: 0.0006700196309842224
+    - length: 20.048504138815257
+      curvature: 0.0006608006831329039
+    - length: 20.05149627968578
+      curvature: 0.0006686516320736496
+    - length: 20.048825458506712
+      curvature: 0.0006616444253182583
+    - length: 20.051408829317896
+      curvature: 0.0006684234324007643
+    - length: 20.04873503908621
+      curvature: 0.0006614076811290923
+    - length: 20.051565546816597
+      curvature: 0.0006688340283108787
+    - length: 20.04859937077553
+      curvature: 0.0006610523065147617
+    - length: 20.051535388355465
+      curvature: 0.0006687545091083526
+    - length: 20.048648823986884
+      curvature: 0.0006611816714546844
+    - length: 20.05159189773813
+      curvature: 0.0006689022512934454
+    - length: 20.04869500735519
+      curvature: 0.0006613017622172829
+    - length: 20.05150469904842
+      curvature: 0.000668673920334785
+    - length: 20.048818911091388
+      curvature: 0.0006616282178019804
+    - length: 20.05116347500856
+      curvature: 0.0006677792233029215
+    - length: 20.04918265852204
+      curvature: 0.0006625819505002308
+    - length: 20.050989477420075
+      curvature: 0.0006673224877392228
+    - length: 20.04920191967992
+      curvature: 0.0006626325320319129
+    - length: 20.051100409244874
+      curvature: 0.0006676134610763855
+    - length: 20.04897711780407
+      curvature: 0.0006620428004113665
+    - length: 20.051305054386564
+      curvature: 0.0006681496302535779
+    - length: 20.04900276293328
+      curvature: 0.0006621097966939526
+    - length: 20.051116353007593
+      curvature: 0.0006676553637976609
+    - length: 20.0491462383654
+      curvature: 0.0006624865528450986
+    - length: 20.0509147810828
+      curvature: 0.0006671264700182719
     origin:
-      x: -0.000010818619916618646
-      "y": -3.7499392804318212
-      heading: -5.769949307466923e-7
+      x: -0.000010654249279297447
+      "y": -3.749942354538657
+      heading: -5.68228375204434e-7
     lane_extents:
     - lane: 0
-      from: 100.24982087178566
-      to: 350.87505021188343
+      from: 100.24982100453596
+      to: 350.8750504164044
+    - lane: 4
+      from: -.inf
+      to: 902.2492921581307
 vehicles:
 - id: 0
   lane: 3
   route: null
-  s: 5.031378370583652
+  s: 5.031378298148383
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -196,9 +229,9 @@ vehicles:
 - id: 1
   lane: 1
   route: null
-  s: 87.58824557035007
-  speed: 17.009578815184934
-  desired_speed: 18.899532016872147
+  s: 184.43355202280026
+  speed: 18.721664829390477
+  desired_speed: 20.80184981043386
   weights: null
   behaviour: idm_mobil
   size: null
@@ -206,11 +239,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 1
+  lane: 2
   route: null
-  s: 184.43355202280026
-  speed: 20.16472678447885
-  desired_speed: 22.40525198275428
+  s: 22.743235199065126
+  speed: 27.963770473373373
+  desired_speed: 31.070856081525967
   weights: null
   behaviour: idm_mobil
   size: null
@@ -218,11 +251,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 1
+  lane: 2
   route: null
-  s: 762.8631114603711
-  speed: 19.684618364606877
-  desired_speed: 21.87179818289653
+  s: 107.59762809161464
+  speed: 25.587692061256977
+  desired_speed: 28.430768956952196
   weights: null
   behaviour: idm_mobil
   size: null
@@ -232,9 +265,9 @@ vehicles:
 - id: 4
   lane: 2
   route: null
-  s: 16.4251364891558
-  speed: 25.587692061256977
-  desired_speed: 28.430768956952196
+  s: 157.40530600129935
+  speed: 27.441606515944006
+  desired_speed: 30.49067390660445
   weights: null
   behaviour: idm_mobil
   size: null
@@ -244,9 +277,9 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 66.23281439884052
-  speed: 27.441606515944006
-  desired_speed: 30.49067390660445
+  s: 220.43181391086722
+  speed: 31.614744651553927
+  desired_speed: 35.12749405728214
   weights: null
   behaviour: idm_mobil
   size: null
@@ -256,9 +289,9 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 129.25932230840837
-  speed: 31.614744651553927
-  desired_speed: 35.12749405728214
+  s: 287.3945587958313
+  speed: 32.4189825490607
+  desired_speed: 36.02109172117856
   weights: null
   behaviour: idm_mobil
   size: null
@@ -268,9 +301,9 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 196.2220671933724
-  speed: 32.4189825490607
-  desired_speed: 36.02109172117856
+  s: 510.2834500910992
+  speed: 29.28594369782564
+  desired_speed: 32.53993744202849
   weights: null
   behaviour: idm_mobil
   size: null
@@ -280,9 +313,9 @@ vehicles:
 - id: 8
   lane: 2
   route: null
-  s: 419.11095848864034
-  speed: 29.28594369782564
-  desired_speed: 32.53993744202849
+  s: 629.709927430559
+  speed: 26.99124772104015
+  desired_speed: 29.990275245600166
   weights: null
   behaviour: idm_mobil
   size: null
@@ -292,9 +325,9 @@ vehicles:
 - id: 9
   lane: 2
   route: null
-  s: 538.5374358281001
-  speed: 26.99124772104015
-  desired_speed: 29.990275245600166
+  s: 687.4578551620824
+  speed: 26.75276504691225
+  desired_speed: 29.725294496569166
   weights: null
   behaviour: idm_mobil
   size: null
@@ -304,9 +337,9 @@ vehicles:
 - id: 10
   lane: 2
   route: null
-  s: 596.2853635596235
-  speed: 26.75276504691225
-  desired_speed: 29.725294496569166
+  s: 749.2581312967146
+  speed: 30.400191317387662
+  desired_speed: 33.77799035265296
   weights: null
   behaviour: idm_mobil
   size: null
@@ -316,9 +349,9 @@ vehicles:
 - id: 11
   lane: 2
   route: null
-  s: 658.0856396942557
-  speed: 30.400191317387662
-  desired_speed: 33.77799035265296
+  s: 827.9929855238876
+  speed: 32.22718026984205
+  desired_speed: 35.80797807760228
   weights: null
   behaviour: idm_mobil
   size: null
@@ -328,9 +361,9 @@ vehicles:
 - id: 12
   lane: 2
   route: null
-  s: 736.8204939214287
-  speed: 32.22718026984205
-  desired_speed: 35.80797807760228
+  s: 886.4357653443562
+  speed: 26.644061589549434
+  desired_speed: 29.60451287727715
   weights: null
   behaviour: idm_mobil
   size: null
@@ -340,9 +373,9 @@ vehicles:
 - id: 13
   lane: 2
   route: null
-  s: 795.2632737418974
-  speed: 26.644061589549434
-  desired_speed: 29.60451287727715
+  s: 1060.0005062871874
+  speed: 29.65406970529816
+  desired_speed: 32.94896633922018
   weights: null
   behaviour: idm_mobil
   size: null
@@ -350,11 +383,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 14
-  lane: 3
+  lane: 2
   route: null
-  s: 78.42115842074352
-  speed: 27.175470490109625
-  desired_speed: 30.194967211232917
+  s: 1131.620545511202
+  speed: 29.145156548167517
+  desired_speed: 32.383507275741685
   weights: null
   behaviour: idm_mobil
   size: null
@@ -364,9 +397,9 @@ vehicles:
 - id: 15
   lane: 3
   route: null
-  s: 229.86076900191762
-  speed: 27.41218946063799
-  desired_speed: 30.457988289597765
+  s: 68.33556617360222
+  speed: 30.886554267288417
+  desired_speed: 34.318393630320465
   weights: null
   behaviour: idm_mobil
   size: null
@@ -376,9 +409,9 @@ vehicles:
 - id: 16
   lane: 3
   route: null
-  s: 379.0257615246867
-  speed: 31.16026272761508
-  desired_speed: 34.62251414179453
+  s: 123.68225527137176
+  speed: 28.21310285370018
+  desired_speed: 31.347892059666865
   weights: null
   behaviour: idm_mobil
   size: null
@@ -388,9 +421,9 @@ vehicles:
 - id: 17
   lane: 3
   route: null
-  s: 434.61339796070234
-  speed: 30.886554267288417
-  desired_speed: 34.318393630320465
+  s: 244.67591779322623
+  speed: 29.26135380536483
+  desired_speed: 32.51261533929426
   weights: null
   behaviour: idm_mobil
   size: null
@@ -400,9 +433,9 @@ vehicles:
 - id: 18
   lane: 3
   route: null
-  s: 489.9600870584719
-  speed: 28.21310285370018
-  desired_speed: 31.347892059666865
+  s: 310.88593588411567
+  speed: 31.90141255889664
+  desired_speed: 35.4460139543296
   weights: null
   behaviour: idm_mobil
   size: null
@@ -412,9 +445,9 @@ vehicles:
 - id: 19
   lane: 3
   route: null
-  s: 610.9537495803264
-  speed: 29.26135380536483
-  desired_speed: 32.51261533929426
+  s: 376.15538354809115
+  speed: 28.22260623692137
+  desired_speed: 31.358451374357074
   weights: null
   behaviour: idm_mobil
   size: null
@@ -424,9 +457,9 @@ vehicles:
 - id: 20
   lane: 3
   route: null
-  s: 677.163767671216
-  speed: 31.90141255889664
-  desired_speed: 35.4460139543296
+  s: 434.0951550566312
+  speed: 31.65400745025336
+  desired_speed: 35.1711193891704
   weights: null
   behaviour: idm_mobil
   size: null
@@ -436,9 +469,9 @@ vehicles:
 - id: 21
   lane: 3
   route: null
-  s: 742.4332153351913
-  speed: 28.22260623692137
-  desired_speed: 31.358451374357074
+  s: 583.4869059825796
+  speed: 29.63726505530665
+  desired_speed: 32.93029450589628
   weights: null
   behaviour: idm_mobil
   size: null
@@ -448,9 +481,9 @@ vehicles:
 - id: 22
   lane: 3
   route: null
-  s: 800.3729868437313
-  speed: 31.65400745025336
-  desired_speed: 35.1711193891704
+  s: 671.1392857219213
+  speed: 29.499990265088144
+  desired_speed: 32.777766961209046
   weights: null
   behaviour: idm_mobil
   size: null
@@ -458,11 +491,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 23
-  lane: 4
+  lane: 3
   route: null
-  s: 41.33774214705518
-  speed: 26.75556716081757
-  desired_speed: 29.728407956463965
+  s: 739.6544016188435
+  speed: 31.008836148108205
+  desired_speed: 34.454262386786894
   weights: null
   behaviour: idm_mobil
   size: null
@@ -470,11 +503,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 24
-  lane: 4
+  lane: 3
   route: null
-  s: 119.55202598079796
-  speed: 26.986209696865785
-  desired_speed: 29.984677440961985
+  s: 828.120537102861
+  speed: 27.467437176093046
+  desired_speed: 30.519374640103383
   weights: null
   behaviour: idm_mobil
   size: null
@@ -482,11 +515,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 25
-  lane: 4
+  lane: 3
   route: null
-  s: 229.9776804455651
-  speed: 30.483464819970198
-  desired_speed: 33.87051646663355
+  s: 938.6667780922156
+  speed: 31.64582778811334
+  desired_speed: 35.16203087568149
   weights: null
   behaviour: idm_mobil
   size: null
@@ -494,11 +527,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 26
-  lane: 4
+  lane: 3
   route: null
-  s: 284.7225926788718
-  speed: 28.61159893264029
-  desired_speed: 31.790665480711432
+  s: 1014.5133373777305
+  speed: 27.471352330087676
+  desired_speed: 30.523724811208528
   weights: null
   behaviour: idm_mobil
   size: null
@@ -506,11 +539,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 27
-  lane: 4
+  lane: 3
   route: null
-  s: 343.2874888539087
-  speed: 27.5792204489453
-  desired_speed: 30.643578276605886
+  s: 1197.2652369492016
+  speed: 25.578170967137474
+  desired_speed: 28.42018996348608
   weights: null
   behaviour: idm_mobil
   size: null
@@ -520,9 +553,9 @@ vehicles:
 - id: 28
   lane: 4
   route: null
-  s: 450.33959477094317
-  speed: 30.407467436606964
-  desired_speed: 33.78607492956329
+  s: 45.75370960497448
+  speed: 29.843475510246904
+  desired_speed: 33.15941723360767
   weights: null
   behaviour: idm_mobil
   size: null
@@ -532,9 +565,9 @@ vehicles:
 - id: 29
   lane: 4
   route: null
-  s: 515.3928653775412
-  speed: 25.897488745042555
-  desired_speed: 28.77498749449173
+  s: 135.57320019243394
+  speed: 31.414218016306865
+  desired_speed: 34.9046866847854
   weights: null
   behaviour: idm_mobil
   size: null
@@ -544,9 +577,9 @@ vehicles:
 - id: 30
   lane: 4
   route: null
-  s: 593.5180970366324
-  speed: 27.43745305295447
-  desired_speed: 30.486058947727187
+  s: 191.52620970508474
+  speed: 31.91887266816555
+  desired_speed: 35.4654140757395
   weights: null
   behaviour: idm_mobil
   size: null
@@ -556,9 +589,9 @@ vehicles:
 - id: 31
   lane: 4
   route: null
-  s: 642.478957979401
-  speed: 31.414218016306865
-  desired_speed: 34.9046866847854
+  s: 288.31886145049685
+  speed: 26.498201587497704
+  desired_speed: 29.442446208330782
   weights: null
   behaviour: idm_mobil
   size: null
@@ -568,9 +601,9 @@ vehicles:
 - id: 32
   lane: 4
   route: null
-  s: 698.4319674920517
-  speed: 31.91887266816555
-  desired_speed: 35.4654140757395
+  s: 370.53999722969974
+  speed: 31.407507007715736
+  desired_speed: 34.89723000857304
   weights: null
   behaviour: idm_mobil
   size: null
@@ -580,9 +613,9 @@ vehicles:
 - id: 33
   lane: 4
   route: null
-  s: 795.2246192374638
-  speed: 26.498201587497704
-  desired_speed: 29.442446208330782
+  s: 514.6207351508546
+  speed: 27.997133274242792
+  desired_speed: 31.107925860269766
   weights: null
   behaviour: idm_mobil
   size: null
@@ -592,9 +625,9 @@ vehicles:
 - id: 34
   lane: 4
   route: null
-  s: 877.4457550166667
-  speed: 31.407507007715736
-  desired_speed: 34.89723000857304
+  s: 595.985836588638
+  speed: 31.863962068750094
+  desired_speed: 35.40440229861122
   weights: null
   behaviour: idm_mobil
   size: null
@@ -602,11 +635,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 35
-  lane: 5
+  lane: 4
   route: null
-  s: 40.17705498919906
-  speed: 26.43030279622411
-  desired_speed: 29.36700310691568
+  s: 727.9832717325276
+  speed: 28.782214054667115
+  desired_speed: 31.980237838519017
   weights: null
   behaviour: idm_mobil
   size: null
@@ -614,11 +647,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 36
-  lane: 5
+  lane: 4
   route: null
-  s: 154.78946688281007
-  speed: 25.99664519894851
-  desired_speed: 28.885161332165012
+  s: 827.791468688851
+  speed: 30.053072045034547
+  desired_speed: 33.39230227226061
   weights: null
   behaviour: idm_mobil
   size: null
@@ -626,11 +659,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 37
-  lane: 5
+  lane: 4
   route: null
-  s: 208.08752250904203
-  speed: 29.43157043460361
-  desired_speed: 32.701744927337344
+  s: 916.7724414438316
+  speed: 26.64277590684335
+  desired_speed: 29.603084340937055
   weights: null
   behaviour: idm_mobil
   size: null
@@ -638,11 +671,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 38
-  lane: 5
+  lane: 4
   route: null
-  s: 264.28297493770543
-  speed: 31.448093523349346
-  desired_speed: 34.94232613705483
+  s: 995.5433844681804
+  speed: 29.36870847631872
+  desired_speed: 32.6318983070208
   weights: null
   behaviour: idm_mobil
   size: null
@@ -650,11 +683,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 39
-  lane: 5
+  lane: 4
   route: null
-  s: 327.4707897613457
-  speed: 32.52023556044988
-  desired_speed: 36.13359506716654
+  s: 1133.0115378190485
+  speed: 28.640147812834236
+  desired_speed: 31.822386458704706
   weights: null
   behaviour: idm_mobil
   size: null
@@ -664,9 +697,9 @@ vehicles:
 - id: 40
   lane: 5
   route: null
-  s: 399.12532533569805
-  speed: 27.47156702113854
-  desired_speed: 30.523963356820598
+  s: 13.143780140923578
+  speed: 32.97285830982377
+  desired_speed: 36.636509233137524
   weights: null
   behaviour: idm_mobil
   size: null
@@ -676,9 +709,9 @@ vehicles:
 - id: 41
   lane: 5
   route: null
-  s: 496.1195413580663
-  speed: 32.97285830982377
-  desired_speed: 36.636509233137524
+  s: 70.68573416210958
+  speed: 26.537976050610098
+  desired_speed: 29.48664005623344
   weights: null
   behaviour: idm_mobil
   size: null
@@ -688,9 +721,9 @@ vehicles:
 - id: 42
   lane: 5
   route: null
-  s: 553.6614953792523
-  speed: 26.537976050610098
-  desired_speed: 29.48664005623344
+  s: 153.41245806400502
+  speed: 27.116348608074894
+  desired_speed: 30.129276231194325
   weights: null
   behaviour: idm_mobil
   size: null
@@ -700,9 +733,9 @@ vehicles:
 - id: 43
   lane: 5
   route: null
-  s: 636.3882192811478
-  speed: 27.116348608074894
-  desired_speed: 30.129276231194325
+  s: 296.96980047286655
+  speed: 27.360914664287684
+  desired_speed: 30.401016293652983
   weights: null
   behaviour: idm_mobil
   size: null
@@ -712,9 +745,9 @@ vehicles:
 - id: 44
   lane: 5
   route: null
-  s: 779.9455616900094
-  speed: 27.360914664287684
-  desired_speed: 30.401016293652983
+  s: 364.1465595488135
+  speed: 32.200030978111805
+  desired_speed: 35.777812197902
   weights: null
   behaviour: idm_mobil
   size: null
@@ -724,9 +757,21 @@ vehicles:
 - id: 45
   lane: 5
   route: null
-  s: 847.1223207659564
-  speed: 32.200030978111805
-  desired_speed: 35.777812197902
+  s: 443.3914884360668
+  speed: 27.912273007484533
+  desired_speed: 31.013636674982813
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 46
+  lane: 5
+  route: null
+  s: 579.7169808817173
+  speed: 31.334136594296385
+  desired_speed: 34.815707326995984
   weights: null
   behaviour: idm_mobil
   size: null

@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 5
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 13 lanelets, seed 5
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -82,109 +82,142 @@ planning_range: 100.0
 road:
   highway:
     lanes: 5
-    lane_width: 3.7499878560869884
+    lane_width: 3.749988470908337
     segments:
-    - length: 40.10004984436268
-      curvature: 0.0006650717431721647
-    - length: 20.0497767494326
-      curvature: 0.0006644199883252521
-    - length: 20.05044243019456
-      curvature: 0.0006661655974604862
-    - length: 20.04952078300993
-      curvature: 0.0006637479113162487
-    - length: 20.05046312384231
-      curvature: 0.0006662210712146233
-    - length: 20.049422764600045
-      curvature: 0.0006634907841006698
-    - length: 20.050692376007284
-      curvature: 0.0006668224008599945
-    - length: 20.049315156573172
-      curvature: 0.0006632086860421868
-    - length: 20.05066332149238
-      curvature: 0.0006667465881150824
-    - length: 20.04926106528232
-      curvature: 0.0006630668345518979
-    - length: 20.050816922384218
-      curvature: 0.0006671497822718323
-    - length: 20.049119561831592
-      curvature: 0.0006626954083313987
-    - length: 20.050979376427577
-      curvature: 0.000667576076993232
-    - length: 20.048815065540868
-      curvature: 0.000661896021223638
-    - length: 20.051327118592315
-      curvature: 0.0006684861908723465
-    - length: 20.048655784134375
-      curvature: 0.0006614768540754778
-    - length: 20.051437273013143
-      curvature: 0.0006687755145946089
-    - length: 20.048530084079193
-      curvature: 0.0006611486103994604
-    - length: 20.051492478381142
-      curvature: 0.0006689217724702506
-    - length: 20.048402798561316
-      curvature: 0.0006608158450518869
-    - length: 20.051538174755542
-      curvature: 0.0006690412679110046
-    - length: 20.04864274180643
-      curvature: 0.0006614445047970955
-    - length: 20.051215680315323
-      curvature: 0.0006681964046143926
-    - length: 20.04876679999791
-      curvature: 0.0006617700377584112
-    - length: 20.051308580995105
-      curvature: 0.000668438132324272
-    - length: 20.04870907083045
-      curvature: 0.0006616176490224191
-    - length: 20.051338415676767
-      curvature: 0.0006685168846515908
-    - length: 20.048404007556815
-      curvature: 0.0006608180007617961
-    - length: 20.05186590957837
-      curvature: 0.0006699004290417186
-    - length: 20.04813095457394
-      curvature: 0.0006601020496552095
-    - length: 20.051802366451792
-      curvature: 0.0006697354682251943
-    - length: 20.04810551689474
-      curvature: 0.000660035075048035
-    - length: 20.052020743885638
-      curvature: 0.0006703075256801629
-    - length: 20.047909035850267
-      curvature: 0.0006595197234635707
-    - length: 20.051910545633664
-      curvature: 0.0006700173899455709
-    - length: 20.04839901190228
-      curvature: 0.0006608035361636081
-    - length: 20.05138886062485
-      curvature: 0.0006686485075004057
-    - length: 20.048720512363072
-      curvature: 0.0006616477454348532
-    - length: 20.05130134017243
-      curvature: 0.0006684201124583854
-    - length: 20.048629910713228
-      curvature: 0.0006614105092447067
-    - length: 20.051458513821036
-      curvature: 0.0006688318946067608
-    - length: 20.04849373090649
-      curvature: 0.0006610537786945921
-    - length: 20.051428881605577
-      curvature: 0.0006687537430546693
-    - length: 20.04854251706429
-      curvature: 0.0006611813806361964
+    - length: 40.10026245824299
+      curvature: 0.0006650717429319425
+    - length: 20.049882825609036
+      curvature: 0.0006644193933756965
+    - length: 20.050549158867742
+      curvature: 0.0006661667085964513
+    - length: 20.04962683767811
+      curvature: 0.0006637472746973134
+    - length: 20.050569618685326
+      curvature: 0.0006662215845507566
+    - length: 20.04952851641141
+      curvature: 0.0006634893678498466
+    - length: 20.050799679383708
+      curvature: 0.0006668250432186231
+    - length: 20.049420186977972
+      curvature: 0.0006632053926277458
+    - length: 20.050770601479442
+      curvature: 0.0006667491811693558
+    - length: 20.049366850632296
+      curvature: 0.0006630655318320749
+    - length: 20.050923603273308
+      curvature: 0.0006671508160304495
+    - length: 20.049225305326022
+      curvature: 0.0006626940138367264
+    - length: 20.0510861250773
+      curvature: 0.000667577297954875
+    - length: 20.04892088998811
+      curvature: 0.0006618948534437255
+    - length: 20.05143405888147
+      curvature: 0.0006684879210673353
+    - length: 20.048761330333743
+      curvature: 0.0006614749732379585
+    - length: 20.051544112199096
+      curvature: 0.0006687769922226638
+    - length: 20.04863586057113
+      curvature: 0.0006611473475157
+    - length: 20.051599181960995
+      curvature: 0.000668922905234192
+    - length: 20.048508714255714
+      curvature: 0.0006608149618504464
+    - length: 20.051644750722012
+      curvature: 0.0006690420790894076
+    - length: 20.048748544420366
+      curvature: 0.0006614433332344622
+    - length: 20.05132252191409
+      curvature: 0.0006681979281050981
+    - length: 20.048872466335464
+      curvature: 0.00066176851961576
+    - length: 20.05141543209007
+      curvature: 0.0006684396928227635
+    - length: 20.04881467303789
+      curvature: 0.0006616159765894415
+    - length: 20.051445201540908
+      curvature: 0.0006685182849158289
+    - length: 20.048509898420264
+      curvature: 0.0006608171022263529
+    - length: 20.051972365842794
+      curvature: 0.00066990096963278
+    - length: 20.04823695203074
+      curvature: 0.0006601014452168501
+    - length: 20.051909037943414
+      curvature: 0.0006697365865319286
+    - length: 20.048211123183492
+      curvature: 0.0006600334581530712
+    - length: 20.05212769363057
+      curvature: 0.0006703093828392907
+    - length: 20.04801453637768
+      curvature: 0.0006595178440402573
+    - length: 20.052017635262803
+      curvature: 0.0006700196309842224
+    - length: 20.048504138815257
+      curvature: 0.0006608006831329039
+    - length: 20.05149627968578
+      curvature: 0.0006686516320736496
+    - length: 20.048825458506712
+      curvature: 0.0006616444253182583
+    - length: 20.051408829317896
+      curvature: 0.0006684234324007643
+    - length: 20.04873503908621
+      curvature: 0.0006614076811290923
+    - length: 20.051565546816597
+      curvature: 0.0006688340283108787
+    - length: 20.04859937077553
+      curvature: 0.0006610523065147617
+    - length: 20.051535388355465
+      curvature: 0.0006687545091083526
+    - length: 20.048648823986884
+      curvature: 0.0006611816714546844
+    - length: 20.05159189773813
+      curvature: 0.0006689022512934454
+    - length: 20.04869500735519
+      curvature: 0.0006613017622172829
+    - length: 20.05150469904842
+      curvature: 0.000668673920334785
+    - length: 20.048818911091388
+      curvature: 0.0006616282178019804
+    - length: 20.05116347500856
+      curvature: 0.0006677792233029215
+    - length: 20.04918265852204
+      curvature: 0.0006625819505002308
+    - length: 20.050989477420075
+      curvature: 0.0006673224877392228
+    - length: 20.04920191967992
+      curvature: 0.0006626325320319129
+    - length: 20.051100409244874
+      curvature: 0.0006676134610763855
+    - length: 20.04897711780407
+      curvature: 0.0006620428004113665
+    - length: 20.051305054386564
+      curvature: 0.0006681496302535779
+    - length: 20.04900276293328
+      curvature: 0.0006621097966939526
+    - length: 20.051116353007593
+      curvature: 0.0006676553637976609
+    - length: 20.0491462383654
+      curvature: 0.0006624865528450986
+    - length: 20.0509147810828
+      curvature: 0.0006671264700182719
     origin:
-      x: -0.000010818619916618646
-      "y": -3.7499392804318212
-      heading: -5.769949307466923e-7
+      x: -0.000010654249279297447
+      "y": -3.749942354538657
+      heading: -5.68228375204434e-7
     lane_extents:
     - lane: 0
-      from: 100.24982087178566
-      to: 350.87505021188343
+      from: 100.24982100453596
+      to: 350.8750504164044
+    - lane: 4
+      from: -.inf
+      to: 902.2492921581307
 vehicles:
 - id: 0
-  lane: 2
+  lane: 3
   route: null
-  s: 5.0187850573908195
+  s: 5.031378298148383
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -206,11 +239,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 2
-  lane: 1
+  lane: 2
   route: null
-  s: 710.3242219434367
-  speed: 21.967461501013876
-  desired_speed: 24.408290556682083
+  s: 5.275923016732309
+  speed: 27.870861570168707
+  desired_speed: 30.967623966854116
   weights: null
   behaviour: idm_mobil
   size: null
@@ -220,9 +253,9 @@ vehicles:
 - id: 3
   lane: 2
   route: null
-  s: 166.72795455243113
-  speed: 26.783307679528228
-  desired_speed: 29.759230755031364
+  s: 87.28751784417315
+  speed: 30.195902794288642
+  desired_speed: 33.55100310476516
   weights: null
   behaviour: idm_mobil
   size: null
@@ -232,9 +265,9 @@ vehicles:
 - id: 4
   lane: 2
   route: null
-  s: 215.9190238108969
-  speed: 26.671875831055637
-  desired_speed: 29.635417590061817
+  s: 225.3260418224077
+  speed: 25.97703420158765
+  desired_speed: 28.863371335097387
   weights: null
   behaviour: idm_mobil
   size: null
@@ -244,9 +277,9 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 266.5522152648742
-  speed: 29.83605404202624
-  desired_speed: 33.151171157806935
+  s: 386.755331610713
+  speed: 30.456763742619685
+  desired_speed: 33.84084860291076
   weights: null
   behaviour: idm_mobil
   size: null
@@ -256,9 +289,9 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 352.7203692797447
-  speed: 26.267033741900185
-  desired_speed: 29.185593046555763
+  s: 449.78703315883286
+  speed: 31.50672806803066
+  desired_speed: 35.00747563114518
   weights: null
   behaviour: idm_mobil
   size: null
@@ -268,9 +301,9 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 439.9170383104258
-  speed: 31.325661593482636
-  desired_speed: 34.80629065942515
+  s: 564.5292323770175
+  speed: 30.520125984275616
+  desired_speed: 33.91125109363957
   weights: null
   behaviour: idm_mobil
   size: null
@@ -280,9 +313,9 @@ vehicles:
 - id: 8
   lane: 2
   route: null
-  s: 511.7024359728174
-  speed: 27.669729083785956
-  desired_speed: 30.74414342642884
+  s: 642.9857625627809
+  speed: 28.528778522889148
+  desired_speed: 31.698642803210163
   weights: null
   behaviour: idm_mobil
   size: null
@@ -292,9 +325,9 @@ vehicles:
 - id: 9
   lane: 2
   route: null
-  s: 588.957020180395
-  speed: 27.435570053697603
-  desired_speed: 30.48396672633067
+  s: 713.3615544790464
+  speed: 30.96461196043682
+  desired_speed: 34.405124400485356
   weights: null
   behaviour: idm_mobil
   size: null
@@ -304,9 +337,9 @@ vehicles:
 - id: 10
   lane: 2
   route: null
-  s: 638.5086434469372
-  speed: 29.158811405541528
-  desired_speed: 32.398679339490585
+  s: 796.5360070630359
+  speed: 30.003419079247138
+  desired_speed: 33.3371323102746
   weights: null
   behaviour: idm_mobil
   size: null
@@ -316,9 +349,9 @@ vehicles:
 - id: 11
   lane: 2
   route: null
-  s: 701.5094995978858
-  speed: 30.23082109282719
-  desired_speed: 33.58980121425243
+  s: 870.3190776609983
+  speed: 26.13851962891133
+  desired_speed: 29.042799587679255
   weights: null
   behaviour: idm_mobil
   size: null
@@ -328,9 +361,9 @@ vehicles:
 - id: 12
   lane: 2
   route: null
-  s: 765.2652159434707
-  speed: 27.144016174053
-  desired_speed: 30.16001797117
+  s: 939.9708766821444
+  speed: 29.03892416099222
+  desired_speed: 32.26547128999135
   weights: null
   behaviour: idm_mobil
   size: null
@@ -340,9 +373,9 @@ vehicles:
 - id: 13
   lane: 2
   route: null
-  s: 830.4760427931376
-  speed: 30.80390537059645
-  desired_speed: 34.22656152288494
+  s: 1002.6813712499445
+  speed: 30.770116849808986
+  desired_speed: 34.18901872200998
   weights: null
   behaviour: idm_mobil
   size: null
@@ -350,11 +383,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 14
-  lane: 3
+  lane: 2
   route: null
-  s: 4.256797526075518
-  speed: 31.9858632672141
-  desired_speed: 35.53984807468233
+  s: 1090.2693788912732
+  speed: 31.37529405306214
+  desired_speed: 34.86143783673571
   weights: null
   behaviour: idm_mobil
   size: null
@@ -364,9 +397,9 @@ vehicles:
 - id: 15
   lane: 3
   route: null
-  s: 62.842380932906366
-  speed: 29.03892416099222
-  desired_speed: 32.26547128999135
+  s: 85.08421043326649
+  speed: 28.851722255735236
+  desired_speed: 32.05746917303915
   weights: null
   behaviour: idm_mobil
   size: null
@@ -376,9 +409,9 @@ vehicles:
 - id: 16
   lane: 3
   route: null
-  s: 125.55287550070639
-  speed: 30.770116849808986
-  desired_speed: 34.18901872200998
+  s: 139.54733377573456
+  speed: 30.682353357793566
+  desired_speed: 34.09150373088174
   weights: null
   behaviour: idm_mobil
   size: null
@@ -388,9 +421,9 @@ vehicles:
 - id: 17
   lane: 3
   route: null
-  s: 213.14088314203505
-  speed: 31.37529405306214
-  desired_speed: 34.86143783673571
+  s: 212.4324440651306
+  speed: 31.393847595740795
+  desired_speed: 34.88205288415644
   weights: null
   behaviour: idm_mobil
   size: null
@@ -400,9 +433,9 @@ vehicles:
 - id: 18
   lane: 3
   route: null
-  s: 357.00579029355345
-  speed: 29.858825244529807
-  desired_speed: 33.176472493922006
+  s: 267.9086827873114
+  speed: 31.188835355995337
+  desired_speed: 34.654261506661484
   weights: null
   behaviour: idm_mobil
   size: null
@@ -412,9 +445,9 @@ vehicles:
 - id: 19
   lane: 3
   route: null
-  s: 446.0105911252974
-  speed: 29.490570444037715
-  desired_speed: 32.76730049337524
+  s: 383.11487380168086
+  speed: 30.466575099139057
+  desired_speed: 33.851750110154505
   weights: null
   behaviour: idm_mobil
   size: null
@@ -424,9 +457,9 @@ vehicles:
 - id: 20
   lane: 3
   route: null
-  s: 506.2838110437815
-  speed: 27.60706334969472
-  desired_speed: 30.67451483299413
+  s: 483.0599018726344
+  speed: 25.920927378083125
+  desired_speed: 28.80103042009236
   weights: null
   behaviour: idm_mobil
   size: null
@@ -436,9 +469,9 @@ vehicles:
 - id: 21
   lane: 3
   route: null
-  s: 608.1759194031071
-  speed: 32.25115315804461
-  desired_speed: 35.834614620049564
+  s: 536.6236773113338
+  speed: 29.25762675347379
+  desired_speed: 32.50847417052643
   weights: null
   behaviour: idm_mobil
   size: null
@@ -448,9 +481,9 @@ vehicles:
 - id: 22
   lane: 3
   route: null
-  s: 685.2289950391621
-  speed: 26.739908513900307
-  desired_speed: 29.71100945988923
+  s: 665.424370966082
+  speed: 32.67414129690661
+  desired_speed: 36.30460144100734
   weights: null
   behaviour: idm_mobil
   size: null
@@ -460,9 +493,9 @@ vehicles:
 - id: 23
   lane: 3
   route: null
-  s: 756.2756416623226
-  speed: 27.77463158741153
-  desired_speed: 30.86070176379059
+  s: 800.2046686683357
+  speed: 28.124513992081756
+  desired_speed: 31.24945999120195
   weights: null
   behaviour: idm_mobil
   size: null
@@ -472,9 +505,9 @@ vehicles:
 - id: 24
   lane: 3
   route: null
-  s: 810.5421875370535
-  speed: 28.190397083975924
-  desired_speed: 31.322663426639917
+  s: 859.8664438329624
+  speed: 27.58774865567439
+  desired_speed: 30.65305406186043
   weights: null
   behaviour: idm_mobil
   size: null
@@ -482,11 +515,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 25
-  lane: 4
+  lane: 3
   route: null
-  s: 6.770672715586801
-  speed: 28.578576364015472
-  desired_speed: 31.75397373779497
+  s: 1165.4312841198416
+  speed: 29.22102141512878
+  desired_speed: 32.46780157236531
   weights: null
   behaviour: idm_mobil
   size: null
@@ -496,9 +529,9 @@ vehicles:
 - id: 26
   lane: 4
   route: null
-  s: 57.39697926612096
-  speed: 25.920927378083125
-  desired_speed: 28.80103042009236
+  s: 7.538599852541827
+  speed: 31.64196776481935
+  desired_speed: 35.157741960910386
   weights: null
   behaviour: idm_mobil
   size: null
@@ -508,9 +541,9 @@ vehicles:
 - id: 27
   lane: 4
   route: null
-  s: 110.96075470482047
-  speed: 29.25762675347379
-  desired_speed: 32.50847417052643
+  s: 102.02505999463821
+  speed: 29.155094410379515
+  desired_speed: 32.39454934486613
   weights: null
   behaviour: idm_mobil
   size: null
@@ -520,9 +553,9 @@ vehicles:
 - id: 28
   lane: 4
   route: null
-  s: 239.76144835956867
-  speed: 32.67414129690661
-  desired_speed: 36.30460144100734
+  s: 189.169311362436
+  speed: 27.71588371080062
+  desired_speed: 30.795426345334025
   weights: null
   behaviour: idm_mobil
   size: null
@@ -532,9 +565,9 @@ vehicles:
 - id: 29
   lane: 4
   route: null
-  s: 374.54174606182227
-  speed: 28.124513992081756
-  desired_speed: 31.24945999120195
+  s: 244.1549511833317
+  speed: 28.034221830131496
+  desired_speed: 31.14913536681277
   weights: null
   behaviour: idm_mobil
   size: null
@@ -544,9 +577,9 @@ vehicles:
 - id: 30
   lane: 4
   route: null
-  s: 434.203521226449
-  speed: 27.58774865567439
-  desired_speed: 30.65305406186043
+  s: 305.7833058842936
+  speed: 26.856131444562862
+  desired_speed: 29.840146049514292
   weights: null
   behaviour: idm_mobil
   size: null
@@ -556,9 +589,9 @@ vehicles:
 - id: 31
   lane: 4
   route: null
-  s: 739.7683615133284
-  speed: 29.22102141512878
-  desired_speed: 32.46780157236531
+  s: 415.8909407375403
+  speed: 28.984711104919405
+  desired_speed: 32.20523456102156
   weights: null
   behaviour: idm_mobil
   size: null
@@ -568,79 +601,7 @@ vehicles:
 - id: 32
   lane: 4
   route: null
-  s: 874.9325623484516
-  speed: 28.91996508712015
-  desired_speed: 32.13329454124461
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 33
-  lane: 5
-  route: null
-  s: 24.36729606919673
-  speed: 30.427418552828367
-  desired_speed: 33.80824283647596
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 34
-  lane: 5
-  route: null
-  s: 81.07167368277402
-  speed: 27.71588371080062
-  desired_speed: 30.795426345334025
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 35
-  lane: 5
-  route: null
-  s: 136.05731350366972
-  speed: 28.034221830131496
-  desired_speed: 31.14913536681277
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 36
-  lane: 5
-  route: null
-  s: 197.68566820463164
-  speed: 26.856131444562862
-  desired_speed: 29.840146049514292
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 37
-  lane: 5
-  route: null
-  s: 307.7933030578783
-  speed: 28.984711104919405
-  desired_speed: 32.20523456102156
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 38
-  lane: 5
-  route: null
-  s: 369.6412125010086
+  s: 477.7388501806707
   speed: 32.39615100036777
   desired_speed: 35.99572333374197
   weights: null
@@ -649,10 +610,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 39
-  lane: 5
+- id: 33
+  lane: 4
   route: null
-  s: 452.6419034765819
+  s: 560.739541156244
   speed: 31.852780949023426
   desired_speed: 35.39197883224825
   weights: null
@@ -661,12 +622,84 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 40
-  lane: 5
+- id: 34
+  lane: 4
   route: null
-  s: 587.3307640862848
+  s: 695.428401765947
   speed: 28.8513138678657
   desired_speed: 32.057015408739666
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 35
+  lane: 4
+  route: null
+  s: 749.9316759983604
+  speed: 30.379704775203685
+  desired_speed: 33.75522752800409
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 36
+  lane: 4
+  route: null
+  s: 825.5813309441966
+  speed: 27.831223595202193
+  desired_speed: 30.92358177244688
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 37
+  lane: 4
+  route: null
+  s: 886.5506822342239
+  speed: 27.957966862453222
+  desired_speed: 31.064407624948025
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 38
+  lane: 4
+  route: null
+  s: 944.3587232736606
+  speed: 27.176832765021018
+  desired_speed: 30.196480850023352
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 39
+  lane: 4
+  route: null
+  s: 1028.011097415403
+  speed: 26.719047542156265
+  desired_speed: 29.68783060239585
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 40
+  lane: 4
+  route: null
+  s: 1156.2798123377588
+  speed: 32.08173688697109
+  desired_speed: 35.64637431885677
   weights: null
   behaviour: idm_mobil
   size: null
@@ -676,9 +709,9 @@ vehicles:
 - id: 41
   lane: 5
   route: null
-  s: 641.8340383186983
-  speed: 30.379704775203685
-  desired_speed: 33.75522752800409
+  s: 16.048682963218376
+  speed: 27.48486106397603
+  desired_speed: 30.538734515528922
   weights: null
   behaviour: idm_mobil
   size: null
@@ -688,9 +721,9 @@ vehicles:
 - id: 42
   lane: 5
   route: null
-  s: 717.4836932645344
-  speed: 27.831223595202193
-  desired_speed: 30.92358177244688
+  s: 94.52756179719692
+  speed: 30.874097876867314
+  desired_speed: 34.30455319651924
   weights: null
   behaviour: idm_mobil
   size: null
@@ -700,9 +733,9 @@ vehicles:
 - id: 43
   lane: 5
   route: null
-  s: 778.4530445545618
-  speed: 27.957966862453222
-  desired_speed: 31.064407624948025
+  s: 292.1613241843176
+  speed: 25.983676572306987
+  desired_speed: 28.870751747007763
   weights: null
   behaviour: idm_mobil
   size: null
@@ -712,9 +745,21 @@ vehicles:
 - id: 44
   lane: 5
   route: null
-  s: 836.2610855939986
-  speed: 27.176832765021018
-  desired_speed: 30.196480850023352
+  s: 360.5378338782281
+  speed: 30.228399955227996
+  desired_speed: 33.58711106136444
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 45
+  lane: 5
+  route: null
+  s: 528.96276050704
+  speed: 26.086563279049876
+  desired_speed: 28.985070310055416
   weights: null
   behaviour: idm_mobil
   size: null

@@ -1,5 +1,5 @@
 name: map
-description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 10 lanelets, seed 2
+description: IDM/MOBIL traffic at 20 veh/km/lane on a route of 13 lanelets, seed 2
 duration: 60.0
 sim_dt: 0.05
 decision_period: 0.5
@@ -120,112 +120,153 @@ non_strategic:
 - 38
 - 39
 - 40
+- 41
+- 42
+- 43
+- 44
+- 45
+- 46
+- 47
+- 48
 road:
   highway:
     lanes: 5
-    lane_width: 3.7499878560869884
+    lane_width: 3.749988470908337
     segments:
-    - length: 40.10004984436268
-      curvature: 0.0006650717431721647
-    - length: 20.0497767494326
-      curvature: 0.0006644199883252521
-    - length: 20.05044243019456
-      curvature: 0.0006661655974604862
-    - length: 20.04952078300993
-      curvature: 0.0006637479113162487
-    - length: 20.05046312384231
-      curvature: 0.0006662210712146233
-    - length: 20.049422764600045
-      curvature: 0.0006634907841006698
-    - length: 20.050692376007284
-      curvature: 0.0006668224008599945
-    - length: 20.049315156573172
-      curvature: 0.0006632086860421868
-    - length: 20.05066332149238
-      curvature: 0.0006667465881150824
-    - length: 20.04926106528232
-      curvature: 0.0006630668345518979
-    - length: 20.050816922384218
-      curvature: 0.0006671497822718323
-    - length: 20.049119561831592
-      curvature: 0.0006626954083313987
-    - length: 20.050979376427577
-      curvature: 0.000667576076993232
-    - length: 20.048815065540868
-      curvature: 0.000661896021223638
-    - length: 20.051327118592315
-      curvature: 0.0006684861908723465
-    - length: 20.048655784134375
-      curvature: 0.0006614768540754778
-    - length: 20.051437273013143
-      curvature: 0.0006687755145946089
-    - length: 20.048530084079193
-      curvature: 0.0006611486103994604
-    - length: 20.051492478381142
-      curvature: 0.0006689217724702506
-    - length: 20.048402798561316
-      curvature: 0.0006608158450518869
-    - length: 20.051538174755542
-      curvature: 0.0006690412679110046
-    - length: 20.04864274180643
-      curvature: 0.0006614445047970955
-    - length: 20.051215680315323
-      curvature: 0.0006681964046143926
-    - length: 20.04876679999791
-      curvature: 0.0006617700377584112
-    - length: 20.051308580995105
-      curvature: 0.000668438132324272
-    - length: 20.04870907083045
-      curvature: 0.0006616176490224191
-    - length: 20.051338415676767
-      curvature: 0.0006685168846515908
-    - length: 20.048404007556815
-      curvature: 0.0006608180007617961
-    - length: 20.05186590957837
-      curvature: 0.0006699004290417186
-    - length: 20.04813095457394
-      curvature: 0.0006601020496552095
-    - length: 20.051802366451792
-      curvature: 0.0006697354682251943
-    - length: 20.04810551689474
-      curvature: 0.000660035075048035
-    - length: 20.052020743885638
-      curvature: 0.0006703075256801629
-    - length: 20.047909035850267
-      curvature: 0.0006595197234635707
-    - length: 20.051910545633664
-      curvature: 0.0006700173899455709
-    - length: 20.04839901190228
-      curvature: 0.0006608035361636081
-    - length: 20.05138886062485
-      curvature: 0.0006686485075004057
-    - length: 20.048720512363072
-      curvature: 0.0006616477454348532
-    - length: 20.05130134017243
-      curvature: 0.0006684201124583854
-    - length: 20.048629910713228
-      curvature: 0.0006614105092447067
-    - length: 20.051458513821036
-      curvature: 0.0006688318946067608
-    - length: 20.04849373090649
-      curvature: 0.0006610537786945921
-    - length: 20.051428881605577
-      curvature: 0.0006687537430546693
-    - length: 20.04854251706429
-      curvature: 0.0006611813806361964
+    - length: 40.10026245824299
+      curvature: 0.0006650717429319425
+    - length: 20.049882825609036
+      curvature: 0.0006644193933756965
+    - length: 20.050549158867742
+      curvature: 0.0006661667085964513
+    - length: 20.04962683767811
+      curvature: 0.0006637472746973134
+    - length: 20.050569618685326
+      curvature: 0.0006662215845507566
+    - length: 20.04952851641141
+      curvature: 0.0006634893678498466
+    - length: 20.050799679383708
+      curvature: 0.0006668250432186231
+    - length: 20.049420186977972
+      curvature: 0.0006632053926277458
+    - length: 20.050770601479442
+      curvature: 0.0006667491811693558
+    - length: 20.049366850632296
+      curvature: 0.0006630655318320749
+    - length: 20.050923603273308
+      curvature: 0.0006671508160304495
+    - length: 20.049225305326022
+      curvature: 0.0006626940138367264
+    - length: 20.0510861250773
+      curvature: 0.000667577297954875
+    - length: 20.04892088998811
+      curvature: 0.0006618948534437255
+    - length: 20.05143405888147
+      curvature: 0.0006684879210673353
+    - length: 20.048761330333743
+      curvature: 0.0006614749732379585
+    - length: 20.051544112199096
+      curvature: 0.0006687769922226638
+    - length: 20.04863586057113
+      curvature: 0.0006611473475157
+    - length: 20.051599181960995
+      curvature: 0.000668922905234192
+    - length: 20.048508714255714
+      curvature: 0.0006608149618504464
+    - length: 20.051644750722012
+      curvature: 0.0006690420790894076
+    - length: 20.048748544420366
+      curvature: 0.0006614433332344622
+    - length: 20.05132252191409
+      curvature: 0.0006681979281050981
+    - length: 20.048872466335464
+      curvature: 0.00066176851961576
+    - length: 20.05141543209007
+      curvature: 0.0006684396928227635
+    - length: 20.04881467303789
+      curvature: 0.0006616159765894415
+    - length: 20.051445201540908
+      curvature: 0.0006685182849158289
+    - length: 20.048509898420264
+      curvature: 0.0006608171022263529
+    - length: 20.051972365842794
+      curvature: 0.00066990096963278
+    - length: 20.04823695203074
+      curvature: 0.0006601014452168501
+    - length: 20.051909037943414
+      curvature: 0.0006697365865319286
+    - length: 20.048211123183492
+      curvature: 0.0006600334581530712
+    - length: 20.05212769363057
+      curvature: 0.0006703093828392907
+    - length: 20.04801453637768
+      curvature: 0.0006595178440402573
+    - length: 20.052017635262803
+      curvature: 0.0006700196309842224
+    - length: 20.048504138815257
+      curvature: 0.0006608006831329039
+    - length: 20.05149627968578
+      curvature: 0.0006686516320736496
+    - length: 20.048825458506712
+      curvature: 0.0006616444253182583
+    - length: 20.051408829317896
+      curvature: 0.0006684234324007643
+    - length: 20.04873503908621
+      curvature: 0.0006614076811290923
+    - length: 20.051565546816597
+      curvature: 0.0006688340283108787
+    - length: 20.04859937077553
+      curvature: 0.0006610523065147617
+    - length: 20.051535388355465
+      curvature: 0.0006687545091083526
+    - length: 20.048648823986884
+      curvature: 0.0006611816714546844
+    - length: 20.05159189773813
+      curvature: 0.0006689022512934454
+    - length: 20.04869500735519
+      curvature: 0.0006613017622172829
+    - length: 20.05150469904842
+      curvature: 0.000668673920334785
+    - length: 20.048818911091388
+      curvature: 0.0006616282178019804
+    - length: 20.05116347500856
+      curvature: 0.0006677792233029215
+    - length: 20.04918265852204
+      curvature: 0.0006625819505002308
+    - length: 20.050989477420075
+      curvature: 0.0006673224877392228
+    - length: 20.04920191967992
+      curvature: 0.0006626325320319129
+    - length: 20.051100409244874
+      curvature: 0.0006676134610763855
+    - length: 20.04897711780407
+      curvature: 0.0006620428004113665
+    - length: 20.051305054386564
+      curvature: 0.0006681496302535779
+    - length: 20.04900276293328
+      curvature: 0.0006621097966939526
+    - length: 20.051116353007593
+      curvature: 0.0006676553637976609
+    - length: 20.0491462383654
+      curvature: 0.0006624865528450986
+    - length: 20.0509147810828
+      curvature: 0.0006671264700182719
     origin:
-      x: -0.000010818619916618646
-      "y": -3.7499392804318212
-      heading: -5.769949307466923e-7
+      x: -0.000010654249279297447
+      "y": -3.749942354538657
+      heading: -5.68228375204434e-7
     lane_extents:
     - lane: 0
-      from: 100.24982087178566
-      to: 350.87505021188343
+      from: 100.24982100453596
+      to: 350.8750504164044
+    - lane: 4
+      from: -.inf
+      to: 902.2492921581307
 vehicles:
 - id: 0
   lane: 2
   route: null
-  s: 5.0187850573908195
+  s: 5.018784952117319
   speed: 26.66666666666667
   desired_speed: 33.333333333333336
   weights: null
@@ -271,11 +312,11 @@ vehicles:
   envelope: null
   intentions: false
 - id: 3
-  lane: 1
+  lane: 2
   route: null
-  s: 763.0774161446626
-  speed: 21.24395387085081
-  desired_speed: 23.604393189834234
+  s: 62.36360842689828
+  speed: 25.734110748299
+  desired_speed: 28.593456386998888
   weights: null
   behaviour: idm_mobil
   size: null
@@ -285,9 +326,9 @@ vehicles:
 - id: 4
   lane: 2
   route: null
-  s: 175.578643223207
-  speed: 32.20669002950247
-  desired_speed: 35.78521114389163
+  s: 174.68582197256347
+  speed: 31.796078725181843
+  desired_speed: 35.32897636131316
   weights: null
   behaviour: idm_mobil
   size: null
@@ -297,9 +338,9 @@ vehicles:
 - id: 5
   lane: 2
   route: null
-  s: 299.403598527114
-  speed: 31.296373370325373
-  desired_speed: 34.77374818925041
+  s: 277.5241165011769
+  speed: 28.53382846297708
+  desired_speed: 31.704253847752312
   weights: null
   behaviour: idm_mobil
   size: null
@@ -309,9 +350,9 @@ vehicles:
 - id: 6
   lane: 2
   route: null
-  s: 359.35084197938534
-  speed: 28.34551199396038
-  desired_speed: 31.495013326622644
+  s: 351.6313030104187
+  speed: 28.563872837224704
+  desired_speed: 31.737636485805226
   weights: null
   behaviour: idm_mobil
   size: null
@@ -321,9 +362,9 @@ vehicles:
 - id: 7
   lane: 2
   route: null
-  s: 412.7273774156539
-  speed: 32.423532512349
-  desired_speed: 36.026147235943334
+  s: 406.7754891948355
+  speed: 27.297655190115844
+  desired_speed: 30.330727989017603
   weights: null
   behaviour: idm_mobil
   size: null
@@ -333,9 +374,9 @@ vehicles:
 - id: 8
   lane: 2
   route: null
-  s: 542.735350620856
-  speed: 26.855009775266947
-  desired_speed: 29.838899750296605
+  s: 578.6493004466082
+  speed: 31.659335261582736
+  desired_speed: 35.17703917953637
   weights: null
   behaviour: idm_mobil
   size: null
@@ -345,9 +386,9 @@ vehicles:
 - id: 9
   lane: 2
   route: null
-  s: 634.4625582434417
-  speed: 32.81867907114965
-  desired_speed: 36.465198967944055
+  s: 809.2670330758515
+  speed: 30.55055042412551
+  desired_speed: 33.94505602680612
   weights: null
   behaviour: idm_mobil
   size: null
@@ -357,9 +398,9 @@ vehicles:
 - id: 10
   lane: 2
   route: null
-  s: 864.3116098895111
-  speed: 31.34364841403131
-  desired_speed: 34.826276015590345
+  s: 884.7813169131657
+  speed: 32.499613174977945
+  desired_speed: 36.11068130553105
   weights: null
   behaviour: idm_mobil
   size: null
@@ -367,21 +408,9 @@ vehicles:
   envelope: null
   intentions: false
 - id: 11
-  lane: 3
+  lane: 2
   route: null
-  s: 46.66408783318629
-  speed: 31.872131826814062
-  desired_speed: 35.41347980757118
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 12
-  lane: 3
-  route: null
-  s: 118.62682571201714
+  s: 964.2108875925405
   speed: 27.619978808349988
   desired_speed: 30.6888653426111
   weights: null
@@ -390,12 +419,24 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 13
-  lane: 3
+- id: 12
+  lane: 2
   route: null
-  s: 227.72954925155744
+  s: 1073.313611132081
   speed: 26.748154510709806
   desired_speed: 29.72017167856645
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 13
+  lane: 2
+  route: null
+  s: 1120.2392784333892
+  speed: 27.03453756066063
+  desired_speed: 30.0383750674007
   weights: null
   behaviour: idm_mobil
   size: null
@@ -405,9 +446,9 @@ vehicles:
 - id: 14
   lane: 3
   route: null
-  s: 274.6552165528657
-  speed: 27.03453756066063
-  desired_speed: 30.0383750674007
+  s: 44.6437779983181
+  speed: 27.40461419279336
+  desired_speed: 30.449571325325955
   weights: null
   behaviour: idm_mobil
   size: null
@@ -417,9 +458,9 @@ vehicles:
 - id: 15
   lane: 3
   route: null
-  s: 529.217465496704
-  speed: 26.23760239731906
-  desired_speed: 29.15289155257673
+  s: 107.12958992655024
+  speed: 27.160966648360642
+  desired_speed: 30.178851831511825
   weights: null
   behaviour: idm_mobil
   size: null
@@ -429,9 +470,9 @@ vehicles:
 - id: 16
   lane: 3
   route: null
-  s: 640.9056719617926
-  speed: 30.552207049625654
-  desired_speed: 33.94689672180628
+  s: 291.1866111057052
+  speed: 32.0722064584074
+  desired_speed: 35.635784953786
   weights: null
   behaviour: idm_mobil
   size: null
@@ -441,9 +482,9 @@ vehicles:
 - id: 17
   lane: 3
   route: null
-  s: 700.0106667629034
-  speed: 27.055450874908427
-  desired_speed: 30.061612083231584
+  s: 394.2824847447315
+  speed: 31.832493755000286
+  desired_speed: 35.36943750555587
   weights: null
   behaviour: idm_mobil
   size: null
@@ -453,9 +494,9 @@ vehicles:
 - id: 18
   lane: 3
   route: null
-  s: 817.0200081430979
-  speed: 26.644597807167745
-  desired_speed: 29.605108674630827
+  s: 467.2257080853359
+  speed: 28.878900137286948
+  desired_speed: 32.08766681920772
   weights: null
   behaviour: idm_mobil
   size: null
@@ -465,31 +506,7 @@ vehicles:
 - id: 19
   lane: 3
   route: null
-  s: 878.2355410529645
-  speed: 31.25624897616973
-  desired_speed: 34.72916552907748
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 20
-  lane: 4
-  route: null
-  s: 22.526000915246303
-  speed: 29.307474506488532
-  desired_speed: 32.563860562765036
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 21
-  lane: 4
-  route: null
-  s: 89.59459069875368
+  s: 568.0653134570323
   speed: 32.50154819636045
   desired_speed: 36.11283132928939
   weights: null
@@ -498,10 +515,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 22
-  lane: 4
+- id: 20
+  lane: 3
   route: null
-  s: 153.82403744509548
+  s: 632.2947602033742
   speed: 31.25690840601927
   desired_speed: 34.7298982289103
   weights: null
@@ -510,10 +527,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 23
-  lane: 4
+- id: 21
+  lane: 3
   route: null
-  s: 272.8606069396644
+  s: 751.331329697943
   speed: 28.979880095345454
   desired_speed: 32.19986677260606
   weights: null
@@ -522,10 +539,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 24
-  lane: 4
+- id: 22
+  lane: 3
   route: null
-  s: 330.00993856501503
+  s: 808.4806613232937
   speed: 32.98573923065394
   desired_speed: 36.65082136739327
   weights: null
@@ -534,12 +551,36 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 25
-  lane: 4
+- id: 23
+  lane: 3
   route: null
-  s: 514.9903733885228
+  s: 993.4610961468014
   speed: 27.95851136639789
   desired_speed: 31.065012629330987
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 24
+  lane: 3
+  route: null
+  s: 1054.025321530808
+  speed: 29.929706154300398
+  desired_speed: 33.255229060333775
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 25
+  lane: 3
+  route: null
+  s: 1109.329710702783
+  speed: 29.322364424751957
+  desired_speed: 32.58040491639106
   weights: null
   behaviour: idm_mobil
   size: null
@@ -549,9 +590,9 @@ vehicles:
 - id: 26
   lane: 4
   route: null
-  s: 575.5545987725294
-  speed: 29.929706154300398
-  desired_speed: 33.255229060333775
+  s: 38.42004624634724
+  speed: 26.178630290178425
+  desired_speed: 29.087366989087137
   weights: null
   behaviour: idm_mobil
   size: null
@@ -561,9 +602,9 @@ vehicles:
 - id: 27
   lane: 4
   route: null
-  s: 630.8589879445043
-  speed: 29.322364424751957
-  desired_speed: 32.58040491639106
+  s: 97.08705542913839
+  speed: 28.780811025896437
+  desired_speed: 31.97867891766271
   weights: null
   behaviour: idm_mobil
   size: null
@@ -573,9 +614,9 @@ vehicles:
 - id: 28
   lane: 4
   route: null
-  s: 741.111354330602
-  speed: 25.616837544353988
-  desired_speed: 28.463152827059986
+  s: 176.41777823716288
+  speed: 32.2883623417518
+  desired_speed: 35.875958157502
   weights: null
   behaviour: idm_mobil
   size: null
@@ -585,31 +626,7 @@ vehicles:
 - id: 29
   lane: 4
   route: null
-  s: 814.2487306771485
-  speed: 28.038700226054154
-  desired_speed: 31.154111362282393
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 30
-  lane: 5
-  route: null
-  s: 21.872073505976232
-  speed: 32.2883623417518
-  desired_speed: 35.875958157502
-  weights: null
-  behaviour: idm_mobil
-  size: null
-  assumed_others_speed_weight: null
-  envelope: null
-  intentions: false
-- id: 31
-  lane: 5
-  route: null
-  s: 121.40699536773633
+  s: 275.95270009892295
   speed: 26.886837186631556
   desired_speed: 29.87426354070173
   weights: null
@@ -618,10 +635,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 32
-  lane: 5
+- id: 30
+  lane: 4
   route: null
-  s: 211.4501190080028
+  s: 365.9958237391894
   speed: 27.08164146980015
   desired_speed: 30.090712744222387
   weights: null
@@ -630,10 +647,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 33
-  lane: 5
+- id: 31
+  lane: 4
   route: null
-  s: 271.1108311232874
+  s: 425.656535854474
   speed: 31.856028285886484
   desired_speed: 35.395586984318314
   weights: null
@@ -642,10 +659,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 34
-  lane: 5
+- id: 32
+  lane: 4
   route: null
-  s: 326.34231482975554
+  s: 480.8880195609421
   speed: 30.106680351742547
   desired_speed: 33.45186705749172
   weights: null
@@ -654,10 +671,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 35
-  lane: 5
+- id: 33
+  lane: 4
   route: null
-  s: 418.0800508524712
+  s: 572.6257555836578
   speed: 25.908599622817135
   desired_speed: 28.78733291424126
   weights: null
@@ -666,10 +683,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 36
-  lane: 5
+- id: 34
+  lane: 4
   route: null
-  s: 484.5896108554702
+  s: 639.1353155866568
   speed: 30.98199640910494
   desired_speed: 34.424440454561044
   weights: null
@@ -678,10 +695,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 37
-  lane: 5
+- id: 35
+  lane: 4
   route: null
-  s: 594.6797054050936
+  s: 749.2254101362802
   speed: 27.811840899651333
   desired_speed: 30.902045444057038
   weights: null
@@ -690,10 +707,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 38
-  lane: 5
+- id: 36
+  lane: 4
   route: null
-  s: 741.281512693051
+  s: 895.8272174242376
   speed: 32.19493080789837
   desired_speed: 35.772145342109305
   weights: null
@@ -702,10 +719,10 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 39
-  lane: 5
+- id: 37
+  lane: 4
   route: null
-  s: 797.4171333706067
+  s: 951.9628381017933
   speed: 32.57573485517977
   desired_speed: 36.19526095019974
   weights: null
@@ -714,12 +731,132 @@ vehicles:
   assumed_others_speed_weight: null
   envelope: null
   intentions: false
-- id: 40
-  lane: 5
+- id: 38
+  lane: 4
   route: null
-  s: 879.1062156688708
+  s: 1033.6519204000574
   speed: 26.7018541448076
   desired_speed: 29.668726827564
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 39
+  lane: 4
+  route: null
+  s: 1128.240063361976
+  speed: 29.560219402177907
+  desired_speed: 32.84468822464212
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 40
+  lane: 4
+  route: null
+  s: 1195.8109019970304
+  speed: 31.70756266128952
+  desired_speed: 35.23062517921058
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 41
+  lane: 5
+  route: null
+  s: 25.334600907509596
+  speed: 31.704325555821942
+  desired_speed: 35.22702839535771
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 42
+  lane: 5
+  route: null
+  s: 97.1988966999579
+  speed: 26.0798140709937
+  desired_speed: 28.977571189992997
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 43
+  lane: 5
+  route: null
+  s: 200.4464828250346
+  speed: 31.403721491601306
+  desired_speed: 34.893023879557006
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 44
+  lane: 5
+  route: null
+  s: 306.6382637115221
+  speed: 30.703470032704924
+  desired_speed: 34.11496670300547
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 45
+  lane: 5
+  route: null
+  s: 396.4930533397788
+  speed: 26.490569677652765
+  desired_speed: 29.43396630850307
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 46
+  lane: 5
+  route: null
+  s: 453.35785050373823
+  speed: 29.670755488014212
+  desired_speed: 32.96750609779357
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 47
+  lane: 5
+  route: null
+  s: 546.107611029355
+  speed: 32.75485000656284
+  desired_speed: 36.39427778506982
+  weights: null
+  behaviour: idm_mobil
+  size: null
+  assumed_others_speed_weight: null
+  envelope: null
+  intentions: false
+- id: 48
+  lane: 5
+  route: null
+  s: 613.7337845728263
+  speed: 25.812063241278636
+  desired_speed: 28.680070268087373
   weights: null
   behaviour: idm_mobil
   size: null
