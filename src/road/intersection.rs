@@ -356,8 +356,8 @@ impl Intersection {
     }
 
     /// The same intersection with its routes renamed, `names[i]` for route `i` (e.g. a map
-    /// junction's routes by compass side and turn, [`crate::map::junction::compass_names`],
-    /// so that a scenario written for the paper's intersection names them). Geometry,
+    /// junction's routes by compass side and turn, as the map module names them, so that a
+    /// scenario written for the paper's intersection names them). Geometry,
     /// conflicts and rules are unchanged. Refuses a list of another length, an empty name or a
     /// name given twice.
     pub fn with_route_names(mut self, names: &[String]) -> Result<Self, GeometryError> {
