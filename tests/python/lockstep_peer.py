@@ -60,6 +60,10 @@ def run(seconds, order, marked=False):
     writers = dict(ego=ego_w, traffic=tr_w, clock=clk_w)
     used = writers.values() if order == ["alternate"] else [writers[w] for w in order if w in writers]
     ok = all(p.wait_matched(e, 20) for e in list(used) + [cmd_r, st_r])
+    # matched here is half of discovery: the planner's status writer learns of this reader
+    # on its own, and a reliable volatile writer drops what it writes before that. A moment
+    # for the other half, so that the first decision's status is not lost to discovery.
+    time.sleep(1.0)
     ego = dict(x=0.0, y=7.5, phi=0.0, v=25.0)
     others = [dict(id=1, x=35.0, y=7.5, v=18.0), dict(id=2, x=10.0, y=12.5, v=24.0),
               dict(id=3, x=-25.0, y=2.5, v=27.0)]

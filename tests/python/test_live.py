@@ -88,6 +88,11 @@ def test_pgame_simulate_live_serves_the_same_view(ns, bin_dir, tmp_path):
     assert channels["/live/status"]["encoding"] == channels["/live/command"]["encoding"] == "json"
     statuses = {m["log_time"]: m["body"] for m in r["messages"]["/live/status"]}
     scenes = r["messages"]["/live/scene"]
+    # a decision's scene goes out before its status: the client's window may close between
+    # the two, so the last scene alone may come without its status
+    tail = [m["log_time"] for m in scenes if m["log_time"] not in statuses]
+    assert tail in ([], [scenes[-1]["log_time"]]), (tail, sorted(statuses))
+    scenes = [m for m in scenes if m["log_time"] in statuses]
     # 3 s of wall time at 2x: about 12 decisions
     assert len(scenes) >= 8 and all(m["log_time"] in statuses for m in scenes), (len(scenes), len(statuses))
     for m in scenes:

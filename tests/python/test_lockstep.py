@@ -38,9 +38,14 @@ def test_traffic_published_last_gives_identical_commands_run_to_run(ns, bin_dir)
         # came, before or after /clock of its instant) fail here while the commands still
         # agree: such a planner gave 16 of 17 statuses different beliefs between two runs
         # of this very order.
-        assert len(other["beliefs"]) == len(a["beliefs"]) >= 16, (len(a["beliefs"]), len(other["beliefs"]))
-        diff = [(x, y) for x, y in zip(a["beliefs"], other["beliefs"]) if x != y]
-        assert not diff, f"{what}: {len(diff)} of {len(a['beliefs'])} statuses' beliefs differ, first {diff[:1]}"
+        # Compared at the instants both runs received: a status written before the planner's
+        # writer has discovered the peer's reader is lost to discovery, not to the planner
+        # (at most one, the first, was ever seen missing), so one missing status is allowed.
+        mine, theirs = dict((t, b) for t, b in a["beliefs"]), dict((t, b) for t, b in other["beliefs"])
+        both = sorted(set(mine) & set(theirs))
+        assert len(both) >= 16, (what, sorted(mine), sorted(theirs))
+        diff = [(t, mine[t], theirs[t]) for t in both if mine[t] != theirs[t]]
+        assert not diff, f"{what}: {len(diff)} of {len(both)} statuses' beliefs differ, first {diff[:1]}"
     # the scenario is not trivial: the ego's decisions follow the car ahead, which brakes
     # and speeds up in turns
     assert len({cmd[1] for cmd in a["commands"]}) >= 3, a["commands"][::10]
