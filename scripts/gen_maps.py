@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes the road maps in params/maps/ in two formats, Lanelet2 OSM (local_x/local_y) and
 CommonRoad 2020a XML, from one description of each map, so that both formats hold the same
-lanelets with the same ids; and the paper's highway and the T-junction in OpenDRIVE 1.6 too,
-from the same parameters (OpenDRIVE's ids are its roads' and lanes').
+lanelets with the same ids; and the paper's highway, the curved road, the T-junction, the
+4-arm junction and the roundabout in OpenDRIVE 1.6 too, from the same parameters (OpenDRIVE's
+ids are its roads' and lanes').
 
 Deterministic: the same run writes the same bytes. Standard library only.
 
@@ -329,8 +330,11 @@ def t_junction():
 
 
 class XRoad:
-    """One OpenDRIVE road: a list of planView geometries (x, y, hdg, length, curvature) and
-    lane sections (s, left lanes, right lanes), each lane (id, width, speed km/h, links)."""
+    """One OpenDRIVE road: a list of planView geometries (x, y, hdg, length, shape) and lane
+    sections (s, left lanes, right lanes), each lane (id, width, speed km/h, links). A shape
+    is a curvature (0: a line, else an arc) or ("paramPoly3", (aU, bU, cU, dU), (aV, bV, cV,
+    dV)) with pRange normalized; a width is a number (constant) or a list of width records
+    (sOffset, a, b, c, d)."""
 
     def __init__(self, rid, geometry, sections, junction="-1", pred=None, succ=None,
                  signals=()):
@@ -375,7 +379,14 @@ def xodr_text(name, roads, junctions):
         out.append("    <planView>")
         s = 0.0
         for (x, y, hdg, length, k) in r.geometry:
-            shape = "<line/>" if k == 0 else '<arc curvature="%s"/>' % xfmt(k)
+            if isinstance(k, tuple):
+                _, cu, cv = k
+                shape = ('<paramPoly3 %s pRange="normalized"/>'
+                         % " ".join('%s%s="%s"' % (c, axis, xfmt(v))
+                                    for axis, coef in (("U", cu), ("V", cv))
+                                    for c, v in zip("abcd", coef)))
+            else:
+                shape = "<line/>" if k == 0 else '<arc curvature="%s"/>' % xfmt(k)
             out.append('      <geometry s="%s" x="%s" y="%s" hdg="%s" length="%s">%s</geometry>'
                        % (xfmt(s), xfmt(x), xfmt(y), xfmt(hdg), xfmt(length), shape))
             s += length
@@ -393,8 +404,13 @@ def xodr_text(name, roads, junctions):
                             ('<successor id="%d"/>' % succ) if succ is not None else ""]
                     if any(ends):
                         out.append("            <link>%s</link>" % "".join(ends))
-                    out.append('            <width sOffset="0" a="%s" b="0" c="0" d="0"/>'
-                               % xfmt(width))
+                    if isinstance(width, list):
+                        for record in width:
+                            out.append('            <width sOffset="%s" a="%s" b="%s" c="%s" '
+                                       'd="%s"/>' % tuple(xfmt(v) for v in record))
+                    else:
+                        out.append('            <width sOffset="0" a="%s" b="0" c="0" d="0"/>'
+                                   % xfmt(width))
                     out.append('            <speed sOffset="0" max="%d" unit="km/h"/>' % speed)
                     out.append("          </lane>")
                 out.append("        </%s>" % side)
@@ -561,13 +577,20 @@ def four_arm():
 
 # --- roundabout --------------------------------------------------------------------------
 
-def bezier(p0, d0, p1, d1, n=16):
-    """A cubic from p0 leaving along unit d0 to p1 arriving along unit d1, n pieces; the
-    control points 0.45 and 0.2 of the chord along the tangents keep the turn near p1."""
+def bezier_controls(p0, d0, p1, d1):
+    """The inner control points of `bezier`'s cubic: 0.45 and 0.2 of the chord along the
+    tangents."""
     dist = math.hypot(p1[0] - p0[0], p1[1] - p0[1])
     k0, k1 = 0.45 * dist, 0.2 * dist
     c0 = (p0[0] + k0 * d0[0], p0[1] + k0 * d0[1])
     c1 = (p1[0] - k1 * d1[0], p1[1] - k1 * d1[1])
+    return c0, c1
+
+
+def bezier(p0, d0, p1, d1, n=16):
+    """A cubic from p0 leaving along unit d0 to p1 arriving along unit d1, n pieces; the
+    control points 0.45 and 0.2 of the chord along the tangents keep the turn near p1."""
+    c0, c1 = bezier_controls(p0, d0, p1, d1)
     out = []
     for i in range(n + 1):
         t = i / n
@@ -628,6 +651,226 @@ def roundabout():
                                "sign_pos": turned([(w + 1.0, -r0 - 1.0)], k)[0],
                                "sign": "de205"})
     return m
+
+
+# --- four_arm and roundabout in OpenDRIVE ------------------------------------------------
+
+def xturned(x, y, hdg, k):
+    """Point (x, y) and heading hdg of the south arm's frame turned by k quarter turns, as
+    the lanelet maps' `turned` turns their points (heading wrapped to (-pi, pi])."""
+    c, s_ = [(1, 0), (0, 1), (-1, 0), (0, -1)][k]
+    h = hdg + k * math.pi / 2
+    return (c * x - s_ * y, s_ * x + c * y, math.atan2(math.sin(h), math.cos(h)))
+
+
+def four_arm_xodr():
+    """The unsigned 4-arm junction: arms 1 (south) to 4 (west), each a road from the far end
+    to 14.25 m from the centre along its reference line (the centre line of the arm, lanes
+    -1 / -2 the inner / outer incoming lane, 1 / 2 the inner / outer outgoing lane, 3.5 m);
+    junction 100 of connecting roads 10 (south-north) and 11 (east-west) straight on, four
+    lanes like the arms, 21-24 the left turns of arms 1-4 (3 m line, arc of radius 11.25 m,
+    3 m line: the turn's left bound) and 31-34 their right turns (an arc of radius 10.75 m,
+    the turn's left bound), one lane each. No signals: right before left."""
+    w, far, jb = 3.5, 60.0, 14.25
+    h = math.pi / 2
+    c = -jb + 3.0
+    two = lambda speed, links: (
+        [(2, w, speed) + links[2], (1, w, speed) + links[1]],
+        [(-1, w, speed) + links[-1], (-2, w, speed) + links[-2]])
+    unlinked = {lane: (None, None) for lane in (1, 2, -1, -2)}
+    roads, connections = [], []
+    for k in range(4):
+        arm = k + 1
+        x, y, hdg = xturned(0.0, -far, h, k)
+        roads.append(XRoad(arm, [(x, y, hdg, far - jb, 0.0)], [(0.0,) + two(50, unlinked)],
+                           succ=("junction", 100, None)))
+    for k in range(2):
+        x, y, hdg = xturned(0.0, -jb, h, k)
+        # Lane -n from arm k + 1's lane -n into arm k + 3's lane n, lane n the other way.
+        links = {n: (n, -n) for n in (1, 2, -1, -2)}
+        roads.append(XRoad(10 + k, [(x, y, hdg, 2 * jb, 0.0)], [(0.0,) + two(30, links)],
+                           junction="100", pred=("road", k + 1, "end"),
+                           succ=("road", k + 3, "end")))
+    for k in range(4):
+        arm, left_arm, right_arm = k + 1, (k + 3) % 4 + 1, (k + 1) % 4 + 1
+        r_left = -c
+        parts = [(0.0, -jb, h, 3.0, 0.0), (0.0, c, h, r_left * h, 1.0 / r_left),
+                 (c, 0.0, math.pi, 3.0, 0.0)]
+        geometry = [xturned(px, py, ph, k) + (length, kk) for (px, py, ph, length, kk) in parts]
+        roads.append(XRoad(21 + k, geometry, [(0.0, [], [(-1, w, 30, -1, 1)])],
+                           junction="100", pred=("road", arm, "end"),
+                           succ=("road", left_arm, "end")))
+        r_right = jb - w
+        x, y, hdg = xturned(w, -jb, h, k)
+        roads.append(XRoad(31 + k, [(x, y, hdg, r_right * h, -1.0 / r_right)],
+                           [(0.0, [], [(-1, w, 30, -2, 2)])], junction="100",
+                           pred=("road", arm, "end"), succ=("road", right_arm, "end")))
+        straight_on = (10 + k % 2, "start" if k < 2 else "end",
+                       [(-1, -1), (-2, -2)] if k < 2 else [(-1, 1), (-2, 2)])
+        connections += [(arm,) + straight_on, (arm, 21 + k, "start", [(-1, -1)]),
+                        (arm, 31 + k, "start", [(-2, -1)])]
+    roads.sort(key=lambda r: r.id)
+    return xodr_text("four_arm", roads, [(100, connections)])
+
+
+def cubic_points(p0, c0, c1, p1):
+    """The power-basis coefficients of the cubic Bezier p0, c0, c1, p1 per axis."""
+    return [(a, 3 * (b - a), 3 * (a - 2 * b + c), d - a + 3 * (b - c))
+            for a, b, c, d in zip(p0, c0, c1, p1)]
+
+
+def cubic_eval(coef, t):
+    return tuple(a + t * (b + t * (c + t * d)) for a, b, c, d in coef)
+
+
+def cubic_slope(coef, t):
+    return tuple(b + t * (2 * c + t * 3 * d) for a, b, c, d in coef)
+
+
+def cubic_length(coef, panels=64):
+    """Arc length of a cubic curve, 5-point Gauss-Legendre on equal panels of t."""
+    xs = [0.0, -0.5384693101056831, 0.5384693101056831, -0.906179845938664, 0.906179845938664]
+    ws = [0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891,
+          0.2369268850561891]
+    total = 0.0
+    for i in range(panels):
+        mid, half = (i + 0.5) / panels, 0.5 / panels
+        for x, wt in zip(xs, ws):
+            du, dv = cubic_slope(coef, mid + half * x)
+            total += half * wt * math.hypot(du, dv)
+    return total
+
+
+def bezier_lane(p0, d0, p1, d1, q0, e0, q1, e1, pieces=16):
+    """A lane whose left bound is `bezier(p0, d0, p1, d1)` and right bound `bezier(q0, e0, q1,
+    e1)`: the left bound as a paramPoly3 reference line (x, y, hdg, length, shape) and the
+    width records that put the lane's right border on the right bound. paramPoly3's
+    parameter is the station over the length (p = s / length, as OpenDRIVE defines it and
+    the reader evaluates it); the width at a station is the distance along the reference
+    line's normal there to the right bound, fitted piecewise by cubic Hermite records."""
+    left = cubic_points(p0, *bezier_controls(p0, d0, p1, d1), p1)
+    right = cubic_points(q0, *bezier_controls(q0, e0, q1, e1), q1)
+    length = cubic_length(left)
+    hdg = math.atan2(d0[1], d0[0])
+    ch, sh = math.cos(hdg), math.sin(hdg)
+    u = tuple(cx * ch + cy * sh for cx, cy in zip(left[0], left[1]))
+    v = tuple(-cx * sh + cy * ch for cx, cy in zip(left[0], left[1]))
+    u = (0.0,) + u[1:]
+    v = (0.0,) + v[1:]
+
+    def width(s):
+        t = min(max(s / length, 0.0), 1.0)
+        px, py = cubic_eval(left, t)
+        tx, ty = cubic_slope(left, t)
+        n = math.hypot(tx, ty)
+        tx, ty = tx / n, ty / n
+        # The point of the right bound on the normal: (q(r) - p) . tangent = 0, by bisection
+        # over the whole bound (the function rises along it).
+        def f(r):
+            qx, qy = cubic_eval(right, r)
+            return (qx - px) * tx + (qy - py) * ty
+
+        lo, hi = 0.0, 1.0
+        if f(lo) >= 0.0:
+            hi = lo
+        elif f(hi) <= 0.0:
+            lo = hi
+        for _ in range(80):
+            if hi - lo < 1e-15:
+                break
+            mid = 0.5 * (lo + hi)
+            if f(mid) < 0.0:
+                lo = mid
+            else:
+                hi = mid
+        qx, qy = cubic_eval(right, 0.5 * (lo + hi))
+        return (qx - px) * ty - (qy - py) * tx
+
+    def slope(s):
+        e = 1e-4 * length
+        a, b = max(s - e, 0.0), min(s + e, length)
+        return (width(b) - width(a)) / (b - a)
+
+    records = []
+    for i in range(pieces):
+        s0, s1 = length * i / pieces, length * (i + 1) / pieces
+        span = s1 - s0
+        w0, w1, m0, m1 = width(s0), width(s1), slope(s0), slope(s1)
+        records.append((s0, w0, m0, (3 * (w1 - w0) / span - 2 * m0 - m1) / span,
+                        (m0 + m1 - 2 * (w1 - w0) / span) / (span * span)))
+    return (p0[0], p0[1], hdg, length, ("paramPoly3", u, v)), records
+
+
+def roundabout_xodr():
+    """The single-lane roundabout: arms 1 (south) to 4 (west), roads from the far end to 30 m
+    from the centre with their reference lines on the arms' centre lines (lane -1 incoming,
+    1 outgoing, 3.5 m); ring roads 11-14 (from arm k's entry to arm k + 1's exit, the ring
+    lanelets 100 k + 6) outside the junctions, reference line on the inner circle (radius 12
+    m, counter-clockwise), lane -1 of 4 m; junctions 101-104, one per arm, of connecting
+    roads 21-24 (the entries, 100 k + 3), 31-34 (the exits, + 4) and 41-44 (the ring past the
+    arm, + 5). Entries and exits are paramPoly3s, the lanelets' left bounds, with widths
+    fitted to their right bounds. Entries give way to the ring: a give-way signal (205) at
+    the start of each entry with its stop line there, and a priority-road signal (306) on
+    the ring past the arm, as the CommonRoad file's signs."""
+    w, r_in, r_out, r0, far = 3.5, 12.0, 16.0, 30.0, 70.0
+    off = math.radians(30.0)
+    h = math.pi / 2
+    south = -math.pi / 2
+    entry, exit_ = south + off, south - off
+
+    def on(r, a):
+        return (r * math.cos(a), r * math.sin(a))
+
+    def tangent(a):
+        return (-math.sin(a), math.cos(a))
+
+    def turned_point(p, k):
+        x, y, _ = xturned(p[0], p[1], 0.0, k)
+        return (x, y)
+
+    def turned_dir(d, k):
+        c, s_ = [(1, 0), (0, 1), (-1, 0), (0, -1)][k]
+        return (c * d[0] - s_ * d[1], s_ * d[0] + c * d[1])
+
+    def ring(a0, a1, k):
+        x, y, hdg = xturned(r_in * math.cos(a0), r_in * math.sin(a0), a0 + h, k)
+        return [(x, y, hdg, r_in * (a1 - a0), 1.0 / r_in)]
+
+    roads, junctions = [], []
+    for k in range(4):
+        arm, prev = k + 1, (k + 3) % 4 + 1
+        j, j_next = 101 + k, 101 + (k + 1) % 4
+        x, y, hdg = xturned(0.0, -far, h, k)
+        roads.append(XRoad(arm, [(x, y, hdg, far - r0, 0.0)],
+                           [(0.0, [(1, w, 30, None, None)], [(-1, w, 30, None, None)])],
+                           succ=("junction", j, None)))
+        roads.append(XRoad(10 + arm, ring(entry, exit_ + h, k),
+                           [(0.0, [], [(-1, r_out - r_in, 30, None, None)])],
+                           pred=("junction", j, None), succ=("junction", j_next, None)))
+        north, south_dir = (0.0, 1.0), (0.0, -1.0)
+        tp, td = lambda p: turned_point(p, k), lambda d: turned_dir(d, k)
+        geometry, widths = bezier_lane(
+            tp((0.0, -r0)), td(north), tp(on(r_in, entry)), td(tangent(entry)),
+            tp((w, -r0)), td(north), tp(on(r_out, entry)), td(tangent(entry)))
+        roads.append(XRoad(20 + arm, [geometry], [(0.0, [], [(-1, widths, 30, -1, -1)])],
+                           junction=str(j), pred=("road", arm, "end"),
+                           succ=("road", 10 + arm, "start"),
+                           signals=[(901 + 2 * k, 0.0, -(w + 1.0), "205", "+", -1)]))
+        geometry, widths = bezier_lane(
+            tp(on(r_in, exit_)), td(tangent(exit_)), tp((0.0, -r0)), td(south_dir),
+            tp(on(r_out, exit_)), td(tangent(exit_)), tp((-w, -r0)), td(south_dir))
+        roads.append(XRoad(30 + arm, [geometry], [(0.0, [], [(-1, widths, 30, -1, 1)])],
+                           junction=str(j), pred=("road", 10 + prev, "end"),
+                           succ=("road", arm, "end")))
+        roads.append(XRoad(40 + arm, ring(exit_, entry, k),
+                           [(0.0, [], [(-1, r_out - r_in, 30, -1, -1)])], junction=str(j),
+                           pred=("road", 10 + prev, "end"), succ=("road", 10 + arm, "start"),
+                           signals=[(902 + 2 * k, 0.0, -(r_out - r_in + 1.0), "306", "+", -1)]))
+        junctions.append((j, [(arm, 20 + arm, "start", [(-1, -1)]),
+                              (10 + prev, 30 + arm, "start", [(-1, -1)]),
+                              (10 + prev, 40 + arm, "start", [(-1, -1)])]))
+    roads.sort(key=lambda r: r.id)
+    return xodr_text("roundabout", roads, junctions)
 
 
 # --- writers -----------------------------------------------------------------------------
@@ -837,7 +1080,8 @@ def main():
             write_commonroad(m, os.path.join(out_dir, m.name + ".xml"))
         print("%s: %d lanelets" % (m.name, len(m.lanelets)))
     for name, make in (("paper_highway", paper_highway_xodr), ("paper_curved", paper_curved_xodr),
-                       ("t_junction", t_junction_xodr)):
+                       ("t_junction", t_junction_xodr), ("four_arm", four_arm_xodr),
+                       ("roundabout", roundabout_xodr)):
         with open(os.path.join(out_dir, name + ".xodr"), "w") as f:
             f.write(make())
         print("%s.xodr" % name)

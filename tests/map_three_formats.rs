@@ -1,11 +1,16 @@
-//! One road, three formats: the paper's highway, scenario 4's curved road and the T-junction
-//! written in OpenDRIVE (`params/maps/*.xodr`, by `scripts/gen_maps.py` from the same
-//! parameters as the lanelets, not from them) read by the OpenDRIVE reader give the lane graph
-//! the CommonRoad and Lanelet2 files give: OpenDRIVE's lanelets carry the reader's own ids
-//! (road, section, lane), so each is matched to the CommonRoad lanelet whose centreline starts
-//! and ends where its does, and then centrelines, widths, lengths, speed limits, stop lines,
-//! successors, predecessors and neighbours must agree.
+//! One road, three formats: the paper's highway, scenario 4's curved road, the T-junction,
+//! the unsigned 4-arm junction and the roundabout written in OpenDRIVE (`params/maps/*.xodr`,
+//! by `scripts/gen_maps.py` from the same parameters as the lanelets, not from them; the
+//! roundabout's entries and exits as paramPoly3s) read by the OpenDRIVE reader give the lane
+//! graph the CommonRoad and Lanelet2 files give: OpenDRIVE's lanelets carry the reader's own
+//! ids (road, section, lane), so each is matched to the CommonRoad lanelet whose centreline
+//! starts and ends where its does, and then centrelines, widths, lengths, speed limits, stop
+//! lines, successors, predecessors and neighbours must agree. On the three junctions the
+//! conflict areas, who gives way in each and the rule that decided must agree too (the
+//! T-junction's stop sign and the roundabout's give-way and priority-road signs as OpenDRIVE
+//! signals; the 4-arm junction has none).
 
+use pgame::map::conflict::{conflict_areas, Control, Controls};
 use pgame::map::opendrive::{self, OpenDriveOptions};
 use pgame::map::{commonroad, LaneGraph, LaneletId};
 use std::collections::HashMap;
@@ -122,19 +127,33 @@ fn the_t_junction_reads_the_same_in_opendrive() {
     same_graph("t_junction");
 }
 
-/// The T-junction's conflict areas and who gives way in each are the same from its OpenDRIVE
-/// file (the stop sign a `206` signal on the side road) as from its CommonRoad file (a stop
-/// sign and priority-road signs).
-#[test]
-fn the_t_junction_gives_way_alike_in_opendrive() {
-    use pgame::map::conflict::{conflict_areas, Controls};
-    let cr = commonroad::parse(&read("t_junction.xml")).expect("CommonRoad");
-    let od = opendrive::parse(&read("t_junction.xodr"), &OpenDriveOptions::default())
+/// A conflict area as compared across formats: its lanelets (CommonRoad ids, in order), its
+/// kind, the lanelets that give way in it and the rule that decided.
+type Summary = (
+    [LaneletId; 2],
+    pgame::map::conflict::ConflictKind,
+    Vec<LaneletId>,
+    pgame::map::conflict::Basis,
+);
+
+/// The conflict areas of a map's CommonRoad file and of its OpenDRIVE file (the lanelets
+/// renamed to their CommonRoad ids), each sorted by lanelets; and both files' controls, the
+/// OpenDRIVE ones renamed.
+fn same_conflicts(
+    name: &str,
+) -> (
+    Vec<Summary>,
+    Vec<Summary>,
+    HashMap<LaneletId, Control>,
+    HashMap<LaneletId, Control>,
+) {
+    let cr = commonroad::parse(&read(&format!("{name}.xml"))).expect("CommonRoad");
+    let od = opendrive::parse(&read(&format!("{name}.xodr")), &OpenDriveOptions::default())
         .expect("OpenDRIVE");
-    let ids = match_ids(&cr.graph, &od.graph, "t_junction");
+    let ids = match_ids(&cr.graph, &od.graph, name);
     let summary = |areas: Vec<pgame::map::conflict::ConflictArea>,
                    rename: &dyn Fn(LaneletId) -> LaneletId| {
-        let mut v: Vec<_> = areas
+        let mut v: Vec<Summary> = areas
             .iter()
             .map(|c| {
                 let [a, b] = c.lanelets.map(rename);
@@ -150,16 +169,69 @@ fn the_t_junction_gives_way_alike_in_opendrive() {
         v.sort_by_key(|x| x.0);
         v
     };
+    let cr_controls = Controls::from_commonroad(&cr);
     let from_cr = summary(
-        conflict_areas(&cr.graph, &Controls::from_commonroad(&cr)).expect("areas"),
+        conflict_areas(&cr.graph, &cr_controls).expect("areas"),
         &|l| l,
     );
     let od_controls = Controls::from_opendrive(&od);
-    assert_eq!(od_controls.posted.len(), 1, "{:?}", od_controls.posted);
     let from_od = summary(
         conflict_areas(&od.graph, &od_controls).expect("areas"),
         &|l| ids[&l],
     );
+    let od_posted = od_controls
+        .posted
+        .iter()
+        .map(|(l, c)| (ids[l], *c))
+        .collect();
+    (from_cr, from_od, cr_controls.posted, od_posted)
+}
+
+/// The T-junction's conflict areas and who gives way in each are the same from its OpenDRIVE
+/// file (the stop sign a `206` signal on the side road) as from its CommonRoad file (a stop
+/// sign and priority-road signs).
+#[test]
+fn the_t_junction_gives_way_alike_in_opendrive() {
+    let (from_cr, from_od, _, od_posted) = same_conflicts("t_junction");
+    assert_eq!(od_posted.len(), 1, "{od_posted:?}");
     assert_eq!(from_cr.len(), 6);
+    assert_eq!(from_od, from_cr);
+}
+
+/// The unsigned 4-arm junction: its straight roads, arcs and lines as OpenDRIVE roads of
+/// junction 100 against the CommonRoad file's polylines.
+#[test]
+fn the_four_arm_junction_reads_the_same_in_opendrive() {
+    same_graph("four_arm");
+}
+
+/// No signal on the 4-arm junction: right before left and left turns giving way to oncoming
+/// traffic decide every area alike from both files.
+#[test]
+fn the_four_arm_junction_gives_way_alike_in_opendrive() {
+    let (from_cr, from_od, cr_posted, od_posted) = same_conflicts("four_arm");
+    assert!(
+        cr_posted.is_empty() && od_posted.is_empty(),
+        "{od_posted:?}"
+    );
+    assert_eq!(from_cr.len(), 44);
+    assert_eq!(from_od, from_cr);
+}
+
+/// The roundabout: its entries and exits OpenDRIVE paramPoly3s (the CommonRoad file's cubic
+/// Bezier bounds), the ring arcs.
+#[test]
+fn the_roundabout_reads_the_same_in_opendrive() {
+    same_graph("roundabout");
+}
+
+/// Each entry gives way to the ring lanelet it merges with, from the OpenDRIVE file's
+/// give-way (`205`) and priority-road (`306`) signals as from the CommonRoad file's signs.
+#[test]
+fn the_roundabout_gives_way_alike_in_opendrive() {
+    let (from_cr, from_od, cr_posted, od_posted) = same_conflicts("roundabout");
+    assert_eq!(od_posted, cr_posted);
+    assert_eq!(od_posted.len(), 8, "{od_posted:?}");
+    assert_eq!(from_cr.len(), 4);
     assert_eq!(from_od, from_cr);
 }
