@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Writes the road maps in params/maps/ in two formats, Lanelet2 OSM (local_x/local_y) and
 CommonRoad 2020a XML, from one description of each map, so that both formats hold the same
-lanelets with the same ids; and the paper's highway, the curved road, the T-junction, the
-4-arm junction and the roundabout in OpenDRIVE 1.6 too, from the same parameters (OpenDRIVE's
-ids are its roads' and lanes').
+lanelets with the same ids; and the paper's highway, the curved road, the motorway, the
+T-junction, the 4-arm junction and the roundabout in OpenDRIVE 1.6 too, from the same
+parameters (OpenDRIVE's ids are its roads' and lanes').
 
 Deterministic: the same run writes the same bytes. Standard library only.
 
@@ -334,10 +334,11 @@ class XRoad:
     sections (s, left lanes, right lanes), each lane (id, width, speed km/h, links). A shape
     is a curvature (0: a line, else an arc) or ("paramPoly3", (aU, bU, cU, dU), (aV, bV, cV,
     dV)) with pRange normalized; a width is a number (constant) or a list of width records
-    (sOffset, a, b, c, d)."""
+    (sOffset, a, b, c, d). A lane may add a sixth item, its type (else driving), and give
+    no speed (None); offsets are laneOffset records (s, a, b, c, d)."""
 
     def __init__(self, rid, geometry, sections, junction="-1", pred=None, succ=None,
-                 signals=()):
+                 signals=(), offsets=()):
         self.id = rid
         self.geometry = geometry
         self.sections = sections
@@ -345,6 +346,7 @@ class XRoad:
         self.pred = pred  # (elementType, id, contactPoint or None)
         self.succ = succ
         self.signals = signals  # (id, s, t, type, orientation, lane)
+        self.offsets = offsets
 
     def length(self):
         return sum(g[3] for g in self.geometry)
@@ -392,14 +394,19 @@ def xodr_text(name, roads, junctions):
             s += length
         out.append("    </planView>")
         out.append("    <lanes>")
+        for record in r.offsets:
+            out.append('      <laneOffset s="%s" a="%s" b="%s" c="%s" d="%s"/>'
+                       % tuple(xfmt(v) for v in record))
         for (s0, left, right) in r.sections:
             out.append('      <laneSection s="%s">' % xfmt(s0))
             for side, lanes in (("left", left), ("right", right)):
                 if not lanes:
                     continue
                 out.append("        <%s>" % side)
-                for (lid, width, speed, pred, succ) in lanes:
-                    out.append('          <lane id="%d" type="driving" level="false">' % lid)
+                for lane in lanes:
+                    lid, width, speed, pred, succ = lane[:5]
+                    kind = lane[5] if len(lane) > 5 else "driving"
+                    out.append('          <lane id="%d" type="%s" level="false">' % (lid, kind))
                     ends = [('<predecessor id="%d"/>' % pred) if pred is not None else "",
                             ('<successor id="%d"/>' % succ) if succ is not None else ""]
                     if any(ends):
@@ -411,7 +418,9 @@ def xodr_text(name, roads, junctions):
                     else:
                         out.append('            <width sOffset="0" a="%s" b="0" c="0" d="0"/>'
                                    % xfmt(width))
-                    out.append('            <speed sOffset="0" max="%d" unit="km/h"/>' % speed)
+                    if speed is not None:
+                        out.append('            <speed sOffset="0" max="%d" unit="km/h"/>'
+                                   % speed)
                     out.append("          </lane>")
                 out.append("        </%s>" % side)
             out.append('        <center><lane id="0" type="none" level="false"/></center>')
@@ -471,6 +480,79 @@ def paper_curved_xodr():
     road = XRoad(1, [(0.0, 3 * w, 0.0, straight_len, 0.0),
                      (straight_len, 3 * w, 0.0, arc_len * scale, 1.0 / r_ref)], sections)
     return xodr_text("paper_curved", [road], [])
+
+
+def motorway_ramps_xodr():
+    """The motorway of motorway_ramps. Every reference line is an arc concentric with the
+    motorway's (centre (0, R)), so that lane borders are offsets t of it as the lanelets'
+    bounds are offsets d of the right edge: a reference line at d runs on radius R - d and
+    its station is the right edge's times (R - d) / R.
+
+    Roads 1 (0-600 m), 10 (600-700 m) and 2 (700-900 m): reference line the left edge of
+    lane 4 (d = 15), lanes -1 (lane 4, 5xx) to -4 (lane 1, 2xx), a lane section at each
+    break of the lanelets. On road 1's first section the on-ramp 101 is lane -6 (onRamp),
+    held off lane 1 by lane -5, a restricted gore area whose width 12 (1 - s / 100)^2 is the
+    ramp's shift; on the next three sections lane -5 is the acceleration lane 102-104
+    (entry), which links to nothing at 350 m. Junction 100 at 600 m: road 1 into connecting
+    roads 10 (the motorway, lanes -1 to -4) and 11 (the exit 601, from lane -4), whose
+    reference line is lane 1's left edge (d = 3.75) and whose laneOffset is the exit's shift,
+    -7.5 ((s - 600) / 200)^2; road 4 (602, 800-900 m) goes on from it with shift 7.5 +
+    0.075 (s - 800). Road 3 (900-1200 m) follows road 2 on the same reference line with a
+    laneOffset of -3.75: lanes -1 to -3 are lanes 3 to 1, and road 2's lane -1 (lane 4, 510)
+    links to nothing (the lane drop)."""
+    R, W = R_MOTORWAY, W_MOTORWAY
+    d_ref, d_exit = 4 * W, W
+    k = (R - d_ref) / R  # reference-line metres per metre of the right edge
+    k_exit = (R - d_exit) / R
+
+    def ref(s0, s1, d):
+        x, y = on_curve(s0, d)
+        return [(x, y, s0 / R, (s1 - s0) * (R - d) / R, 1.0 / (R - d))]
+
+    def motorway(s0, s1, lanes, into=None, onto=None, extra=lambda j: []):
+        """Sections at the breaks in [s0, s1), lanes -1 to -lanes (then extra(j)'s), linked
+        lane by lane between them; into(n) / onto(n): the lane of the road before / after
+        that lane -n links to (None: not linked, as at a junction)."""
+        breaks = [s for s in STATIONS if s0 <= s < s1]
+        sections = []
+        for j, s in enumerate(breaks):
+            lanes_ = []
+            for n in range(1, lanes + 1):
+                pred = n if j > 0 else into and into(n)
+                succ = n if j < len(breaks) - 1 else onto and onto(n)
+                lanes_.append((-n, W, 120, -pred if pred else None, -succ if succ else None))
+            sections.append(((s - s0) * k, [], lanes_ + extra(j)))
+        return sections
+
+    def ramp(j):
+        if j == 0:
+            gore = [(0.0, 12.0, -0.24 / k, 0.0012 / k ** 2, 0.0)]
+            return [(-5, gore, None, None, None, "restricted"), (-6, W, 80, None, -5, "onRamp")]
+        if j <= 3:
+            return [(-5, W, 80, -6 if j == 1 else -5, -5 if j < 3 else None, "entry")]
+        return []
+
+    roads = [
+        XRoad(1, ref(0, 600, d_ref), motorway(0, 600, 4, extra=ramp),
+              succ=("junction", 100, None)),
+        XRoad(2, ref(700, 900, d_ref), motorway(700, 900, 4, onto=lambda n: n - 1),
+              pred=("junction", 100, None), succ=("road", 3, "start")),
+        XRoad(3, ref(900, 1200, d_ref), motorway(900, 1200, 3, into=lambda n: n + 1),
+              pred=("road", 2, "end"), offsets=[(0.0, -W, 0.0, 0.0, 0.0)]),
+        XRoad(4, ref(800, 900, d_exit), [(0.0, [], [(-1, W, 80, None, None, "offRamp")])],
+              pred=("junction", 100, None),
+              offsets=[(0.0, -7.5, -0.075 / k_exit, 0.0, 0.0)]),
+        XRoad(10, ref(600, 700, d_ref), motorway(600, 700, 4, into=lambda n: n, onto=lambda n: n),
+              junction="100", pred=("road", 1, "end"), succ=("road", 2, "start")),
+        XRoad(11, ref(600, 800, d_exit), [(0.0, [], [(-1, W, 80, -4, -1, "offRamp")])],
+              junction="100", pred=("road", 1, "end"), succ=("road", 4, "start"),
+              offsets=[(0.0, 0.0, 0.0, -7.5 / (200.0 * k_exit) ** 2, 0.0)]),
+    ]
+    junction = (100, [
+        (1, 10, "start", [(-n, -n) for n in range(1, 5)]),
+        (1, 11, "start", [(-4, -1)]),
+    ])
+    return xodr_text("motorway_ramps", roads, [junction])
 
 
 def t_junction_xodr():
@@ -1080,8 +1162,8 @@ def main():
             write_commonroad(m, os.path.join(out_dir, m.name + ".xml"))
         print("%s: %d lanelets" % (m.name, len(m.lanelets)))
     for name, make in (("paper_highway", paper_highway_xodr), ("paper_curved", paper_curved_xodr),
-                       ("t_junction", t_junction_xodr), ("four_arm", four_arm_xodr),
-                       ("roundabout", roundabout_xodr)):
+                       ("motorway_ramps", motorway_ramps_xodr), ("t_junction", t_junction_xodr),
+                       ("four_arm", four_arm_xodr), ("roundabout", roundabout_xodr)):
         with open(os.path.join(out_dir, name + ".xodr"), "w") as f:
             f.write(make())
         print("%s.xodr" % name)

@@ -1,14 +1,16 @@
-//! One road, three formats: the paper's highway, scenario 4's curved road, the T-junction,
-//! the unsigned 4-arm junction and the roundabout written in OpenDRIVE (`params/maps/*.xodr`,
-//! by `scripts/gen_maps.py` from the same parameters as the lanelets, not from them; the
-//! roundabout's entries and exits as paramPoly3s) read by the OpenDRIVE reader give the lane
-//! graph the CommonRoad and Lanelet2 files give: OpenDRIVE's lanelets carry the reader's own
-//! ids (road, section, lane), so each is matched to the CommonRoad lanelet whose centreline
-//! starts and ends where its does, and then centrelines, widths, lengths, speed limits, stop
-//! lines, successors, predecessors and neighbours must agree. On the three junctions the
-//! conflict areas, who gives way in each and the rule that decided must agree too (the
-//! T-junction's stop sign and the roundabout's give-way and priority-road signs as OpenDRIVE
-//! signals; the 4-arm junction has none).
+//! One road, three formats: the paper's highway, scenario 4's curved road, the motorway with
+//! its on-ramp, off-ramp and lane drop, the T-junction, the unsigned 4-arm junction and the
+//! roundabout written in OpenDRIVE (`params/maps/*.xodr`, by `scripts/gen_maps.py` from the
+//! same parameters as the lanelets, not from them; the roundabout's entries and exits as
+//! paramPoly3s, the motorway's ramps as width and lane-offset polynomials) read by the
+//! OpenDRIVE reader give the lane graph the CommonRoad and Lanelet2 files give: OpenDRIVE's
+//! lanelets carry the reader's own ids (road, section, lane), so each is matched to the
+//! CommonRoad lanelet whose centreline starts and ends where its does, and then centrelines,
+//! widths, lengths, speed limits, stop lines, successors, predecessors and neighbours must
+//! agree. On the three junctions and the motorway the conflict areas, who gives way in each
+//! and the rule that decided must agree too (the T-junction's stop sign and the roundabout's
+//! give-way and priority-road signs as OpenDRIVE signals; the 4-arm junction and the motorway
+//! have none).
 
 use pgame::map::conflict::{conflict_areas, Control, Controls};
 use pgame::map::opendrive::{self, OpenDriveOptions};
@@ -233,5 +235,23 @@ fn the_roundabout_gives_way_alike_in_opendrive() {
     assert_eq!(od_posted, cr_posted);
     assert_eq!(od_posted.len(), 8, "{od_posted:?}");
     assert_eq!(from_cr.len(), 4);
+    assert_eq!(from_od, from_cr);
+}
+
+/// The motorway: roads 1, 10, 2 and 3 along arcs concentric with the CommonRoad file's bounds;
+/// the on-ramp a lane of road 1 beside a restricted gore area whose width is the ramp's
+/// shift, then the acceleration lane ending at 350 m; the exit a connecting road of junction
+/// 100 (beside road 10, the motorway through it) and a road after it, their lane offsets the
+/// exit's shift; the lane drop road 2's lane -1 linking to nothing, road 3 one lane fewer with
+/// a lane offset. The one conflict area, the exit across lane 1's 209, is decided alike.
+#[test]
+fn the_motorway_reads_the_same_in_opendrive() {
+    same_graph("motorway_ramps");
+    let (from_cr, from_od, cr_posted, od_posted) = same_conflicts("motorway_ramps");
+    assert!(
+        cr_posted.is_empty() && od_posted.is_empty(),
+        "{od_posted:?}"
+    );
+    assert_eq!(from_cr.len(), 1, "{from_cr:?}");
     assert_eq!(from_od, from_cr);
 }
