@@ -106,9 +106,19 @@ pub struct BeliefParams {
     /// accelerations at random) otherwise earns trust whenever its draw happens to land
     /// nearer the equilibrium than the other hypotheses, however far from all of them.
     pub trust_fit: f64,
-    /// Consecutive fitting updates trust needs (the prior alone earns no trust; one miss
-    /// withdraws it at once).
+    /// Consecutive fitting updates trust needs from a vehicle the equilibrium has never
+    /// mispredicted (the prior alone earns no trust; one miss withdraws it at once).
     pub trust_updates: u32,
+    /// ...and from one it has mispredicted before (`None`: it is never trusted again). A
+    /// driver that draws its accelerations at random lands within `trust_fit` of the
+    /// equilibrium now and then (about one draw in six or seven of the intersection's
+    /// action sets), so a short run of fits among misses is chance, not play; each fit
+    /// asked for divides the rate at which chance earns trust by six or seven. A player is
+    /// mispredicted rarely and early (before the tracks have settled), so it earns trust on
+    /// the short count. Trust lets the envelope assume that a crosser stops gaining speed
+    /// after `players_accel_time`; withdrawn, the crosser's reach grows again at once,
+    /// which is the one way the envelope's invariance can be lost (docs/safety-envelope.md).
+    pub trust_updates_after_miss: Option<u32>,
     /// The probability the *predicted path* hypothesis starts with when a vehicle's first
     /// path comes, taken from the others in proportion (0..1); also its share of the prior
     /// the posterior is mixed with while paths come. As much as follower or constant speed
@@ -126,7 +136,8 @@ impl Default for BeliefParams {
             desired_speed_gain: 0.3,
             trust_probability: 0.8,
             trust_fit: 1.0,
-            trust_updates: 2,
+            trust_updates: 3,
+            trust_updates_after_miss: Some(6),
             predicted_path_share: 0.25,
         }
     }
@@ -162,6 +173,8 @@ pub struct Belief {
     /// Consecutive updates at which the equilibrium predicted the vehicle's acceleration
     /// within `trust_fit` standard deviations (see [`BeliefParams::trust_fit`]).
     pub player_fits: u32,
+    /// Updates at which it did not (at any time since the track began).
+    pub player_misses: u32,
 }
 
 impl Belief {
@@ -172,6 +185,7 @@ impl Belief {
             desired_speed,
             updates: 0,
             player_fits: 0,
+            player_misses: 0,
         }
     }
     pub fn probability(&self, kind: DriverKind) -> f64 {
@@ -236,11 +250,17 @@ impl Belief {
 
     /// Has the vehicle shown, by what it did, that it plays the game: *player* is its most
     /// likely kind with probability at least `trust_probability`, and the equilibrium
-    /// predicted it well at each of its last `trust_updates` updates? The prior (0.5) earns
-    /// no trust, and a vehicle whose accelerations the equilibrium does not explain (one
-    /// that ignores the others, or drives erratically) loses it at the first miss.
+    /// predicted it well at each of its last `trust_updates` updates (`trust_updates_after_miss`
+    /// once it has been mispredicted)? The prior (0.5) earns no trust, and a vehicle whose
+    /// accelerations the equilibrium does not explain (one that ignores the others, or
+    /// drives erratically) loses it at the first miss.
     pub fn trusted(&self, params: &BeliefParams) -> bool {
-        self.player_fits >= params.trust_updates.max(1)
+        let needed = if self.player_misses == 0 {
+            Some(params.trust_updates)
+        } else {
+            params.trust_updates_after_miss
+        };
+        needed.is_some_and(|n| self.player_fits >= n.max(1))
             && self.most_likely() == DriverKind::Player
             && self.probability(DriverKind::Player) >= params.trust_probability
     }
@@ -256,6 +276,7 @@ impl Belief {
                 self.player_fits = self.player_fits.saturating_add(1);
             } else {
                 self.player_fits = 0;
+                self.player_misses = self.player_misses.saturating_add(1);
             }
         }
         let like = |p: f64| {
@@ -482,15 +503,86 @@ mod tests {
                 assert!(!b.trusted(&p), "{b:?}");
             }
         }
-        // Random accelerations (an erratic driver) do not earn it back: that takes two draws
-        // in a row within 0.5 m/s^2 of the equilibrium (about 1 in 36).
+        // Random accelerations (an erratic driver) do not earn it back: after a miss that
+        // takes six draws in a row within 0.5 m/s^2 of the equilibrium (about 1 in 47 000).
         let mut trusted = 0;
-        for _ in 0..40 {
+        for _ in 0..400 {
             let eq = rng.gen_range(-1.0..1.0);
             b.update(rng.gen_range(-3.0..3.0), &pred(eq), &p);
             trusted += usize::from(b.trusted(&p));
         }
-        assert!(trusted <= 2, "trusted at {trusted} of 40 decisions: {b:?}");
+        assert_eq!(trusted, 0, "trusted at {trusted} of 400 decisions: {b:?}");
+        // A player mispredicted once earns it again, on the longer count.
+        let after = p
+            .trust_updates_after_miss
+            .expect("trust can be earned again");
+        for k in 1..=after {
+            b.update(noisy(&mut rng, 1.0), &pred(1.0), &p);
+            assert_eq!(b.trusted(&p), k >= after, "after {k} fits: {b:?}");
+        }
+    }
+
+    /// The rate at which chance earns trust: a driver that draws each acceleration from the
+    /// finite set of the intersection (7 values, one of them the equilibrium's) against one
+    /// that plays, over many tracks of an episode's length. The short count alone (trust
+    /// after `trust_updates` fits in a row, whatever came before) would trust a drawing
+    /// driver at some decision of about one track in twenty (24 decisions, 12 s).
+    #[test]
+    fn a_driver_drawing_its_accelerations_is_seldom_trusted() {
+        let p = BeliefParams::default();
+        let set = [-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0];
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let (tracks, decisions) = (20_000, 24);
+        let mut trusted_tracks = 0;
+        let mut short_count_tracks = 0;
+        for _ in 0..tracks {
+            let mut b = Belief::new(&p, 5.0);
+            let (mut ever, mut short_ever, mut run) = (false, false, 0);
+            for _ in 0..decisions {
+                let eq = set[rng.gen_range(0..set.len())];
+                let drawn = set[rng.gen_range(0..set.len())];
+                b.update(
+                    drawn,
+                    &Predictions {
+                        player: Some(eq),
+                        follower: 0.3,
+                        constant: 0.0,
+                        predicted_path: None,
+                    },
+                    &p,
+                );
+                ever |= b.trusted(&p);
+                run = if drawn == eq { run + 1 } else { 0 };
+                short_ever |= run >= p.trust_updates as usize;
+            }
+            trusted_tracks += usize::from(ever);
+            short_count_tracks += usize::from(short_ever);
+        }
+        // Trust from a clean start of 3 fits: (1/7)^3 = 1 in 343; after a miss, 6 in a row.
+        let rate = trusted_tracks as f64 / tracks as f64;
+        assert!(
+            rate < 0.005,
+            "{trusted_tracks} of {tracks} drawing drivers trusted"
+        );
+        assert!(
+            short_count_tracks as f64 / tracks as f64 > 0.04,
+            "{short_count_tracks} of {tracks} with a short run"
+        );
+        // A player is trusted after the short count.
+        let mut b = Belief::new(&p, 5.0);
+        for k in 1..=p.trust_updates {
+            b.update(
+                1.0,
+                &Predictions {
+                    player: Some(1.0),
+                    follower: 0.3,
+                    constant: 0.0,
+                    predicted_path: None,
+                },
+                &p,
+            );
+            assert_eq!(b.trusted(&p), k == p.trust_updates, "{b:?}");
+        }
     }
 
     /// A driver none of the hypotheses describes: its accelerations land nearer the
@@ -516,10 +608,15 @@ mod tests {
             "{b:?}"
         );
         assert!(!b.trusted(&p), "{b:?}");
-        // Two predictions that fit earn it; the next miss withdraws it at once.
-        b.update(1.2, &pred, &p);
-        assert!(!b.trusted(&p), "one fit is not enough: {b:?}");
-        b.update(0.9, &pred, &p);
+        // After those misses it takes the longer count of fits; the next miss withdraws it.
+        let after = p
+            .trust_updates_after_miss
+            .expect("trust can be earned again");
+        for k in 1..after {
+            b.update(if k % 2 == 0 { 1.2 } else { 0.9 }, &pred, &p);
+            assert!(!b.trusted(&p), "{k} fits are not enough: {b:?}");
+        }
+        b.update(1.1, &pred, &p);
         assert!(b.trusted(&p), "{b:?}");
         b.update(2.0, &pred, &p);
         assert!(!b.trusted(&p), "{b:?}");

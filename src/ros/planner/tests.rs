@@ -838,9 +838,10 @@ fn a_car_that_plays_the_predicted_equilibrium_is_reported_trusted() {
         other.speed += a * 0.5;
     }
     let k = trusted_at.expect("car 2 trusted at some decision");
+    let needed = crate::planner::beliefs::BeliefParams::default().trust_updates as usize;
     assert!(
-        k >= 2,
-        "trusted after {k} decisions, before two fitting updates"
+        k >= needed,
+        "trusted after {k} decisions, before {needed} fitting updates"
     );
 }
 
