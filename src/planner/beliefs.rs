@@ -526,7 +526,7 @@ mod tests {
     /// finite set of the intersection (7 values, one of them the equilibrium's) against one
     /// that plays, over many tracks of an episode's length. The short count alone (trust
     /// after `trust_updates` fits in a row, whatever came before) would trust a drawing
-    /// driver at some decision of about one track in twenty (24 decisions, 12 s).
+    /// driver at some decision of about one track in twenty (24 decisions, 12 s: 5.4 %).
     #[test]
     fn a_driver_drawing_its_accelerations_is_seldom_trusted() {
         let p = BeliefParams::default();
