@@ -138,17 +138,13 @@ type Summary = (
     pgame::map::conflict::Basis,
 );
 
+/// The traffic controls of a map's lanelets, by lanelet.
+type ControlsById = HashMap<LaneletId, Control>;
+
 /// The conflict areas of a map's CommonRoad file and of its OpenDRIVE file (the lanelets
 /// renamed to their CommonRoad ids), each sorted by lanelets; and both files' controls, the
 /// OpenDRIVE ones renamed.
-fn same_conflicts(
-    name: &str,
-) -> (
-    Vec<Summary>,
-    Vec<Summary>,
-    HashMap<LaneletId, Control>,
-    HashMap<LaneletId, Control>,
-) {
+fn same_conflicts(name: &str) -> (Vec<Summary>, Vec<Summary>, ControlsById, ControlsById) {
     let cr = commonroad::parse(&read(&format!("{name}.xml"))).expect("CommonRoad");
     let od = opendrive::parse(&read(&format!("{name}.xodr")), &OpenDriveOptions::default())
         .expect("OpenDRIVE");
